@@ -1,0 +1,34 @@
+// The whole build pipeline in one call (build half): document → path → samples, with the
+// summary the writers need.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "flightpath/document.hpp"
+#include "flightpath/error.hpp"
+#include "flightpath/path.hpp"
+#include "flightpath/sampling.hpp"
+
+namespace flightpath {
+
+/// A built flight path and what the writers report about it.
+struct Plan {
+  Path path;
+  std::string strategy;                ///< Tangent strategy name; empty for explicit segments.
+  std::vector<double> segment_length;  ///< World units, per segment.
+  std::vector<double> segment_start;   ///< Arc length at the start of each segment.
+  double length = 0.0;                 ///< Total arc length L.
+  std::vector<double> keyframe_u;      ///< Global parameter of each keyframe (segment joins).
+};
+
+/// Builds the path of a keyframes or segments document. Errors: kInvalidInput (a surface
+/// document, or a feature this version does not support), kLimitExceeded.
+Result<Plan> build_plan(const Document& document);
+
+/// Samples the plan as the document's `sampling` asks. `max_samples` bounds the count
+/// (kLimitExceeded beyond it).
+Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
+                            long long max_samples);
+
+}  // namespace flightpath

@@ -1,0 +1,31 @@
+// Sampled trajectories (evaluate half): the samples every writer emits.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "flightpath/path.hpp"
+
+namespace flightpath {
+
+/// Samples along a path, one entry per sample in each array (structure of arrays).
+struct Samples {
+  std::vector<double> u;          ///< Global curve parameter, non-decreasing.
+  std::vector<double> s;          ///< Arc length from the start, world units, non-decreasing.
+  std::vector<Vec3> position;     ///< World position.
+  std::vector<Vec3> tangent;      ///< Unit direction of travel.
+  std::vector<double> curvature;  ///< 1/world units.
+
+  std::size_t size() const noexcept { return u.size(); }
+};
+
+/// `per_segment` ≥ 1 samples per segment at t = k/per_segment, k = 0..per_segment-1, then the
+/// end of the path once (the seed's "sampled 20 times"): segment_count()·per_segment + 1
+/// samples. Allocates the result.
+Samples sample_by_parameter(const Path& path, int per_segment);
+
+/// Fills every field of `samples` from its `u` (which must be non-decreasing): s by quadrature,
+/// position, tangent, curvature. Allocates the result arrays.
+void fill_samples_at_parameters(const Path& path, Samples* samples);
+
+}  // namespace flightpath

@@ -1,0 +1,83 @@
+// Surface writers: the seed's Geomview OOGL listing and Wavefront OBJ.
+#include <ostream>
+
+#include "flightpath/writers.hpp"
+#include "io/number_format.hpp"
+
+namespace flightpath {
+namespace {
+
+void append_xyz(std::string& s, const Vec3& p, int precision) {
+  append_number(s, p.x(), precision);
+  s += ' ';
+  append_number(s, p.y(), precision);
+  s += ' ';
+  append_number(s, p.z(), precision);
+}
+
+}  // namespace
+
+void write_surface_oogl(const BezierSurface& surface, const SurfaceMesh& mesh, std::ostream& out) {
+  // As the seed prints it: a LIST of one CQUAD (4 vertices per cell, each with an RGBA colour)
+  // and one 4-sided SKEL per control-grid cell, closed back to its first vertex.
+  std::string s = "LIST\n{ = CQUAD\n";
+  const auto at = [&](int i, int j) -> const Vec3& {
+    return mesh
+        .positions[static_cast<size_t>(i) * static_cast<size_t>(mesh.rj) + static_cast<size_t>(j)];
+  };
+  for (int i = 0; i + 1 < mesh.ri; ++i) {
+    for (int j = 0; j + 1 < mesh.rj; ++j) {
+      for (const auto& [di, dj] : {std::pair{0, 0}, {0, 1}, {1, 1}, {1, 0}}) {
+        append_xyz(s, at(i + di, j + dj), 6);
+        s += " 1 1 1 1\n";
+      }
+    }
+    out << s;
+    s.clear();
+  }
+  s += "}\n";
+  for (int i = 0; i < surface.degree_u(); ++i) {
+    for (int j = 0; j < surface.degree_v(); ++j) {
+      s += "{ = SKEL 4 1\n";
+      for (const auto& [di, dj] : {std::pair{0, 0}, {0, 1}, {1, 1}, {1, 0}}) {
+        append_xyz(s, surface.control_point(i + di, j + dj), 6);
+        s += '\n';
+      }
+      s += "5 0 1 2 3 0\n}\n";
+    }
+  }
+  out << s;
+}
+
+void write_surface_obj(const SurfaceMesh& mesh, const WriteOptions& options, std::ostream& out) {
+  std::string s = "# flightpath Bezier surface, " + std::to_string(mesh.ri) + "x" +
+                  std::to_string(mesh.rj) + " vertices\n";
+  for (const Vec3& p : mesh.positions) {
+    s += "v ";
+    append_xyz(s, p, options.precision);
+    s += '\n';
+  }
+  for (const Vec3& n : mesh.normals) {
+    s += "vn ";
+    append_xyz(s, n, options.precision);
+    s += '\n';
+  }
+  // OBJ indices are 1-based; vertex (i, j) is number i*RJ + j + 1, with its normal alongside.
+  for (int i = 0; i + 1 < mesh.ri; ++i) {
+    for (int j = 0; j + 1 < mesh.rj; ++j) {
+      s += 'f';
+      for (const auto& [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+        const std::string idx = std::to_string((i + di) * mesh.rj + (j + dj) + 1);
+        s += ' ' + idx + "//" + idx;
+      }
+      s += '\n';
+    }
+    if (s.size() > (1 << 16)) {
+      out << s;
+      s.clear();
+    }
+  }
+  out << s;
+}
+
+}  // namespace flightpath

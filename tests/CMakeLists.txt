@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per module, as the layout promises.
+function(flightpath_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE flightpath_cli nlohmann_json::nlohmann_json GTest::gtest
+    GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FLIGHTPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  flightpath_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+flightpath_test(bezier_curve_test)
+flightpath_test(cubic_segment_test)
+flightpath_test(bezier_surface_test)
+flightpath_test(path_test)
+flightpath_test(arc_length_test)
+flightpath_test(document_test)
+flightpath_test(tangents_test)
+flightpath_test(cli_test)
+
+# Each public header compiles on its own.
+file(GLOB _fp_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/flightpath/*.hpp)
+set(_fp_header_sources)
+foreach(h ${_fp_headers})
+  string(MAKE_C_IDENTIFIER ${h} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_${id}.cpp)
+  file(WRITE ${src} "#include \"${h}\"\n#include \"${h}\"\n")
+  list(APPEND _fp_header_sources ${src})
+endforeach()
+add_library(flightpath_header_check OBJECT ${_fp_header_sources})
+target_link_libraries(flightpath_header_check PRIVATE flightpath_runtime)
+flightpath_set_warnings(flightpath_header_check)

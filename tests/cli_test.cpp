@@ -1,0 +1,173 @@
+// The command-line tool, run in-process: commands, formats, exit codes, atomic output.
+#include "cli.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "test_util.hpp"
+
+namespace flightpath {
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+CliRun run(const std::vector<std::string>& args, const std::string& stdin_text = "") {
+  std::istringstream in(stdin_text);
+  std::ostringstream out, err;
+  const int code = run_cli(args, in, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string example(const std::string& name) { return test::source_path("examples/" + name); }
+
+TEST(Cli, PlansTheSeedPiecewiseExamplesTwentySamplesPerSegment) {
+  for (int k = 1; k <= 5; ++k) {
+    const CliRun r = run({"plan", example("seed_piecewise_" + std::to_string(k) + ".json")});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const auto doc = nlohmann::json::parse(r.out);
+    const size_t segments = doc["segments"].size();
+    EXPECT_EQ(doc["samples"].size(), 20 * segments + 1);
+    EXPECT_EQ(doc["flightpath"], 1);
+    // The first and last samples are the path's end points.
+    EXPECT_EQ(doc["samples"][0]["position"], doc["segments"][0]["points"][0]);
+    EXPECT_EQ(doc["samples"].back()["position"], doc["segments"].back()["points"].back());
+  }
+}
+
+TEST(Cli, SampleValuesMatchTheSeedCubicBezier) {
+  const CliRun r = run({"plan", example("seed_piecewise_1.json")});
+  ASSERT_EQ(r.code, 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  // The seed's CubicBezier at mu = k/20 on example 1.
+  const Vec3 p0(0, 0, 1), p1(0.5, 0, 1), p2(1, 0, 0.5), p3(1, 0, 0);
+  const Vec3 c = 3 * (p1 - p0), b = 3 * (p2 - p1) - c, a = p3 - p0 - c - b;
+  for (int k = 0; k <= 20; ++k) {
+    const double mu = k / 20.0;
+    const Vec3 expected = a * mu * mu * mu + b * mu * mu + c * mu + p0;
+    const auto& pos = doc["samples"][static_cast<size_t>(k)]["position"];
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(pos[i].get<double>(), expected[i], 1e-15);
+  }
+}
+
+TEST(Cli, NumbersRoundTripExactly) {
+  const CliRun r =
+      run({"plan", "-"}, R"({"segments": [[[0.1,0.2,0.3],[1,2,3],[4,5,6.000000000000001]]]})");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["segments"][0]["points"][2][2].get<double>(), 6.000000000000001);
+  EXPECT_EQ(doc["segments"][0]["points"][0][0].get<double>(), 0.1);
+}
+
+TEST(Cli, SurfaceWritesJsonOoglAndObj) {
+  const CliRun j = run({"surface", example("seed_surface.json")});
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["grid"], nlohmann::json::array({50, 40}));
+  EXPECT_EQ(doc["positions"].size(), 2000u);
+  EXPECT_EQ(doc["normals"].size(), 2000u);
+
+  const CliRun o = run({"surface", example("seed_surface.json"), "--format", "oogl"});
+  ASSERT_EQ(o.code, 0);
+  EXPECT_EQ(o.out.rfind("LIST\n{ = CQUAD\n", 0), 0u);
+  size_t skels = 0;
+  for (size_t at = o.out.find("{ = SKEL 4 1"); at != std::string::npos;
+       at = o.out.find("{ = SKEL 4 1", at + 1))
+    ++skels;
+  EXPECT_EQ(skels, 5u * 4u);  // One per control-grid cell, as the seed prints them.
+  size_t quad_lines = 0;
+  std::istringstream lines(o.out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.size() > 8 && line.compare(line.size() - 8, 8, " 1 1 1 1") == 0) ++quad_lines;
+  EXPECT_EQ(quad_lines, 4u * 49u * 39u);
+
+  const CliRun obj = run({"surface", example("seed_surface.json"), "--format", "obj"});
+  ASSERT_EQ(obj.code, 0);
+  size_t v = 0, f = 0;
+  std::istringstream ol(obj.out);
+  for (std::string line; std::getline(ol, line);) {
+    if (line.rfind("v ", 0) == 0) ++v;
+    if (line.rfind("f ", 0) == 0) ++f;
+  }
+  EXPECT_EQ(v, 2000u);
+  EXPECT_EQ(f, 49u * 39u);
+}
+
+TEST(Cli, BadInputExitsThreeWithOneLineAndNoOutput) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"{\"keyframes\": [[0, 0]]}",
+       "flightpath: error: /keyframes/0: expected an array of 3 "
+       "numbers [x, y, z], got an array of 2 elements\n"},
+      {"{\"keyframes\": [[0, 0, 0]], \"tangents\": {\"strategy\": 3}}", nullptr},
+      {"{\"keyframes\": [[0,0,0]], \"bogus\": 1}", nullptr},
+      {"{\"segments\": [[[0,0,0]]], \"sampling\": {\"per_segment\": \"x\"}}", nullptr},
+      {"{\"surface\": {\"points\": [[[0,0,0]],[[1,1]]]}}", nullptr},
+      {"[1, 2",
+       "flightpath: error: <stdin>:1:6: syntax error while parsing array - unexpected "
+       "end of input; expected ']'\n"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const CliRun r = run({"plan"}, text);
+    EXPECT_EQ(r.code, 3) << text;
+    EXPECT_EQ(r.out, "") << text;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("flightpath: error: ", 0), 0u) << r.err;
+    if (expected) {
+      EXPECT_EQ(r.err, expected);
+    }
+  }
+}
+
+TEST(Cli, ExitCodesForUsageAndIo) {
+  EXPECT_EQ(run({}).code, 2);
+  EXPECT_EQ(run({"frobnicate"}).code, 2);
+  EXPECT_EQ(run({"plan", "--format", "pdf"}).code, 2);
+  const CliRun missing = run({"plan", "/nonexistent/file.json"});
+  EXPECT_EQ(missing.code, 4);
+  EXPECT_EQ(missing.err.rfind("flightpath: error: /nonexistent/file.json: cannot open", 0), 0u);
+  EXPECT_EQ(run({"--version"}).code, 0);
+  const CliRun help = run({"plan", "--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("Example:"), std::string::npos);
+  const CliRun unwritable = run({"plan", "-", "-o", "/nonexistent/dir/out.json"}, "[[0,0,0]]");
+  EXPECT_EQ(unwritable.code, 4);
+}
+
+TEST(Cli, OutputFileIsWrittenAtomically) {
+  const std::string path = ::testing::TempDir() + "/fp_atomic_out.json";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("previous", f);
+    std::fclose(f);
+  }
+  // A failing run leaves the existing file untouched...
+  EXPECT_EQ(run({"plan", "-", "-o", path}, "[[0,0]]").code, 3);
+  EXPECT_EQ(test::read_file(path), "previous");
+  // ...and a successful one replaces it whole, leaving no temporary behind.
+  EXPECT_EQ(run({"plan", "-", "-o", path}, "[[0,0,0],[1,0,0]]").code, 0);
+  EXPECT_TRUE(nlohmann::json::accept(test::read_file(path)));
+  for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
+    EXPECT_EQ(entry.path().string().find("fp_atomic_out.json.tmp"), std::string::npos);
+  std::remove(path.c_str());
+}
+
+TEST(Cli, ValidateChecksOnly) {
+  const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
+  EXPECT_EQ(ok.code, 0);
+  const CliRun bad = run({"validate", "-"}, R"({"keyframes": [{"pos": [0,0,0]}]})");
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_EQ(bad.err,
+            "flightpath: error: /keyframes/0/pos: unknown key \"pos\"; expected one of "
+            "\"position\" \"time\" \"roll\" \"tangent\" \"tangent_in\" \"tangent_out\" "
+            "\"tension\" \"continuity\" \"bias\"\n");
+}
+
+}  // namespace
+}  // namespace flightpath

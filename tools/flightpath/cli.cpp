@@ -1,0 +1,223 @@
+// The command-line tool: argument parsing (CLI11), input, output (atomic with -o) and the
+// mapping of error codes to exit codes.
+#include "cli.hpp"
+
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "flightpath/document.hpp"
+#include "flightpath/plan.hpp"
+#include "flightpath/writers.hpp"
+
+namespace flightpath {
+namespace {
+
+int exit_code_for(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kSyntax:
+    case ErrorCode::kInvalidInput:
+    case ErrorCode::kLimitExceeded:
+      return kExitInvalidInput;
+    case ErrorCode::kIo:
+      return kExitIo;
+    case ErrorCode::kSolverFailed:
+    case ErrorCode::kInternal:
+      return kExitInternal;
+  }
+  return kExitInternal;
+}
+
+int report(std::ostream& err, const Error& e) {
+  err << "flightpath: error: " << e.to_string() << '\n';
+  return exit_code_for(e.code);
+}
+
+// Reads the whole input: a file, or standard input for "-" or an empty name.
+Result<std::string> read_input(const std::string& name, std::istream& in) {
+  if (name.empty() || name == "-") {
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) return Error{ErrorCode::kIo, "<stdin>", "cannot read standard input"};
+    return text;
+  }
+  std::ifstream file(name, std::ios::binary);
+  if (!file)
+    return Error{ErrorCode::kIo, name, std::string("cannot open: ") + std::strerror(errno)};
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) return Error{ErrorCode::kIo, name, "cannot read"};
+  return text;
+}
+
+std::string source_name(const std::string& name) {
+  return name.empty() || name == "-" ? "<stdin>" : name;
+}
+
+// Writes through `emit` to standard output, or to `path` whole or not at all: a temporary file
+// next to it, then rename(2), so a failure never leaves a partial or clobbered file.
+Result<bool> write_output(const std::string& path, std::ostream& out,
+                          const std::function<void(std::ostream&)>& emit) {
+  if (path.empty() || path == "-") {
+    emit(out);
+    out.flush();
+    if (!out) return Error{ErrorCode::kIo, "<stdout>", "cannot write standard output"};
+    return true;
+  }
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    if (!file)
+      return Error{ErrorCode::kIo, path, std::string("cannot create: ") + std::strerror(errno)};
+    emit(file);
+    file.flush();
+    if (!file) {
+      std::remove(tmp.c_str());
+      return Error{ErrorCode::kIo, path, "cannot write"};
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    return Error{ErrorCode::kIo, path, "cannot replace: " + why};
+  }
+  return true;
+}
+
+Result<Document> load(const std::string& input, std::istream& in, const ReadLimits& limits) {
+  Result<std::string> text = read_input(input, in);
+  if (!text) return text.error();
+  return read_document(text.value(), source_name(input), limits);
+}
+
+struct Common {
+  std::string input;
+  std::string output;
+  std::string format = "json";
+  long long max_samples = 10'000'000;
+  int precision = 0;
+};
+
+void add_common(CLI::App* cmd, Common* c, bool with_output) {
+  cmd->add_option("input", c->input, "input document (JSON); '-' or absent reads standard input");
+  if (!with_output) return;
+  cmd->add_option("-o,--output", c->output, "output file (written atomically); default stdout");
+  cmd->add_option("--max-samples", c->max_samples, "largest sample count accepted")
+      ->check(CLI::Range(1LL, 1'000'000'000'000LL));
+  cmd->add_option("--precision", c->precision,
+                  "significant digits of written numbers (0: shortest round-trip)")
+      ->check(CLI::Range(0, 17));
+}
+
+int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
+  ReadLimits limits;
+  limits.max_samples = c.max_samples;
+  Result<Document> doc = load(c.input, in, limits);
+  if (!doc) return report(err, doc.error());
+  Result<Plan> plan = build_plan(doc.value());
+  if (!plan) return report(err, plan.error());
+  Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples);
+  if (!samples) return report(err, samples.error());
+  const WriteOptions options{c.precision};
+  Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+    write_plan_json(plan.value(), samples.value(), options, os);
+  });
+  if (!written) return report(err, written.error());
+  return kExitOk;
+}
+
+int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
+  Result<Document> doc = load(c.input, in, ReadLimits{});
+  if (!doc) return report(err, doc.error());
+  if (doc.value().kind != DocumentKind::kSurface)
+    return report(err, Error{ErrorCode::kInvalidInput, "/",
+                             "expected a surface document {\"surface\": {...}}"});
+  const SurfaceSpec& spec = doc.value().surface;
+  const BezierSurface surface(spec.rows, spec.columns, spec.points);
+  SurfaceMesh mesh;
+  mesh.ri = spec.resolution_i;
+  mesh.rj = spec.resolution_j;
+  surface.tessellate(mesh.ri, mesh.rj, &mesh.positions, &mesh.normals);
+  const WriteOptions options{c.precision};
+  Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+    if (c.format == "oogl")
+      write_surface_oogl(surface, mesh, os);
+    else if (c.format == "obj")
+      write_surface_obj(mesh, options, os);
+    else
+      write_surface_json(mesh, options, os);
+  });
+  if (!written) return report(err, written.error());
+  return kExitOk;
+}
+
+int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
+  Result<Document> doc = load(c.input, in, ReadLimits{});
+  if (!doc) return report(err, doc.error());
+  if (doc.value().kind != DocumentKind::kSurface) {
+    Result<Plan> plan = build_plan(doc.value());
+    if (!plan) return report(err, plan.error());
+  }
+  out << source_name(c.input) << ": valid\n";
+  return kExitOk;
+}
+
+int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+        std::ostream& err) {
+  CLI::App app{"flightpath: keyframes to smooth piecewise-cubic Bézier flight paths"};
+  app.set_version_flag("--version", std::string("flightpath ") + FLIGHTPATH_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, 4 I/O error.\n"
+      "Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
+
+  Common plan_opts, surface_opts, validate_opts;
+  CLI::App* plan = app.add_subcommand("plan", "build a flight path and write its samples");
+  add_common(plan, &plan_opts, true);
+  plan->add_option("--format", plan_opts.format, "output format")->check(CLI::IsMember({"json"}));
+  plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
+
+  CLI::App* surface = app.add_subcommand("surface", "tessellate a Bézier surface patch");
+  add_common(surface, &surface_opts, true);
+  surface->add_option("--format", surface_opts.format, "output format: json, oogl or obj")
+      ->check(CLI::IsMember({"json", "oogl", "obj"}));
+  surface->footer("Example: flightpath surface examples/seed_surface.json --format oogl");
+
+  CLI::App* validate = app.add_subcommand("validate", "check a document and report problems");
+  add_common(validate, &validate_opts, false);
+  validate->footer("Example: flightpath validate examples/seed_piecewise_2.json");
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e, out, err);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  if (plan->parsed()) return run_plan(plan_opts, in, out, err);
+  if (surface->parsed()) return run_surface(surface_opts, in, out, err);
+  if (validate->parsed()) return run_validate(validate_opts, in, out, err);
+  return kExitUsage;
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+            std::ostream& err) {
+  try {
+    return run(args, in, out, err);
+  } catch (const std::bad_alloc&) {
+    err << "flightpath: error: out of memory\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    err << "flightpath: error: internal error: " << e.what() << '\n';
+    return kExitInternal;
+  }
+}
+
+}  // namespace flightpath

@@ -1,0 +1,24 @@
+// The command-line tool as a function, so that tests run it in-process.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace flightpath {
+
+/// Exit codes (DESIGN.md "Command-line tool").
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInternal = 1,
+  kExitUsage = 2,
+  kExitInvalidInput = 3,
+  kExitIo = 4,
+};
+
+/// Runs `flightpath args...` (args excludes the program name), reading standard input from
+/// `in` and writing to `out` and `err`. Returns the exit code. Never throws.
+int run_cli(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+            std::ostream& err);
+
+}  // namespace flightpath
