@@ -40,6 +40,7 @@ target_compile_features(flightpath_runtime PUBLIC cxx_std_17)
 target_include_directories(flightpath_runtime PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(flightpath_runtime PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flightpath_runtime PUBLIC Eigen3::Eigen)
 flightpath_set_warnings(flightpath_runtime)
 
@@ -48,6 +49,8 @@ add_library(flightpath_flightpath
   src/error.cpp
   src/document.cpp
   src/plan.cpp
+  src/quality.cpp
+  src/schema.cpp
   src/tangents.cpp
   src/io/json_writer.cpp
   src/io/mesh_writers.cpp)

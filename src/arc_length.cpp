@@ -1,75 +1,21 @@
 // Arc length by adaptive 16-point Gauss–Legendre quadrature.
 #include "flightpath/arc_length.hpp"
 
-#include <array>
-#include <cmath>
+#include "quadrature.hpp"
 
 namespace flightpath {
-namespace detail {
-
-// 16-point Gauss–Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, table 25.4),
-// positive half; exact for polynomials of degree ≤ 31.
-constexpr std::array<double, 8> kGaussNodes = {
-    0.0950125098376374401853193, 0.2816035507792589132304605, 0.4580167776572273863424194,
-    0.6178762444026437484466718, 0.7554044083550030338951012, 0.8656312023878317438804679,
-    0.9445750230732325760779884, 0.9894009349916499325961542};
-constexpr std::array<double, 8> kGaussWeights = {
-    0.1894506104550684962853967, 0.1826034150449235888667637, 0.1691565193950025381893121,
-    0.1495959888165767320815017, 0.1246289712555338720524763, 0.0951585116824927848099251,
-    0.0622535239386478928628438, 0.0271524594117540948517806};
-
-template <class Speed>
-double gauss16(const Speed& speed, double a, double b) noexcept {
-  const double h = 0.5 * (b - a), m = 0.5 * (a + b);
-  double sum = 0.0;
-  for (size_t k = 0; k < kGaussNodes.size(); ++k)
-    sum += kGaussWeights[k] * (speed(m - h * kGaussNodes[k]) + speed(m + h * kGaussNodes[k]));
-  return sum * h;
-}
-
-// Adaptive refinement on an explicit stack (no recursion, no allocation): a piece is accepted
-// when its two halves agree with the whole to 1e-15 relative to the total estimate.
-template <class Speed>
-double adaptive_length(const Speed& speed, double t0, double t1) noexcept {
-  if (!(t1 > t0)) return 0.0;
-  struct Piece {
-    double a, b, whole;
-    int depth;
-  };
-  std::array<Piece, 64> stack;
-  int top = 0;
-  const double first = gauss16(speed, t0, t1);
-  stack[top++] = {t0, t1, first, 0};
-  double total = 0.0;
-  const double scale = std::abs(first);
-  while (top > 0) {
-    const Piece p = stack[--top];
-    const double m = 0.5 * (p.a + p.b);
-    const double left = gauss16(speed, p.a, m), right = gauss16(speed, m, p.b);
-    const double error = std::abs(left + right - p.whole);
-    if (error <= 1e-15 * scale || p.depth >= 20 || top + 2 > static_cast<int>(stack.size())) {
-      total += left + right;
-      continue;
-    }
-    stack[top++] = {m, p.b, right, p.depth + 1};
-    stack[top++] = {p.a, m, left, p.depth + 1};
-  }
-  return total;
-}
-
-}  // namespace detail
 
 double segment_arc_length(const Path& path, int segment, double t0, double t1) noexcept {
   if (path.is_cubic(segment)) {
     const CubicSegment& c = path.cubic(segment);
-    return detail::adaptive_length([&c](double t) { return c.speed(t); }, t0, t1);
+    return detail::adaptive_integral([&c](double t) { return c.speed(t); }, t0, t1);
   }
   return curve_arc_length(path.segment(segment), t0, t1);
 }
 
 double curve_arc_length(const BezierCurve& curve, double t0, double t1) noexcept {
-  return detail::adaptive_length([&curve](double t) { return curve.derivative(t, 1).norm(); }, t0,
-                                 t1);
+  return detail::adaptive_integral([&curve](double t) { return curve.derivative(t, 1).norm(); }, t0,
+                                   t1);
 }
 
 }  // namespace flightpath

@@ -19,6 +19,7 @@ flightpath_test(path_test)
 flightpath_test(arc_length_test)
 flightpath_test(document_test)
 flightpath_test(tangents_test)
+flightpath_test(quality_test)
 flightpath_test(cli_test)
 
 # Each public header compiles on its own.
@@ -33,3 +34,7 @@ endforeach()
 add_library(flightpath_header_check OBJECT ${_fp_header_sources})
 target_link_libraries(flightpath_header_check PRIVATE flightpath_runtime)
 flightpath_set_warnings(flightpath_header_check)
+
+# The schema against a real validator (ajv, from tests/node; .ci/test runs npm ci there).
+add_test(NAME schema_agrees_with_reader
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include "flightpath/error.hpp"
 #include "flightpath/path.hpp"
 #include "flightpath/plan.hpp"
+#include "flightpath/quality.hpp"
 #include "flightpath/sampling.hpp"
 #include "flightpath/span.hpp"
 #include "flightpath/tangents.hpp"

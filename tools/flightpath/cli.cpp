@@ -4,17 +4,21 @@
 
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 #include "flightpath/document.hpp"
 #include "flightpath/plan.hpp"
+#include "flightpath/quality.hpp"
 #include "flightpath/writers.hpp"
 
 namespace flightpath {
@@ -53,6 +57,12 @@ Result<std::string> read_input(const std::string& name, std::istream& in) {
   std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (file.bad()) return Error{ErrorCode::kIo, name, "cannot read"};
   return text;
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string source_name(const std::string& name) {
@@ -101,7 +111,26 @@ struct Common {
   std::string format = "json";
   long long max_samples = 10'000'000;
   int precision = 0;
+  std::string strategy;  // Overrides the document's tangent strategy when set.
+  std::optional<bool> closed;
+  std::optional<int> per_segment;
 };
+
+// Applies the command-line overrides to a document.
+Result<bool> apply_overrides(const Common& c, Document* doc) {
+  if (!c.strategy.empty()) {
+    if (doc->kind != DocumentKind::kKeyframes)
+      return Error{ErrorCode::kInvalidInput, "--strategy",
+                   "tangent strategies apply to keyframes documents only"};
+    doc->tangents.strategy = *parse_strategy(c.strategy);
+  }
+  if (c.closed) doc->closed = *c.closed;
+  if (c.per_segment) {
+    doc->sampling.mode = SamplingOptions::Mode::kParameter;
+    doc->sampling.per_segment = *c.per_segment;
+  }
+  return true;
+}
 
 void add_common(CLI::App* cmd, Common* c, bool with_output) {
   cmd->add_option("input", c->input, "input document (JSON); '-' or absent reads standard input");
@@ -112,6 +141,11 @@ void add_common(CLI::App* cmd, Common* c, bool with_output) {
   cmd->add_option("--precision", c->precision,
                   "significant digits of written numbers (0: shortest round-trip)")
       ->check(CLI::Range(0, 17));
+  std::vector<std::string> names;
+  for (TangentStrategy s : all_strategies()) names.emplace_back(strategy_name(s));
+  cmd->add_option("--strategy", c->strategy, "override the tangent strategy")
+      ->check(CLI::IsMember(names));
+  cmd->add_option("--closed", c->closed, "override whether the path is closed (true/false)");
 }
 
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -119,6 +153,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   limits.max_samples = c.max_samples;
   Result<Document> doc = load(c.input, in, limits);
   if (!doc) return report(err, doc.error());
+  if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return report(err, plan.error());
   Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples);
@@ -156,6 +191,67 @@ int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostre
   return kExitOk;
 }
 
+int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
+  Result<Document> doc = load(c.input, in, ReadLimits{});
+  if (!doc) return report(err, doc.error());
+  if (c.closed) doc.value().closed = *c.closed;
+  const Document& d = doc.value();
+  if (d.kind != DocumentKind::kKeyframes)
+    return report(err, Error{ErrorCode::kInvalidInput, "/",
+                             "compare needs a keyframes document (tangent strategies apply to "
+                             "keyframes, not to explicit segments or surfaces)"});
+  std::vector<Vec3> keys;
+  for (const Keyframe& k : d.keyframes) keys.push_back(k.position);
+  if (d.closed && keys.size() > 1 && keys.back() == keys.front()) keys.pop_back();
+  // Dense enough to see a loop, bounded so that long key lists stay quick.
+  const int per_segment =
+      static_cast<int>(std::clamp<size_t>(200000 / std::max<size_t>(keys.size(), 1), 16, 256));
+  struct Row {
+    TangentStrategy strategy;
+    PathQuality q;
+  };
+  std::vector<Row> rows;
+  for (TangentStrategy s : all_strategies()) {
+    TangentOptions options = d.tangents;
+    options.strategy = s;
+    Result<Path> path = build_path(d.keyframes, d.closed, options);
+    if (!path) return report(err, path.error());
+    rows.push_back({s, measure_quality(path.value(), keys, per_segment)});
+  }
+  Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+    if (c.format == "json") {
+      os << "{\"strategies\":[";
+      for (size_t i = 0; i < rows.size(); ++i) {
+        const PathQuality& q = rows[i].q;
+        os << (i ? ",\n" : "\n") << "{\"strategy\":\"" << strategy_name(rows[i].strategy)
+           << "\",\"length\":" << format_double(q.length)
+           << ",\"max_curvature\":" << format_double(q.max_curvature)
+           << ",\"bending_energy\":" << format_double(q.bending_energy)
+           << ",\"max_deviation\":" << format_double(q.max_deviation)
+           << ",\"overshoot\":" << format_double(q.overshoot) << ",\"cusps\":" << q.cusps
+           << ",\"loops\":" << q.loops << ",\"s_curves\":" << q.inflections << "}";
+      }
+      os << "]}\n";
+      return;
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "%-17s %11s %11s %11s %11s %11s %6s %6s %8s\n", "strategy",
+                  "length", "max_curv", "bending", "max_dev", "overshoot", "cusps", "loops",
+                  "s_curves");
+    os << line;
+    for (const Row& r : rows) {
+      const PathQuality& q = r.q;
+      std::snprintf(line, sizeof line, "%-17s %11.5g %11.5g %11.5g %11.5g %11.5g %6d %6d %8d\n",
+                    std::string(strategy_name(r.strategy)).c_str(), q.length, q.max_curvature,
+                    q.bending_energy, q.max_deviation, q.overshoot, q.cusps, q.loops,
+                    q.inflections);
+      os << line;
+    }
+  });
+  if (!written) return report(err, written.error());
+  return kExitOk;
+}
+
 int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   Result<Document> doc = load(c.input, in, ReadLimits{});
   if (!doc) return report(err, doc.error());
@@ -179,6 +275,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   Common plan_opts, surface_opts, validate_opts;
   CLI::App* plan = app.add_subcommand("plan", "build a flight path and write its samples");
   add_common(plan, &plan_opts, true);
+  plan->add_option("--per-segment", plan_opts.per_segment,
+                   "parameter sampling with N samples per segment")
+      ->check(CLI::Range(1, 100000000));
   plan->add_option("--format", plan_opts.format, "output format")->check(CLI::IsMember({"json"}));
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
 
@@ -192,6 +291,18 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   add_common(validate, &validate_opts, false);
   validate->footer("Example: flightpath validate examples/seed_piecewise_2.json");
 
+  Common compare_opts;
+  CLI::App* compare =
+      app.add_subcommand("compare", "quality table of every tangent strategy on the keyframes");
+  add_common(compare, &compare_opts, true);
+  compare->add_option("--format", compare_opts.format, "output format: table or json")
+      ->check(CLI::IsMember({"table", "json"}));
+  compare_opts.format = "table";
+  compare->footer("Example: flightpath compare examples/faq_unequal_wide.json");
+
+  CLI::App* schema = app.add_subcommand("schema", "print the input document's JSON Schema");
+  schema->footer("Example: flightpath schema > flightpath.schema.json");
+
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
@@ -202,6 +313,11 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   if (plan->parsed()) return run_plan(plan_opts, in, out, err);
   if (surface->parsed()) return run_surface(surface_opts, in, out, err);
   if (validate->parsed()) return run_validate(validate_opts, in, out, err);
+  if (compare->parsed()) return run_compare(compare_opts, in, out, err);
+  if (schema->parsed()) {
+    out << input_schema();
+    return kExitOk;
+  }
   return kExitUsage;
 }
 

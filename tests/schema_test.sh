@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The printed JSON Schema and the reader agree: every example is accepted by both, every
+# document in tests/data/bad is rejected by both (ajv for the schema, `flightpath validate`
+# for the reader, exit code 3).
+set -euo pipefail
+tool=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$tool" schema > "$tmp/schema.json"
+examples=$(ls "$src"/examples/*.json)
+bad=$(ls "$src"/tests/data/bad/*.json)
+node "$src/tests/node/schema_check.mjs" "$tmp/schema.json" --valid $examples --invalid $bad
+for f in $examples; do "$tool" validate "$f" >/dev/null; done
+for f in $bad; do
+  set +e
+  "$tool" validate "$f" >/dev/null 2>"$tmp/err"
+  code=$?
+  set -e
+  if [ "$code" != 3 ]; then echo "reader accepts (or crashes on) $f: exit $code" >&2; exit 1; fi
+  if [ "$(wc -l < "$tmp/err")" != 1 ]; then echo "not one line of error for $f" >&2; exit 1; fi
+done
+echo "schema and reader agree on $(echo $examples | wc -w) good and $(echo $bad | wc -w) bad documents"
