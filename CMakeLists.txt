@@ -31,6 +31,7 @@ add_library(flightpath_runtime
   src/bezier_curve.cpp
   src/cubic_segment.cpp
   src/bezier_surface.cpp
+  src/closest_point.cpp
   src/path.cpp
   src/sampling.cpp)
 add_library(flightpath::runtime ALIAS flightpath_runtime)
@@ -47,11 +48,13 @@ flightpath_set_warnings(flightpath_runtime)
 # ---- flightpath::flightpath: builders and I/O (Ceres, nlohmann_json private) -----------------
 add_library(flightpath_flightpath
   src/error.cpp
+  src/arc_length_build.cpp
   src/document.cpp
   src/plan.cpp
   src/quality.cpp
   src/schema.cpp
   src/tangents.cpp
+  src/io/baked_path.cpp
   src/io/json_writer.cpp
   src/io/mesh_writers.cpp)
 add_library(flightpath::flightpath ALIAS flightpath_flightpath)

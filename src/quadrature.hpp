@@ -2,6 +2,7 @@
 // (internal). No allocation, no recursion.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -30,9 +31,11 @@ double gauss16(const F& speed, double a, double b) noexcept {
 }
 
 // Adaptive refinement on an explicit stack (no recursion, no allocation): a piece is accepted
-// when its two halves agree with the whole to 1e-15 relative to the total estimate.
+// when its two halves agree with the whole to 1e-15 relative to the total estimate, or to its
+// share of `abs_tolerance` (0: relative only).
 template <class F>
-double adaptive_integral(const F& speed, double t0, double t1) noexcept {
+double adaptive_integral(const F& speed, double t0, double t1,
+                         double abs_tolerance = 0.0) noexcept {
   if (!(t1 > t0)) return 0.0;
   struct Piece {
     double a, b, whole;
@@ -49,7 +52,9 @@ double adaptive_integral(const F& speed, double t0, double t1) noexcept {
     const double m = 0.5 * (p.a + p.b);
     const double left = gauss16(speed, p.a, m), right = gauss16(speed, m, p.b);
     const double error = std::abs(left + right - p.whole);
-    if (error <= 1e-15 * scale || p.depth >= 20 || top + 2 > static_cast<int>(stack.size())) {
+    const double share = abs_tolerance * (p.b - p.a) / (t1 - t0);
+    if (error <= std::max(1e-15 * scale, share) || p.depth >= 20 ||
+        top + 2 > static_cast<int>(stack.size())) {
       total += left + right;
       continue;
     }

@@ -27,6 +27,22 @@ void fill_samples_at_parameters(const Path& path, Samples* samples) {
   }
 }
 
+void fill_samples_at_distances(const ArcLengthMap& map, Samples* samples) {
+  const size_t n = samples->s.size();
+  samples->u.resize(n);
+  map.parameters_at(samples->s, samples->u);
+  samples->position.resize(n);
+  samples->tangent.resize(n);
+  samples->curvature.resize(n);
+  const Path& path = map.path();
+  for (size_t k = 0; k < n; ++k) {
+    const double u = samples->u[k];
+    samples->position[k] = path.position(u);
+    samples->tangent[k] = path.tangent(u);
+    samples->curvature[k] = path.curvature(u);
+  }
+}
+
 Samples sample_by_parameter(const Path& path, int per_segment) {
   if (per_segment < 1) per_segment = 1;
   Samples out;

@@ -20,6 +20,9 @@ flightpath_test(arc_length_test)
 flightpath_test(document_test)
 flightpath_test(tangents_test)
 flightpath_test(quality_test)
+flightpath_test(closest_point_test)
+flightpath_test(baked_path_test)
+flightpath_test(runtime_alloc_test)
 flightpath_test(cli_test)
 
 # Each public header compiles on its own.

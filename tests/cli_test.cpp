@@ -158,6 +158,64 @@ TEST(Cli, OutputFileIsWrittenAtomically) {
   std::remove(path.c_str());
 }
 
+TEST(Cli, ArcLengthSamplingWithCountAndSpacing) {
+  const CliRun r = run({"plan", example("seed_piecewise_4.json"), "--samples", "9"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  const double length = doc["length"].get<double>();
+  ASSERT_EQ(doc["samples"].size(), 9u);
+  for (size_t k = 0; k < 9; ++k)
+    EXPECT_NEAR(doc["samples"][k]["s"].get<double>(), length * k / 8, 1e-12 * length);
+  EXPECT_EQ(doc["samples"].back()["s"].get<double>(), length);
+
+  const CliRun sp = run({"plan", example("seed_piecewise_4.json"), "--spacing", "0.5"});
+  ASSERT_EQ(sp.code, 0) << sp.err;
+  const auto d2 = nlohmann::json::parse(sp.out);
+  const auto& samples = d2["samples"];
+  // s_k = k·d for k·d ≤ L, then L itself (L = 4.07...: 0, 0.5, ..., 4, L).
+  ASSERT_EQ(samples.size(), 10u);
+  for (size_t k = 0; k + 1 < samples.size(); ++k) EXPECT_EQ(samples[k]["s"].get<double>(), 0.5 * k);
+  EXPECT_EQ(samples.back()["s"].get<double>(), d2["length"].get<double>());
+  // The document's own sampling block works the same way.
+  const CliRun doc_mode = run({"plan", "-"}, R"({"keyframes": [[0,0,0],[3,0,0],[3,4,0]],
+      "sampling": {"mode": "arclength", "count": 5}})");
+  ASSERT_EQ(doc_mode.code, 0) << doc_mode.err;
+  EXPECT_EQ(nlohmann::json::parse(doc_mode.out)["samples"].size(), 5u);
+}
+
+TEST(Cli, SampleLimitIsInvalidInput) {
+  const CliRun r = run({"plan", example("seed_piecewise_4.json"), "--samples", "1000000000000"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("--max-samples"), std::string::npos);
+  const CliRun s = run({"plan", example("seed_piecewise_4.json"), "--spacing", "1e-12"});
+  EXPECT_EQ(s.code, 3);
+  EXPECT_EQ(s.err.rfind("flightpath: error: /sampling/spacing: ", 0), 0u) << s.err;
+}
+
+TEST(Cli, ClosestPrintsTheGlobalNearestPoint) {
+  const CliRun r =
+      run({"closest", example("seed_piecewise_1.json"), "--point", "1,0,1", "--point", "5,0,0"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["points"].size(), 2u);
+  const auto& far = doc["points"][1];
+  EXPECT_EQ(far["u"].get<double>(), 1.0);  // Beyond the end: the end point.
+  EXPECT_EQ(far["position"], nlohmann::json::array({1, 0, 0}));
+  EXPECT_NEAR(far["distance"].get<double>(), 4.0, 1e-15);
+  EXPECT_GT(far["s"].get<double>(), 1.0);
+  EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "1,x,0"}).code, 2);
+}
+
+TEST(Cli, BakedFormatLoadsBack) {
+  const CliRun r = run({"plan", example("closed_loop.json"), "--format", "baked"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["flightpath_baked"], 1);
+  EXPECT_EQ(doc["segments"].size(), 4u);
+  EXPECT_GT(doc["intervals"].size(), 4u);
+}
+
 TEST(Cli, ValidateChecksOnly) {
   const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
   EXPECT_EQ(ok.code, 0);

@@ -2,8 +2,11 @@
 #pragma once
 
 #include "flightpath/arc_length.hpp"
+#include "flightpath/arc_length_build.hpp"
+#include "flightpath/baked_path.hpp"
 #include "flightpath/bezier_curve.hpp"
 #include "flightpath/bezier_surface.hpp"
+#include "flightpath/closest_point.hpp"
 #include "flightpath/cubic_segment.hpp"
 #include "flightpath/document.hpp"
 #include "flightpath/error.hpp"

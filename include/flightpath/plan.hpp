@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "flightpath/arc_length.hpp"
+#include "flightpath/arc_length_build.hpp"
 #include "flightpath/document.hpp"
 #include "flightpath/error.hpp"
 #include "flightpath/path.hpp"
@@ -14,7 +18,7 @@ namespace flightpath {
 
 /// A built flight path and what the writers report about it.
 struct Plan {
-  Path path;
+  std::shared_ptr<const Path> path = std::make_shared<const Path>();
   std::string strategy;                ///< Tangent strategy name; empty for explicit segments.
   std::vector<double> segment_length;  ///< World units, per segment.
   std::vector<double> segment_start;   ///< Arc length at the start of each segment.
@@ -27,8 +31,9 @@ struct Plan {
 Result<Plan> build_plan(const Document& document);
 
 /// Samples the plan as the document's `sampling` asks. `max_samples` bounds the count
-/// (kLimitExceeded beyond it).
+/// (kLimitExceeded beyond it). Arc-length sampling builds the plan's ArcLengthMap and fills
+/// `report` (not owned; may be null).
 Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
-                            long long max_samples);
+                            long long max_samples, ArcLengthReport* report = nullptr);
 
 }  // namespace flightpath

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "flightpath/arc_length.hpp"
 #include "flightpath/path.hpp"
 
 namespace flightpath {
@@ -27,5 +28,9 @@ Samples sample_by_parameter(const Path& path, int per_segment);
 /// Fills every field of `samples` from its `u` (which must be non-decreasing): s by quadrature,
 /// position, tangent, curvature. Allocates the result arrays.
 void fill_samples_at_parameters(const Path& path, Samples* samples);
+
+/// Fills every field of `samples` from its `s` (non-decreasing distances in [0, L]): u through
+/// the map, then position, tangent, curvature. Allocates the result arrays.
+void fill_samples_at_distances(const ArcLengthMap& map, Samples* samples);
 
 }  // namespace flightpath

@@ -56,7 +56,7 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
   ChunkedWriter w(out, options.precision);
   w.raw("{\"flightpath\":1");
   if (!plan.strategy.empty()) w.raw(",\"strategy\":\"").raw(plan.strategy).raw("\"");
-  w.raw(plan.path.closed() ? ",\"closed\":true" : ",\"closed\":false");
+  w.raw(plan.path->closed() ? ",\"closed\":true" : ",\"closed\":false");
   w.raw(",\"length\":").num(plan.length);
   w.raw(",\n\"keyframes\":[");
   for (size_t k = 0; k < plan.keyframe_u.size(); ++k) {
@@ -66,9 +66,9 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
     w.raw(k ? ",{\"u\":" : "{\"u\":").num(u).raw(",\"s\":").num(s).raw("}");
   }
   w.raw("],\n\"segments\":[");
-  for (int i = 0; i < plan.path.segment_count(); ++i) {
+  for (int i = 0; i < plan.path->segment_count(); ++i) {
     w.raw(i ? ",\n{\"points\":[" : "\n{\"points\":[");
-    const auto& pts = plan.path.segment(i).control_points();
+    const auto& pts = plan.path->segment(i).control_points();
     for (size_t k = 0; k < pts.size(); ++k) {
       if (k) w.raw(",");
       w.vec(pts[k]);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -16,6 +17,9 @@
 #include <optional>
 #include <sstream>
 
+#include "flightpath/arc_length_build.hpp"
+#include "flightpath/baked_path.hpp"
+#include "flightpath/closest_point.hpp"
 #include "flightpath/document.hpp"
 #include "flightpath/plan.hpp"
 #include "flightpath/quality.hpp"
@@ -63,6 +67,10 @@ std::string format_double(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string format_vec3(const Vec3& p) {
+  return "[" + format_double(p.x()) + "," + format_double(p.y()) + "," + format_double(p.z()) + "]";
 }
 
 std::string source_name(const std::string& name) {
@@ -114,6 +122,10 @@ struct Common {
   std::string strategy;  // Overrides the document's tangent strategy when set.
   std::optional<bool> closed;
   std::optional<int> per_segment;
+  std::optional<long long> samples;
+  std::optional<double> spacing;
+  bool report = false;
+  std::vector<std::string> points;
 };
 
 // Applies the command-line overrides to a document.
@@ -128,6 +140,20 @@ Result<bool> apply_overrides(const Common& c, Document* doc) {
   if (c.per_segment) {
     doc->sampling.mode = SamplingOptions::Mode::kParameter;
     doc->sampling.per_segment = *c.per_segment;
+  }
+  if (c.samples) {
+    if (*c.samples > c.max_samples)
+      return Error{ErrorCode::kLimitExceeded, "--samples",
+                   "expected at most " + std::to_string(c.max_samples) + " samples, got " +
+                       std::to_string(*c.samples) + " (raise the limit with --max-samples)"};
+    doc->sampling.mode = SamplingOptions::Mode::kArcLength;
+    doc->sampling.count = *c.samples;
+    doc->sampling.spacing.reset();
+  }
+  if (c.spacing) {
+    doc->sampling.mode = SamplingOptions::Mode::kArcLength;
+    doc->sampling.spacing = *c.spacing;
+    doc->sampling.count.reset();
   }
   return true;
 }
@@ -148,6 +174,14 @@ void add_common(CLI::App* cmd, Common* c, bool with_output) {
   cmd->add_option("--closed", c->closed, "override whether the path is closed (true/false)");
 }
 
+void print_report(std::ostream& err, const ArcLengthReport& r) {
+  err << "flightpath: arc length: " << r.segments << " segments, " << r.intervals << " intervals, "
+      << r.nodes_solved << " nodes solved in " << r.solver_iterations << " Ceres iterations, "
+      << r.refinement_rounds << " refinement rounds, max error "
+      << format_double(r.max_relative_error) << " of the length, " << r.bytes << " bytes, "
+      << format_double(r.seconds) << " s\n";
+}
+
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
   limits.max_samples = c.max_samples;
@@ -156,7 +190,19 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return report(err, plan.error());
-  Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples);
+  if (c.format == "baked") {
+    ArcLengthReport rep;
+    Result<ArcLengthMap> map = build_arc_length_map(plan.value().path, {}, &rep);
+    if (c.report) print_report(err, rep);
+    if (!map) return report(err, map.error());
+    Result<bool> written =
+        write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
+    return written ? kExitOk : report(err, written.error());
+  }
+  ArcLengthReport rep;
+  Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples, &rep);
+  if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
+    print_report(err, rep);
   if (!samples) return report(err, samples.error());
   const WriteOptions options{c.precision};
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
@@ -164,6 +210,59 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   });
   if (!written) return report(err, written.error());
   return kExitOk;
+}
+
+// "X,Y,Z" → a point.
+std::optional<Vec3> parse_point(const std::string& text) {
+  Vec3 p;
+  const char* at = text.data();
+  const char* end = text.data() + text.size();
+  for (int k = 0; k < 3; ++k) {
+    while (at < end && *at == ' ') ++at;
+    const auto r = std::from_chars(at, end, p[k]);
+    if (r.ec != std::errc() || !std::isfinite(p[k])) return std::nullopt;
+    at = r.ptr;
+    while (at < end && *at == ' ') ++at;
+    if (k < 2) {
+      if (at == end || *at != ',') return std::nullopt;
+      ++at;
+    }
+  }
+  if (at != end) return std::nullopt;
+  return p;
+}
+
+int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
+  std::vector<Vec3> queries;
+  for (size_t k = 0; k < c.points.size(); ++k) {
+    const std::optional<Vec3> p = parse_point(c.points[k]);
+    if (!p) {
+      err << "flightpath: error: --point " << c.points[k]
+          << ": expected three finite numbers X,Y,Z\n";
+      return kExitUsage;
+    }
+    queries.push_back(*p);
+  }
+  Result<Document> doc = load(c.input, in, ReadLimits{});
+  if (!doc) return report(err, doc.error());
+  if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+  Result<Plan> plan = build_plan(doc.value());
+  if (!plan) return report(err, plan.error());
+  Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
+  if (!map) return report(err, map.error());
+  Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+    os << "{\"points\":[";
+    for (size_t k = 0; k < queries.size(); ++k) {
+      const ClosestPoint cp = closest_point(*plan.value().path, queries[k]);
+      os << (k ? ",\n" : "\n") << "{\"query\":" << format_vec3(queries[k])
+         << ",\"u\":" << format_double(cp.u)
+         << ",\"s\":" << format_double(map.value().distance_at(cp.u))
+         << ",\"distance\":" << format_double(cp.distance)
+         << ",\"position\":" << format_vec3(cp.position) << "}";
+    }
+    os << "]}\n";
+  });
+  return written ? kExitOk : report(err, written.error());
 }
 
 int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -278,7 +377,16 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   plan->add_option("--per-segment", plan_opts.per_segment,
                    "parameter sampling with N samples per segment")
       ->check(CLI::Range(1, 100000000));
-  plan->add_option("--format", plan_opts.format, "output format")->check(CLI::IsMember({"json"}));
+  plan->add_option("--format", plan_opts.format,
+                   "output format: json, or baked (segments plus arc-length map, for engines)")
+      ->check(CLI::IsMember({"json", "baked"}));
+  plan->add_option("--samples", plan_opts.samples,
+                   "arc-length sampling with N samples, both ends included")
+      ->check(CLI::Range(2LL, 1'000'000'000'000LL));
+  plan->add_option("--spacing", plan_opts.spacing, "arc-length sampling every D world units")
+      ->check(CLI::PositiveNumber);
+  plan->add_flag("--report", plan_opts.report,
+                 "print the arc-length solver report on standard error");
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
 
   CLI::App* surface = app.add_subcommand("surface", "tessellate a Bézier surface patch");
@@ -300,6 +408,14 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   compare_opts.format = "table";
   compare->footer("Example: flightpath compare examples/faq_unequal_wide.json");
 
+  Common closest_opts;
+  CLI::App* closest = app.add_subcommand("closest", "nearest point on the path to query points");
+  add_common(closest, &closest_opts, true);
+  closest->add_option("--point", closest_opts.points, "query point X,Y,Z (repeatable)")
+      ->required()
+      ->allow_extra_args(false);
+  closest->footer("Example: flightpath closest examples/closed_loop.json --point 1,2,0");
+
   CLI::App* schema = app.add_subcommand("schema", "print the input document's JSON Schema");
   schema->footer("Example: flightpath schema > flightpath.schema.json");
 
@@ -314,6 +430,7 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   if (surface->parsed()) return run_surface(surface_opts, in, out, err);
   if (validate->parsed()) return run_validate(validate_opts, in, out, err);
   if (compare->parsed()) return run_compare(compare_opts, in, out, err);
+  if (closest->parsed()) return run_closest(closest_opts, in, out, err);
   if (schema->parsed()) {
     out << input_schema();
     return kExitOk;

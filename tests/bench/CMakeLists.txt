@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(flightpath_bench arc_length_bench.cpp)
+target_link_libraries(flightpath_bench PRIVATE flightpath_flightpath benchmark::benchmark)
+flightpath_set_warnings(flightpath_bench)
