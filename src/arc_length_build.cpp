@@ -59,12 +59,75 @@ double local_s(const Path& path, int seg, double t_ref, double s_ref, double t) 
   return s_ref - detail::adaptive_integral(speed, t, t_ref, quadrature_tolerance);
 }
 
-// One inverse point to solve: S(t) = target on [t_lo, t_hi], S measured from (t_ref, s_ref).
+// The speed on one piece [a, b] of a segment as a Chebyshev series, integrated term by term, so
+// that S(t) - S(a) costs O(kN) flops instead of an adaptive quadrature (Trefethen,
+// "Approximation Theory and Approximation Practice", ch. 3 and 19). Used only where the series'
+// tail shows it resolves the speed; the verification pass always integrates adaptively.
+class SpeedSeries {
+ public:
+  static constexpr int kN = 32;
+
+  // Fits the series; false when its tail is above `tolerance` (world units over the piece).
+  bool fit(const Path& path, int seg, double a, double b, double tolerance) {
+    a_ = a;
+    b_ = b;
+    // cos(π k (j + ½) / N): the Chebyshev points (k = 1) and the discrete cosine transform.
+    static const std::array<std::array<double, kN>, kN> kCos = [] {
+      std::array<std::array<double, kN>, kN> m{};
+      for (int k = 0; k < kN; ++k)
+        for (int j = 0; j < kN; ++j) m[k][j] = std::cos(M_PI * k * (j + 0.5) / kN);
+      return m;
+    }();
+    std::array<double, kN> f{}, c{};
+    for (int j = 0; j < kN; ++j)
+      f[j] = segment_speed(path, seg, 0.5 * (a + b) + 0.5 * (b - a) * kCos[1][j]);
+    for (int k = 0; k < kN; ++k) {
+      double sum = 0.0;
+      for (int j = 0; j < kN; ++j) sum += f[j] * kCos[k][j];
+      c[k] = 2.0 * sum / kN;
+    }
+    // ∫ Σ' c_k T_k = Σ_{k≥1} (c_{k-1} - c_{k+1}) / (2k) T_k.
+    coefficients_.fill(0.0);
+    for (int k = 1; k <= kN; ++k) {
+      const double prev = c[k - 1], next = k + 1 < kN ? c[k + 1] : 0.0;
+      coefficients_[k] = (prev - next) / (2.0 * k);
+    }
+    offset_ = 0.0;
+    for (int k = 1; k <= kN; ++k) offset_ += (k % 2 ? -1.0 : 1.0) * coefficients_[k];
+    const double tail = (std::abs(c[kN - 1]) + std::abs(c[kN - 2])) * (b - a);
+    return tail <= tolerance;
+  }
+  // ∫_a^t |B'|, for t in [a, b].
+  double integral(double t) const {
+    const double x = std::clamp((2.0 * t - a_ - b_) / (b_ - a_), -1.0, 1.0);
+    double b1 = 0.0, b2 = 0.0;  // Clenshaw.
+    for (int k = kN; k >= 1; --k) {
+      const double b0 = 2.0 * x * b1 - b2 + coefficients_[k];
+      b2 = b1;
+      b1 = b0;
+    }
+    const double sum = x * b1 - b2;  // Σ_{k≥1} C_k T_k(x), C_0 = 0.
+    return 0.5 * (b_ - a_) * (sum - offset_);
+  }
+
+ private:
+  double a_ = 0.0, b_ = 1.0, offset_ = 0.0;
+  std::array<double, kN + 1> coefficients_{};
+};
+
+// One inverse point to solve: S(t) = target on [t_lo, t_hi], S measured from (t_ref, s_ref), by
+// the piece's series when it has one (then t_ref = t_lo).
 struct Node {
   int segment;
   double target, t_lo, t_hi, t_ref, s_ref, guess;
   double* out;
+  const SpeedSeries* series = nullptr;
 };
+
+double node_distance(const Path& path, const Node& n, double t) {
+  if (n.series) return n.s_ref + n.series->integral(t);
+  return local_s(path, n.segment, n.t_ref, n.s_ref, t);
+}
 
 class InverseResidual final : public ceres::SizedCostFunction<1, 1> {
  public:
@@ -73,7 +136,7 @@ class InverseResidual final : public ceres::SizedCostFunction<1, 1> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double t = std::clamp(parameters[0][0], node_.t_lo, node_.t_hi);
-    const double s = local_s(*path_, node_.segment, node_.t_ref, node_.s_ref, t);
+    const double s = node_distance(*path_, node_, t);
     residuals[0] = (s - node_.target) * inv_scale_;
     if (jacobians && jacobians[0])
       jacobians[0][0] = segment_speed(*path_, node_.segment, t) * inv_scale_;
@@ -95,7 +158,7 @@ struct SolveStats {
 double polish(const Path& path, const Node& n, double t, double tol) {
   double a = n.t_lo, b = n.t_hi;
   for (int it = 0; it < 200; ++it) {
-    const double f = local_s(path, n.segment, n.t_ref, n.s_ref, t) - n.target;
+    const double f = node_distance(path, n, t) - n.target;
     if (std::abs(f) <= tol) break;
     if (f < 0)
       a = t;
@@ -150,8 +213,7 @@ void solve_nodes(const Path& path, std::vector<Node>& nodes, const ArcLengthOpti
       double& x = t[k - start];
       x = std::clamp(n.guess, n.t_lo, n.t_hi);
       // A guess already within tolerance (an exact node, a straight segment) needs no solve.
-      if (std::abs(local_s(path, n.segment, n.t_ref, n.s_ref, x) - n.target) <= 1e-3 * tol_abs)
-        continue;
+      if (std::abs(node_distance(path, n, x) - n.target) <= 1e-3 * tol_abs) continue;
       ++in_problem;
       const double scale = std::max(std::abs(n.target - n.s_ref), tol_abs);
       problem.AddResidualBlock(new InverseResidual(&path, n, scale), nullptr, &x);
@@ -171,7 +233,7 @@ void solve_nodes(const Path& path, std::vector<Node>& nodes, const ArcLengthOpti
       Node& n = nodes[k];
       double x = std::clamp(t[k - start], n.t_lo, n.t_hi);
       if (!std::isfinite(x)) x = n.guess;
-      const double r = local_s(path, n.segment, n.t_ref, n.s_ref, x) - n.target;
+      const double r = node_distance(path, n, x) - n.target;
       if (!(std::abs(r) <= 0.01 * tol_abs)) {
         x = polish(path, n, x, 0.01 * tol_abs);
         ++stats->polished;
@@ -210,26 +272,63 @@ double eval(const std::array<double, kNodes>& c, double x) {
   return r;
 }
 
-// Adds the interior-node solves of a piece whose end parameters are known. The initial guesses
-// come from the cubic Hermite interpolant of t(s) with the end slopes dt/ds = 1/|B'|, limited
-// to stay monotone (Fritsch–Carlson) so that a vanishing speed cannot throw them out.
-void add_interior_nodes(const Path& path, Piece& p, std::vector<Node>& nodes) {
+// Adds the interior-node solves of a piece whose end parameters are known. With a series, the
+// initial guesses interpolate t(s) through the points (S(t_k), t_k) at the Chebyshev–Lobatto
+// parameters t_k (forward evaluations, no solve); without one, they come from the cubic Hermite
+// interpolant with end slopes dt/ds = 1/|B'|, limited to stay monotone (Fritsch–Carlson).
+void add_interior_nodes(const Path& path, Piece& p, const SpeedSeries* series,
+                        std::vector<Node>& nodes) {
   p.t[0] = p.t_lo;
   p.t[kNodes - 1] = p.t_hi;
   const double w = p.s_hi - p.s_lo, dt = p.t_hi - p.t_lo;
+  std::array<double, kNodes> fs{}, ft{};
+  if (series) {
+    for (int k = 0; k < kNodes; ++k) {
+      ft[k] = p.t_lo + 0.5 * (node_x()[k] + 1.0) * dt;
+      fs[k] = p.s_lo + series->integral(ft[k]);
+    }
+  }
+  const auto interpolate = [&](double s) {  // Lagrange through (fs, ft).
+    double sum = 0.0;
+    for (int i = 0; i < kNodes; ++i) {
+      double l = 1.0;
+      for (int j = 0; j < kNodes; ++j)
+        if (j != i) l *= (s - fs[j]) / (fs[i] - fs[j]);
+      sum += l * ft[i];
+    }
+    return sum;
+  };
   const double secant = w > 0.0 ? dt / w : 0.0;
   const auto slope = [&](double t) {
     const double v = segment_speed(path, p.segment, t);
     return v > 0.0 ? std::min(1.0 / v, 3.0 * secant) : 3.0 * secant;
   };
-  const double m0 = slope(p.t_lo) * w, m1 = slope(p.t_hi) * w;
+  const double m0 = series ? 0.0 : slope(p.t_lo) * w, m1 = series ? 0.0 : slope(p.t_hi) * w;
   for (int k = 1; k < kNodes - 1; ++k) {
     const double s = node_s(p, k);
-    const double f = w > 0.0 ? (s - p.s_lo) / w : 0.0;
-    const double h00 = (1 + 2 * f) * (1 - f) * (1 - f), h10 = f * (1 - f) * (1 - f);
-    const double h01 = f * f * (3 - 2 * f), h11 = f * f * (f - 1);
-    const double guess = h00 * p.t_lo + h10 * m0 + h01 * p.t_hi + h11 * m1;
-    nodes.push_back({p.segment, s, p.t_lo, p.t_hi, p.t_lo, p.s_lo, guess, &p.t[k]});
+    double guess;
+    if (series) {
+      guess = interpolate(s);
+    } else {
+      const double f = w > 0.0 ? (s - p.s_lo) / w : 0.0;
+      const double h00 = (1 + 2 * f) * (1 - f) * (1 - f), h10 = f * (1 - f) * (1 - f);
+      const double h01 = f * f * (3 - 2 * f), h11 = f * f * (f - 1);
+      guess = h00 * p.t_lo + h10 * m0 + h01 * p.t_hi + h11 * m1;
+    }
+    if (!std::isfinite(guess)) guess = p.t_lo + (w > 0.0 ? (s - p.s_lo) / w : 0.0) * dt;
+    nodes.push_back({p.segment, s, p.t_lo, p.t_hi, p.t_lo, p.s_lo, guess, &p.t[k], series});
+  }
+}
+
+// Fits a series for every piece (where it resolves the speed) and adds their interior nodes.
+void add_all_interior_nodes(const Path& path, std::vector<Piece>& pieces,
+                            std::vector<SpeedSeries>& series, double tolerance,
+                            std::vector<Node>& nodes) {
+  series.assign(pieces.size(), SpeedSeries());
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    Piece& p = pieces[k];
+    const bool ok = series[k].fit(path, p.segment, p.t_lo, p.t_hi, tolerance);
+    add_interior_nodes(path, p, ok ? &series[k] : nullptr, nodes);
   }
 }
 
@@ -281,12 +380,15 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     for (int i = 0; i < n; ++i)
       if (seg_len[i] > 0.0) active.push_back({i, 0.0, seg_len[i], 0.0, 1.0});
     std::vector<Node> nodes;
-    for (Piece& p : active) add_interior_nodes(path, p, nodes);
+    std::vector<SpeedSeries> series;
+    add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
     solve_nodes(path, nodes, options, tol_abs, &stats);
     for (int round = 0; !active.empty(); ++round) {
       std::vector<Piece> failed;
       for (Piece& p : active) {
-        p.error = measure(path, p);
+        // No query can miss by more than the piece's own width in s: that bounds pieces too
+        // small to measure (a segment of length 1e-25 next to ones of length 1).
+        p.error = std::min(measure(path, p), p.s_hi - p.s_lo);
         const bool too_small = (p.s_hi - p.s_lo) <= 1e-14 * total || p.t_hi - p.t_lo <= 1e-15;
         if (p.error <= tol_abs || round >= options.max_refinements || too_small) {
           done.push_back(p);
@@ -311,7 +413,7 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
         active.push_back({p.segment, s_mid, p.s_hi, t_mid, p.t_hi, {}, p.depth + 1});
       }
       nodes.clear();
-      for (Piece& p : active) add_interior_nodes(path, p, nodes);
+      add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
       solve_nodes(path, nodes, options, tol_abs, &stats);
     }
     std::sort(done.begin(), done.end(), [](const Piece& a, const Piece& b) {

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "test_util.hpp"
@@ -214,6 +215,35 @@ TEST(Cli, BakedFormatLoadsBack) {
   EXPECT_EQ(doc["flightpath_baked"], 1);
   EXPECT_EQ(doc["segments"].size(), 4u);
   EXPECT_GT(doc["intervals"].size(), 4u);
+}
+
+TEST(Cli, CompareShowsWhatTheFaqSays) {
+  // Very unequal neighbouring segments with a wide angle: naive and unlimited bisect loop,
+  // bisect-limited does not.
+  const CliRun r = run({"compare", example("faq_unequal_wide.json"), "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, nlohmann::json> by;
+  const auto wide = nlohmann::json::parse(r.out);
+  for (const auto& row : wide["strategies"]) by[row["strategy"]] = row;
+  ASSERT_EQ(by.size(), 7u);
+  EXPECT_GE(by["naive"]["loops"].get<int>(), 1);
+  EXPECT_GE(by["bisect"]["loops"].get<int>(), 1);
+  EXPECT_EQ(by["bisect-limited"]["loops"].get<int>(), 0);
+  EXPECT_LT(by["bisect-limited"]["bending_energy"].get<double>(),
+            by["naive"]["bending_energy"].get<double>() / 100);
+  // A short hop between long segments: naive and bisect overshoot the keys, the limit stops it.
+  const CliRun h = run({"compare", example("faq_short_hop.json"), "--format", "json"});
+  ASSERT_EQ(h.code, 0) << h.err;
+  by.clear();
+  const auto hop = nlohmann::json::parse(h.out);
+  for (const auto& row : hop["strategies"]) by[row["strategy"]] = row;
+  EXPECT_GT(by["naive"]["overshoot"].get<double>(), 0.1);
+  EXPECT_GT(by["bisect"]["overshoot"].get<double>(), 0.1);
+  EXPECT_EQ(by["bisect-limited"]["overshoot"].get<double>(), 0.0);
+  const CliRun table = run({"compare", example("faq_short_hop.json")});
+  EXPECT_EQ(table.out.rfind("strategy ", 0), 0u);
+  EXPECT_EQ(std::count(table.out.begin(), table.out.end(), '\n'), 8);
+  EXPECT_EQ(run({"compare", example("seed_piecewise_1.json")}).code, 3);
 }
 
 TEST(Cli, ValidateChecksOnly) {
