@@ -50,10 +50,12 @@ add_library(flightpath_flightpath
   src/error.cpp
   src/arc_length_build.cpp
   src/document.cpp
+  src/frames.cpp
   src/plan.cpp
   src/quality.cpp
   src/schema.cpp
   src/tangents.cpp
+  src/timeline.cpp
   src/io/baked_path.cpp
   src/io/json_writer.cpp
   src/io/mesh_writers.cpp)

@@ -336,6 +336,83 @@ class Reader {
     return true;
   }
 
+  bool positive(const json& v, const std::string& where, double* out) {
+    if (!number(v, where, out)) return false;
+    if (!(*out > 0.0)) return fail(where, "expected a number > 0, got " + describe(v));
+    return true;
+  }
+
+  bool timing(const json& v, const std::string& where, TimingOptions* o) {
+    if (!expect_object(v, where)) return false;
+    if (!check_keys(
+            v, where,
+            {"speed", "duration", "ease", "ease_time", "ease_fraction", "max_speed", "max_accel"}))
+      return false;
+    double d;
+    for (auto [name, field] :
+         {std::pair{"speed", &o->speed}, std::pair{"duration", &o->duration},
+          std::pair{"ease_time", &o->ease_time}, std::pair{"max_speed", &o->max_speed},
+          std::pair{"max_accel", &o->max_accel}}) {
+      if (!v.contains(name)) continue;
+      if (!positive(v[name], where + "/" + name, &d)) return false;
+      *field = d;
+    }
+    if (o->speed && o->duration)
+      return fail(where + "/duration", "give either \"speed\" or \"duration\", not both");
+    if (v.contains("ease_fraction") &&
+        !number_in(v["ease_fraction"], where + "/ease_fraction", 1e-6, 0.5, &o->ease_fraction,
+                   "above 0 and at most 0.5"))
+      return false;
+    if (v.contains("ease")) {
+      const json& e = v["ease"];
+      if (e == "none")
+        o->ease = TimingOptions::Ease::kNone;
+      else if (e == "in")
+        o->ease = TimingOptions::Ease::kIn;
+      else if (e == "out")
+        o->ease = TimingOptions::Ease::kOut;
+      else if (e == "in-out")
+        o->ease = TimingOptions::Ease::kInOut;
+      else
+        return fail(where + "/ease",
+                    "expected \"none\", \"in\", \"out\" or \"in-out\", got " + describe(e));
+    }
+    return true;
+  }
+
+  bool frames(const json& v, const std::string& where, FrameOptions* o) {
+    if (!expect_object(v, where)) return false;
+    if (!check_keys(v, where, {"mode", "up", "max_bank", "gravity"})) return false;
+    if (v.contains("mode")) {
+      const json& m = v["mode"];
+      if (m == "none")
+        o->mode = FrameOptions::Mode::kNone;
+      else if (m == "frenet")
+        o->mode = FrameOptions::Mode::kFrenet;
+      else if (m == "rmf")
+        o->mode = FrameOptions::Mode::kRmf;
+      else if (m == "up")
+        o->mode = FrameOptions::Mode::kUp;
+      else if (m == "bank")
+        o->mode = FrameOptions::Mode::kBank;
+      else
+        return fail(where + "/mode",
+                    "expected \"none\", \"frenet\", \"rmf\", \"up\" or "
+                    "\"bank\", got " +
+                        describe(m));
+    }
+    if (v.contains("up")) {
+      if (!vec3(v["up"], where + "/up", &o->up)) return false;
+      if (o->up.norm() == 0.0) return fail(where + "/up", "expected a non-zero vector");
+    }
+    if (v.contains("max_bank") && !number_in(v["max_bank"], where + "/max_bank", 0.0, 89.0,
+                                             &o->max_bank_degrees, "from 0 to 89 (degrees)"))
+      return false;
+    if (v.contains("gravity") && !positive(v["gravity"], where + "/gravity", &o->gravity))
+      return false;
+    return true;
+  }
+
   bool surface(const json& v, const std::string& where, SurfaceSpec* out) {
     if (!expect_object(v, where)) return false;
     if (!check_keys(v, where, {"points", "resolution"})) return false;
@@ -411,9 +488,11 @@ class Reader {
       return false;
     if (root.contains("sampling") && !sampling(root["sampling"], "/sampling", &doc->sampling))
       return false;
-    for (const char* later : {"timing", "frames"})
-      if (root.contains(later))
-        return fail(std::string("/") + later, "not supported by this version of flightpath");
+    if (root.contains("timing")) {
+      doc->timed = true;
+      if (!timing(root["timing"], "/timing", &doc->timing)) return false;
+    }
+    if (root.contains("frames") && !frames(root["frames"], "/frames", &doc->frames)) return false;
     if (root.contains("segments")) {
       doc->kind = DocumentKind::kSegments;
       if (root.contains("tangents"))

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "flightpath/arc_length.hpp"
+#include "flightpath/frames.hpp"
 
 namespace flightpath {
 
@@ -12,10 +13,6 @@ Result<Plan> build_plan(const Document& doc) {
   if (doc.kind == DocumentKind::kSurface)
     return Error{ErrorCode::kInvalidInput, "/surface",
                  "a surface document is planned with \"flightpath surface\", not \"plan\""};
-  for (size_t i = 0; i < doc.keyframes.size(); ++i)
-    if (doc.keyframes[i].time)
-      return Error{ErrorCode::kInvalidInput, "/keyframes/" + std::to_string(i) + "/time",
-                   "keyframe times are not supported by this version of flightpath"};
   if (doc.kind == DocumentKind::kSegments) {
     std::vector<BezierCurve> curves;
     curves.reserve(doc.segments.size());
@@ -40,12 +37,54 @@ Result<Plan> build_plan(const Document& doc) {
   }
   const bool point_path = doc.kind == DocumentKind::kKeyframes && doc.keyframes.size() == 1;
   const int keys = point_path ? 1 : (plan.path->closed() ? n : n + 1);
-  for (int k = 0; k < keys; ++k) plan.keyframe_u.push_back(k);
+  for (int k = 0; k < keys; ++k) {
+    plan.keyframe_u.push_back(k);
+    plan.keyframe_s.push_back(k < n ? plan.segment_start[static_cast<size_t>(k)] : plan.length);
+  }
+  plan.frames = doc.frames;
+  bool any_roll = false;
+  for (const Keyframe& k : doc.keyframes) any_roll = any_roll || k.roll != 0.0;
+  if (any_roll && doc.kind == DocumentKind::kKeyframes)
+    for (size_t k = 0; k < plan.keyframe_u.size(); ++k)
+      plan.keyframe_roll.push_back(doc.keyframes[k % doc.keyframes.size()].roll);
+
+  const bool key_times = !doc.keyframes.empty() && doc.keyframes.front().time.has_value();
+  if (key_times) {
+    // A closed path passes its first key again at the end: the last key must repeat the first
+    // and give that time.
+    if (plan.path->closed() && doc.keyframes.size() == plan.keyframe_u.size())
+      return Error{ErrorCode::kInvalidInput, "/keyframes",
+                   "a closed path with keyframe times needs a last keyframe that repeats the "
+                   "first, with the time the loop closes"};
+    if (doc.keyframes.size() < 2)
+      return Error{ErrorCode::kInvalidInput, "/keyframes",
+                   "keyframe times need at least 2 keyframes"};
+    std::vector<double> times, dist;
+    for (size_t k = 0; k < doc.keyframes.size(); ++k) {
+      times.push_back(*doc.keyframes[k].time);
+      dist.push_back(k < plan.keyframe_s.size() ? plan.keyframe_s[k] : plan.length);
+    }
+    Result<Timeline> tl = build_timeline(plan.length, dist, times, doc.timing);
+    if (!tl) return tl.error();
+    plan.timeline = std::move(tl).value();
+    for (double t : times) plan.keyframe_time.push_back(t - times.front());
+    if (plan.keyframe_roll.size() > plan.keyframe_time.size())
+      plan.keyframe_roll.resize(plan.keyframe_time.size());
+  } else if (doc.timed) {
+    Result<Timeline> tl = build_timeline(plan.length, {}, {}, doc.timing);
+    if (!tl) return tl.error();
+    plan.timeline = std::move(tl).value();
+    for (double s : plan.keyframe_s)
+      plan.keyframe_time.push_back(plan.timeline->time_at_distance(s));
+  }
   return plan;
 }
 
-Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
-                            long long max_samples, ArcLengthReport* report) {
+namespace {
+
+// Parameter and arc-length sampling (no timing, no frames).
+Result<Samples> sample_geometry(const Plan& plan, const SamplingOptions& sampling,
+                                long long max_samples, const ArcLengthMap* map) {
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
       const long long count =
@@ -85,16 +124,79 @@ Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
               length * static_cast<double>(k) / static_cast<double>(count - 1);
         out.s.back() = length;
       }
-      Result<ArcLengthMap> map = build_arc_length_map(plan.path, {}, report);
-      if (!map) return map.error();
-      fill_samples_at_distances(map.value(), &out);
+      fill_samples_at_distances(*map, &out);
       return out;
     }
     case SamplingOptions::Mode::kTime:
-      return Error{ErrorCode::kInvalidInput, "/sampling/mode",
-                   "\"time\" sampling is not supported by this version of flightpath"};
+      break;
   }
   return Error{ErrorCode::kInternal, "/sampling/mode", "unknown sampling mode"};
+}
+
+// Times, speeds, accelerations and orientations of samples whose s and u are known.
+Result<bool> finish_samples(const Plan& plan, const ArcLengthMap* map, Samples* out) {
+  if (plan.timeline) {
+    const Timeline& tl = *plan.timeline;
+    const size_t n = out->s.size();
+    if (out->time.size() != n) {
+      out->time.resize(n);
+      for (size_t k = 0; k < n; ++k) out->time[k] = tl.time_at_distance(out->s[k]);
+    }
+    out->speed.resize(n);
+    out->acceleration.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      out->speed[k] = tl.speed_at(out->time[k]);
+      out->acceleration[k] = tl.acceleration_at(out->time[k]);
+    }
+  }
+  if (plan.frames.mode != FrameOptions::Mode::kNone) {
+    Result<std::vector<Eigen::Quaterniond>> q = compute_orientations(
+        *map, out->s, out->speed, plan.keyframe_s, plan.keyframe_roll, plan.frames);
+    if (!q) return q.error();
+    out->orientation = std::move(q).value();
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
+                            long long max_samples, ArcLengthReport* report) {
+  const bool needs_map = sampling.mode != SamplingOptions::Mode::kParameter ||
+                         plan.frames.mode != FrameOptions::Mode::kNone;
+  std::optional<ArcLengthMap> map;
+  if (needs_map) {
+    Result<ArcLengthMap> m = build_arc_length_map(plan.path, {}, report);
+    if (!m) return m.error();
+    map = std::move(m).value();
+  }
+  Samples out;
+  if (sampling.mode == SamplingOptions::Mode::kTime) {
+    if (!plan.timeline)
+      return Error{ErrorCode::kInvalidInput, "/sampling/mode",
+                   "\"time\" sampling needs a timed path (\"timing\" or keyframe times)"};
+    const double fps = sampling.fps.value_or(30.0);
+    const double duration = plan.timeline->duration();
+    const double frames = std::floor(duration * fps + 1e-9);
+    if (frames + 2 > static_cast<double>(max_samples))
+      return Error{ErrorCode::kLimitExceeded, "/sampling/fps",
+                   "the request gives more than the limit of " + std::to_string(max_samples) +
+                       " samples (raise it with --max-samples)"};
+    // t_k = k/fps up to the duration, the end included.
+    for (size_t k = 0; k <= static_cast<size_t>(frames); ++k)
+      out.time.push_back(std::min(static_cast<double>(k) / fps, duration));
+    if (out.time.back() < duration) out.time.push_back(duration);
+    out.s.resize(out.time.size());
+    for (size_t k = 0; k < out.time.size(); ++k) out.s[k] = plan.timeline->distance_at(out.time[k]);
+    fill_samples_at_distances(*map, &out);
+  } else {
+    Result<Samples> base = sample_geometry(plan, sampling, max_samples, map ? &*map : nullptr);
+    if (!base) return base.error();
+    out = std::move(base).value();
+  }
+  Result<bool> done = finish_samples(plan, map ? &*map : nullptr, &out);
+  if (!done) return done.error();
+  return out;
 }
 
 }  // namespace flightpath

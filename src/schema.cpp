@@ -10,7 +10,7 @@ const char* input_schema() noexcept {
   "$schema": "https://json-schema.org/draft/2020-12/schema",
   "$id": "https://flightpath.dev/schema/input-1.json",
   "title": "flightpath input document",
-  "description": "Keyframes, explicit Bezier segments, or a Bezier surface patch. Beyond this schema the reader also checks: keyframe times all present and strictly increasing, consecutive segments sharing end points, surface rows of equal length, and sample counts within --max-samples.",
+  "description": "Keyframes, explicit Bezier segments, or a Bezier surface patch. Beyond this schema the reader also checks: keyframe times all present and strictly increasing (and feasible under the timing limits), consecutive segments sharing end points, surface rows of equal length, and sample counts within --max-samples.",
   "$defs": {
     "vec3": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
     "unit_interval": {"type": "number", "minimum": -1, "maximum": 1},
@@ -67,6 +67,30 @@ const char* input_schema() noexcept {
       },
       "not": {"required": ["count", "spacing"]}
     },
+    "timing": {
+      "type": "object",
+      "additionalProperties": false,
+      "properties": {
+        "speed": {"type": "number", "exclusiveMinimum": 0},
+        "duration": {"type": "number", "exclusiveMinimum": 0},
+        "ease": {"enum": ["none", "in", "out", "in-out"]},
+        "ease_time": {"type": "number", "exclusiveMinimum": 0},
+        "ease_fraction": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.5},
+        "max_speed": {"type": "number", "exclusiveMinimum": 0},
+        "max_accel": {"type": "number", "exclusiveMinimum": 0}
+      },
+      "not": {"required": ["speed", "duration"]}
+    },
+    "frames": {
+      "type": "object",
+      "additionalProperties": false,
+      "properties": {
+        "mode": {"enum": ["none", "frenet", "rmf", "up", "bank"]},
+        "up": {"$ref": "#/$defs/vec3"},
+        "max_bank": {"type": "number", "minimum": 0, "maximum": 89},
+        "gravity": {"type": "number", "exclusiveMinimum": 0}
+      }
+    },
     "segment": {"type": "array", "minItems": 1, "maxItems": 256, "items": {"$ref": "#/$defs/vec3"}},
     "surface": {
       "type": "object",
@@ -94,6 +118,8 @@ const char* input_schema() noexcept {
         "keyframes": {"$ref": "#/$defs/keyframes"},
         "closed": {"type": "boolean"},
         "tangents": {"$ref": "#/$defs/tangents"},
+        "timing": {"$ref": "#/$defs/timing"},
+        "frames": {"$ref": "#/$defs/frames"},
         "sampling": {"$ref": "#/$defs/sampling"}
       },
       "required": ["keyframes"]
@@ -104,6 +130,8 @@ const char* input_schema() noexcept {
       "properties": {
         "segments": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/segment"}},
         "closed": {"type": "boolean"},
+        "timing": {"$ref": "#/$defs/timing"},
+        "frames": {"$ref": "#/$defs/frames"},
         "sampling": {"$ref": "#/$defs/sampling"}
       },
       "required": ["segments"]

@@ -246,6 +246,40 @@ TEST(Cli, CompareShowsWhatTheFaqSays) {
   EXPECT_EQ(run({"compare", example("seed_piecewise_1.json")}).code, 3);
 }
 
+TEST(Cli, TimedPlanWithFramesThroughTheTool) {
+  const CliRun r = run({"plan", example("camera_timed.json")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["duration"].get<double>(), 14.0);
+  const double key_times[] = {0, 3, 5.5, 8, 11, 14};
+  for (size_t i = 0; i < 6; ++i) EXPECT_EQ(doc["keyframes"][i]["time"].get<double>(), key_times[i]);
+  const auto& samples = doc["samples"];
+  ASSERT_EQ(samples.size(), 14u * 24u + 1u);
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const auto& smp = samples[k];
+    EXPECT_NEAR(smp["time"].get<double>(), std::min(k / 24.0, 14.0), 1e-12);
+    EXPECT_GE(smp["speed"].get<double>(), 0.0);
+    EXPECT_LE(smp["speed"].get<double>(), 20.0 * (1 + 1e-9));
+    const auto& q = smp["orientation"];
+    ASSERT_EQ(q.size(), 4u);
+    double n = 0;
+    for (int i = 0; i < 4; ++i) n += q[i].get<double>() * q[i].get<double>();
+    EXPECT_NEAR(n, 1.0, 1e-12);
+  }
+  // The path passes key 2 at 5.5 s: the sample at t = 5.5 (k = 132) sits on the key.
+  EXPECT_NEAR(samples[132]["s"].get<double>(), doc["keyframes"][2]["s"].get<double>(), 1e-9);
+  EXPECT_EQ(samples[0]["speed"].get<double>(), 0.0);  // Eased start.
+  // Bank needs timing; keyframe times beyond the limits name the key.
+  EXPECT_EQ(
+      run({"plan", "-"}, R"({"keyframes": [[0,0,0],[1,0,0],[1,1,0]], "frames": {"mode": "bank"}})")
+          .code,
+      3);
+  const CliRun fast = run({"plan", "-"}, R"({"keyframes": [{"position": [0,0,0], "time": 0},
+      {"position": [100,0,0], "time": 1}], "timing": {"max_speed": 10}})");
+  EXPECT_EQ(fast.code, 3);
+  EXPECT_EQ(fast.err.rfind("flightpath: error: /keyframes/1/time: ", 0), 0u) << fast.err;
+}
+
 TEST(Cli, ValidateChecksOnly) {
   const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
   EXPECT_EQ(ok.code, 0);

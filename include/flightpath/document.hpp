@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "flightpath/error.hpp"
+#include "flightpath/frames.hpp"
 #include "flightpath/tangents.hpp"
+#include "flightpath/timeline.hpp"
 #include "flightpath/vec3.hpp"
 
 namespace flightpath {
@@ -42,6 +44,9 @@ struct Document {
   bool closed = false;
   TangentOptions tangents;
   SamplingOptions sampling;
+  bool timed = false;  ///< A `timing` block was given.
+  TimingOptions timing;
+  FrameOptions frames;
   SurfaceSpec surface;  ///< kSurface.
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <memory>
+#include <optional>
 
 #include "flightpath/arc_length.hpp"
 #include "flightpath/arc_length_build.hpp"
@@ -24,6 +25,11 @@ struct Plan {
   std::vector<double> segment_start;   ///< Arc length at the start of each segment.
   double length = 0.0;                 ///< Total arc length L.
   std::vector<double> keyframe_u;      ///< Global parameter of each keyframe (segment joins).
+  std::vector<double> keyframe_s;      ///< Arc length of each keyframe.
+  std::optional<Timeline> timeline;    ///< Present when the path is timed.
+  std::vector<double> keyframe_time;   ///< Seconds, per keyframe, when timed.
+  std::vector<double> keyframe_roll;   ///< Degrees, per keyframe (empty when all are 0).
+  FrameOptions frames;
 };
 
 /// Builds the path of a keyframes or segments document. Errors: kInvalidInput (a surface

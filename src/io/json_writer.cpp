@@ -58,12 +58,15 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
   if (!plan.strategy.empty()) w.raw(",\"strategy\":\"").raw(plan.strategy).raw("\"");
   w.raw(plan.path->closed() ? ",\"closed\":true" : ",\"closed\":false");
   w.raw(",\"length\":").num(plan.length);
+  if (plan.timeline) w.raw(",\"duration\":").num(plan.timeline->duration());
   w.raw(",\n\"keyframes\":[");
   for (size_t k = 0; k < plan.keyframe_u.size(); ++k) {
     const double u = plan.keyframe_u[k];
     const size_t seg = static_cast<size_t>(u);
     const double s = seg < plan.segment_start.size() ? plan.segment_start[seg] : plan.length;
-    w.raw(k ? ",{\"u\":" : "{\"u\":").num(u).raw(",\"s\":").num(s).raw("}");
+    w.raw(k ? ",{\"u\":" : "{\"u\":").num(u).raw(",\"s\":").num(s);
+    if (k < plan.keyframe_time.size()) w.raw(",\"time\":").num(plan.keyframe_time[k]);
+    w.raw("}");
   }
   w.raw("],\n\"segments\":[");
   for (int i = 0; i < plan.path->segment_count(); ++i) {
@@ -79,9 +82,19 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
   for (size_t k = 0; k < samples.size(); ++k) {
     w.raw(k ? ",\n{\"u\":" : "\n{\"u\":").num(samples.u[k]);
     w.raw(",\"s\":").num(samples.s[k]);
+    if (k < samples.time.size()) {
+      w.raw(",\"time\":").num(samples.time[k]);
+      w.raw(",\"speed\":").num(samples.speed[k]);
+      w.raw(",\"acceleration\":").num(samples.acceleration[k]);
+    }
     w.raw(",\"position\":").vec(samples.position[k]);
     w.raw(",\"tangent\":").vec(samples.tangent[k]);
     w.raw(",\"curvature\":").num(samples.curvature[k]);
+    if (k < samples.orientation.size()) {
+      const Eigen::Quaterniond& q = samples.orientation[k];
+      w.raw(",\"orientation\":[").num(q.x()).raw(",").num(q.y()).raw(",").num(q.z());
+      w.raw(",").num(q.w()).raw("]");
+    }
     w.raw("}");
   }
   w.raw("]}\n");
