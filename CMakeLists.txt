@@ -57,7 +57,10 @@ add_library(flightpath_flightpath
   src/tangents.cpp
   src/timeline.cpp
   src/io/baked_path.cpp
+  src/io/csv_writer.cpp
+  src/io/gltf_writer.cpp
   src/io/json_writer.cpp
+  src/io/svg_writer.cpp
   src/io/mesh_writers.cpp)
 add_library(flightpath::flightpath ALIAS flightpath_flightpath)
 set_target_properties(flightpath_flightpath PROPERTIES EXPORT_NAME flightpath OUTPUT_NAME flightpath

@@ -43,3 +43,7 @@ flightpath_set_warnings(flightpath_header_check)
 # The schema against a real validator (ajv, from tests/node; .ci/test runs npm ci there).
 add_test(NAME schema_agrees_with_reader
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
+
+# glTF output against the Khronos glTF-Validator (npm gltf-validator, from tests/node).
+add_test(NAME gltf_validates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})

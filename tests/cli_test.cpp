@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -278,6 +279,101 @@ TEST(Cli, TimedPlanWithFramesThroughTheTool) {
       {"position": [100,0,0], "time": 1}], "timing": {"max_speed": 10}})");
   EXPECT_EQ(fast.code, 3);
   EXPECT_EQ(fast.err.rfind("flightpath: error: /keyframes/1/time: ", 0), 0u) << fast.err;
+}
+
+// Decodes standard base64 (for the glTF data URI).
+std::vector<unsigned char> from_base64(const std::string& in) {
+  std::vector<unsigned char> out;
+  int value = 0, bits = -8;
+  for (char c : in) {
+    const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const char* at = std::strchr(table, c);
+    if (!at || c == '\0') break;
+    value = (value << 6) + static_cast<int>(at - table);
+    bits += 6;
+    if (bits >= 0) {
+      out.push_back(static_cast<unsigned char>((value >> bits) & 0xFF));
+      bits -= 8;
+    }
+  }
+  return out;
+}
+
+TEST(Cli, JsonCsvAndGltfCarryTheSameSamples) {
+  const std::string ex = example("camera_timed.json");
+  const auto doc = nlohmann::json::parse(run({"plan", ex}).out);
+  const CliRun csv = run({"plan", ex, "--format", "csv"});
+  ASSERT_EQ(csv.code, 0);
+  std::istringstream lines(csv.out);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "u,s,time,speed,acceleration,x,y,z,tx,ty,tz,curvature,qx,qy,qz,qw");
+  size_t k = 0;
+  for (std::string line; std::getline(lines, line); ++k) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 16u);
+    const auto& smp = doc["samples"][k];
+    EXPECT_EQ(v[0], smp["u"].get<double>());
+    EXPECT_EQ(v[2], smp["time"].get<double>());
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(v[5 + i], smp["position"][i].get<double>());
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(v[12 + i], smp["orientation"][i].get<double>());
+  }
+  EXPECT_EQ(k, doc["samples"].size());
+
+  const CliRun gl = run({"plan", ex, "--format", "gltf"});
+  ASSERT_EQ(gl.code, 0);
+  const auto g = nlohmann::json::parse(gl.out);
+  const std::string uri = g["buffers"][0]["uri"];
+  const std::vector<unsigned char> bytes = from_base64(uri.substr(uri.find(',') + 1));
+  const auto& anim = g["animations"][0];
+  const auto read = [&](int accessor, size_t index, int component, int width) {
+    const auto& acc = g["accessors"][accessor];
+    const auto& view = g["bufferViews"][acc["bufferView"].get<int>()];
+    float f;
+    std::memcpy(
+        &f, bytes.data() + view["byteOffset"].get<size_t>() + (index * width + component) * 4, 4);
+    return static_cast<double>(f);
+  };
+  const int times = anim["samplers"][0]["input"], translations = anim["samplers"][0]["output"];
+  ASSERT_EQ(g["accessors"][times]["count"].get<size_t>(), doc["samples"].size());
+  for (size_t i = 0; i < doc["samples"].size(); i += 17) {
+    const auto& smp = doc["samples"][i];
+    EXPECT_NEAR(read(times, i, 0, 1), smp["time"].get<double>(), 1e-5);
+    // Y-up: (x, y, z) → (x, z, -y).
+    EXPECT_NEAR(read(translations, i, 0, 3), smp["position"][0].get<double>(), 1e-5);
+    EXPECT_NEAR(read(translations, i, 1, 3), smp["position"][2].get<double>(), 1e-5);
+    EXPECT_NEAR(read(translations, i, 2, 3), -smp["position"][1].get<double>(), 1e-5);
+  }
+}
+
+TEST(Cli, SvgPreviewIsWellFormedWithTheExpectedElements) {
+  const CliRun r = run({"plan", example("camera_timed.json"), "--format", "svg"});
+  ASSERT_EQ(r.code, 0);
+  // Tags balance (a small well-formedness check: every <x ...> closed by </x> or />).
+  std::vector<std::string> stack;
+  for (size_t at = r.out.find('<'); at != std::string::npos; at = r.out.find('<', at + 1)) {
+    const size_t end = r.out.find('>', at);
+    ASSERT_NE(end, std::string::npos);
+    const std::string tag = r.out.substr(at + 1, end - at - 1);
+    if (tag[0] == '/') {
+      ASSERT_FALSE(stack.empty());
+      EXPECT_EQ(stack.back(), tag.substr(1));
+      stack.pop_back();
+    } else if (tag.back() != '/') {
+      stack.push_back(tag.substr(0, tag.find(' ')));
+    }
+  }
+  EXPECT_TRUE(stack.empty());
+  for (const char* expected :
+       {"top (x, y)", "front (x, z)", "side (y, z)", "speed along the path",
+        "curvature along the path", "<polyline", "<circle", "s (arc length)"})
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected;
+  const CliRun o = run({"plan", example("seed_piecewise_2.json"), "--format", "oogl"});
+  ASSERT_EQ(o.code, 0);
+  EXPECT_EQ(o.out.rfind("LIST\n{ = VECT\n1 41 1\n41\n1\n", 0), 0u);
+  EXPECT_NE(o.out.find("{ = VECT\n2 8 2\n4 4\n1 1\n"), std::string::npos);
 }
 
 TEST(Cli, ValidateChecksOnly) {

@@ -20,6 +20,26 @@ struct WriteOptions {
 void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
                      std::ostream& out);
 
+/// CSV: a header row, then one line per sample with the same fields as the JSON samples
+/// (u, s, time, speed, acceleration when timed, x, y, z, tx, ty, tz, curvature, and qx, qy, qz,
+/// qw with frames).
+void write_plan_csv(const Samples& samples, const WriteOptions& options, std::ostream& out);
+
+/// Geomview OOGL, as the seed draws curves: a LIST of the sampled curve (grey VECT) and the
+/// control polygon of every segment (pink VECT).
+void write_plan_oogl(const Plan& plan, const Samples& samples, std::ostream& out);
+
+/// glTF 2.0: a node (with a perspective camera) animated by LINEAR translation and rotation
+/// channels over the samples' times, the path as a LINE_STRIP mesh and the keyframes as POINTS.
+/// glTF is +Y up and our documents +Z up: every position and rotation is turned by -90° about
+/// X ((x, y, z) → (x, z, -y)). `binary` writes GLB. Samples need orientations; untimed samples
+/// are timed at one world unit per second. Samples at repeated times are written once.
+void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std::ostream& out);
+
+/// A self-contained SVG preview: top, front and side projections with keyframes, handles and
+/// samples, and plots of speed (when timed) and curvature along s, axes labelled.
+void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out);
+
 /// A tessellated surface: grid size and row-major positions and normals.
 struct SurfaceMesh {
   int ri = 0, rj = 0;

@@ -81,3 +81,41 @@ void write_surface_obj(const SurfaceMesh& mesh, const WriteOptions& options, std
 }
 
 }  // namespace flightpath
+
+namespace flightpath {
+
+void write_plan_oogl(const Plan& plan, const Samples& samples, std::ostream& out) {
+  // VECT: counts (polylines, vertices, colours), vertices per polyline, colours per polyline,
+  // the vertices, the colours (Geomview's OOGL reference).
+  std::string s = "LIST\n{ = VECT\n1 " + std::to_string(samples.size()) + " 1\n" +
+                  std::to_string(samples.size()) + "\n1\n";
+  for (const Vec3& p : samples.position) {
+    append_xyz(s, p, 0);
+    s += '\n';
+    if (s.size() > (1 << 16)) {
+      out << s;
+      s.clear();
+    }
+  }
+  s += "0.6 0.6 0.6 1\n}\n";
+  const Path& path = *plan.path;
+  size_t vertices = 0;
+  for (int i = 0; i < path.segment_count(); ++i)
+    vertices += path.segment(i).control_points().size();
+  s += "{ = VECT\n" + std::to_string(path.segment_count()) + " " + std::to_string(vertices) + " " +
+       std::to_string(path.segment_count()) + "\n";
+  for (int i = 0; i < path.segment_count(); ++i)
+    s += std::to_string(path.segment(i).control_points().size()) +
+         (i + 1 < path.segment_count() ? " " : "\n");
+  for (int i = 0; i < path.segment_count(); ++i) s += i + 1 < path.segment_count() ? "1 " : "1\n";
+  for (int i = 0; i < path.segment_count(); ++i)
+    for (const Vec3& p : path.segment(i).control_points()) {
+      append_xyz(s, p, 0);
+      s += '\n';
+    }
+  for (int i = 0; i < path.segment_count(); ++i) s += "1 0.5 0.7 1\n";
+  s += "}\n";
+  out << s;
+}
+
+}  // namespace flightpath

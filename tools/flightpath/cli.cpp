@@ -199,14 +199,31 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
         write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
     return written ? kExitOk : report(err, written.error());
   }
+  // glTF animates a node's rotation too: without frames, keep it level to the world up.
+  if ((c.format == "gltf" || c.format == "glb") &&
+      doc.value().frames.mode == FrameOptions::Mode::kNone)
+    plan.value().frames.mode = FrameOptions::Mode::kUp;
   ArcLengthReport rep;
   Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples, &rep);
   if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
     print_report(err, rep);
   if (!samples) return report(err, samples.error());
   const WriteOptions options{c.precision};
+  for (size_t k = 0; k < samples.value().size(); ++k)
+    if (!samples.value().position[k].allFinite())
+      return report(err, Error{ErrorCode::kInternal, "", "a sample is not finite (a bug)"});
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
-    write_plan_json(plan.value(), samples.value(), options, os);
+    const Samples& smp = samples.value();
+    if (c.format == "csv")
+      write_plan_csv(smp, options, os);
+    else if (c.format == "gltf" || c.format == "glb")
+      write_plan_gltf(plan.value(), smp, c.format == "glb", os);
+    else if (c.format == "svg")
+      write_plan_svg(plan.value(), smp, os);
+    else if (c.format == "oogl")
+      write_plan_oogl(plan.value(), smp, os);
+    else
+      write_plan_json(plan.value(), smp, options, os);
   });
   if (!written) return report(err, written.error());
   return kExitOk;
@@ -378,8 +395,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                    "parameter sampling with N samples per segment")
       ->check(CLI::Range(1, 100000000));
   plan->add_option("--format", plan_opts.format,
-                   "output format: json, or baked (segments plus arc-length map, for engines)")
-      ->check(CLI::IsMember({"json", "baked"}));
+                   "output format: json, csv, gltf, glb, svg (preview), oogl (Geomview), or baked "
+                   "(segments plus arc-length map, for engines)")
+      ->check(CLI::IsMember({"json", "csv", "gltf", "glb", "svg", "oogl", "baked"}));
   plan->add_option("--samples", plan_opts.samples,
                    "arc-length sampling with N samples, both ends included")
       ->check(CLI::Range(2LL, 1'000'000'000'000LL));

@@ -1,0 +1,175 @@
+// glTF 2.0 and GLB output: the JSON part is built with nlohmann_json (it is small); the samples
+// go into one binary buffer (base64 in a data URI for .gltf, the BIN chunk for .glb).
+#include <cstdint>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "flightpath/writers.hpp"
+
+namespace flightpath {
+namespace {
+
+using nlohmann::json;
+
+// +Z up (ours) to +Y up (glTF): a -90° turn about X, (x, y, z) → (x, z, -y).
+Vec3 to_y_up(const Vec3& p) { return Vec3(p.x(), p.z(), -p.y()); }
+Eigen::Quaterniond to_y_up(const Eigen::Quaterniond& q) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX())) * q;
+}
+
+class BufferBuilder {
+ public:
+  // Appends float data as one buffer view and accessor; returns the accessor index.
+  int add(json& gltf, const std::vector<float>& data, int components, const char* type,
+          bool with_bounds, int target = 0) {
+    while (bytes_.size() % 4) bytes_.push_back(0);
+    const size_t offset = bytes_.size();
+    bytes_.resize(offset + data.size() * sizeof(float));
+    std::memcpy(bytes_.data() + offset, data.data(), data.size() * sizeof(float));
+    json view = {
+        {"buffer", 0}, {"byteOffset", offset}, {"byteLength", data.size() * sizeof(float)}};
+    if (target) view["target"] = target;
+    gltf["bufferViews"].push_back(view);
+    json acc = {{"bufferView", gltf["bufferViews"].size() - 1},
+                {"componentType", 5126},
+                {"count", data.size() / static_cast<size_t>(components)},
+                {"type", type}};
+    if (with_bounds) {
+      std::vector<float> lo(static_cast<size_t>(components), 0),
+          hi(static_cast<size_t>(components), 0);
+      for (size_t i = 0; i < data.size(); ++i) {
+        const size_t c = i % static_cast<size_t>(components);
+        if (i < static_cast<size_t>(components)) lo[c] = hi[c] = data[i];
+        lo[c] = std::min(lo[c], data[i]);
+        hi[c] = std::max(hi[c], data[i]);
+      }
+      acc["min"] = lo;
+      acc["max"] = hi;
+    }
+    gltf["accessors"].push_back(acc);
+    return static_cast<int>(gltf["accessors"].size() - 1);
+  }
+  std::vector<std::uint8_t>& bytes() { return bytes_; }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+std::string base64(const std::vector<std::uint8_t>& in) {
+  static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < in.size(); i += 3) {
+    const std::uint32_t b = static_cast<std::uint32_t>(in[i]) << 16 |
+                            (i + 1 < in.size() ? static_cast<std::uint32_t>(in[i + 1]) << 8 : 0) |
+                            (i + 2 < in.size() ? static_cast<std::uint32_t>(in[i + 2]) : 0);
+    out += kTable[(b >> 18) & 63];
+    out += kTable[(b >> 12) & 63];
+    out += i + 1 < in.size() ? kTable[(b >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? kTable[b & 63] : '=';
+  }
+  return out;
+}
+
+void put_u32(std::ostream& out, std::uint32_t v) {
+  const char b[4] = {static_cast<char>(v & 255), static_cast<char>((v >> 8) & 255),
+                     static_cast<char>((v >> 16) & 255), static_cast<char>((v >> 24) & 255)};
+  out.write(b, 4);
+}
+
+}  // namespace
+
+void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std::ostream& out) {
+  json gltf = {{"asset", {{"version", "2.0"}, {"generator", "flightpath"}}},
+               {"scene", 0},
+               {"accessors", json::array()},
+               {"bufferViews", json::array()}};
+  BufferBuilder buf;
+  // Animation samples: strictly increasing times (a repeated time is written once).
+  std::vector<float> times, translations, rotations;
+  float last = -1.0f;
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const float t = static_cast<float>(samples.time.empty() ? samples.s[k] : samples.time[k]);
+    if (k > 0 && !(t > last)) continue;
+    last = t;
+    times.push_back(t);
+    const Vec3 p = to_y_up(samples.position[k]);
+    for (int i = 0; i < 3; ++i) translations.push_back(static_cast<float>(p[i]));
+    if (!samples.orientation.empty()) {
+      Eigen::Quaterniond q = to_y_up(samples.orientation[k]);
+      q.normalize();
+      rotations.insert(rotations.end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                         static_cast<float>(q.z()), static_cast<float>(q.w())});
+    }
+  }
+  std::vector<float> line;
+  for (const Vec3& p0 : samples.position) {
+    const Vec3 p = to_y_up(p0);
+    line.insert(line.end(),
+                {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
+  }
+  std::vector<float> keys;
+  for (double u : plan.keyframe_u) {
+    const Vec3 p = to_y_up(plan.path->position(u));
+    keys.insert(keys.end(),
+                {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
+  }
+  constexpr int kArrayBuffer = 34962;
+  const int line_acc = buf.add(gltf, line, 3, "VEC3", true, kArrayBuffer);
+  const int key_acc = buf.add(gltf, keys, 3, "VEC3", true, kArrayBuffer);
+  json nodes = json::array();
+  json meshes = json::array();
+  meshes.push_back({{"name", "path"},
+                    {"primitives", {{{"attributes", {{"POSITION", line_acc}}}, {"mode", 3}}}}});
+  meshes.push_back({{"name", "keyframes"},
+                    {"primitives", {{{"attributes", {{"POSITION", key_acc}}}, {"mode", 0}}}}});
+  nodes.push_back({{"name", "flightpath camera"}, {"camera", 0}});
+  nodes.push_back({{"name", "path"}, {"mesh", 0}});
+  nodes.push_back({{"name", "keyframes"}, {"mesh", 1}});
+  gltf["cameras"] = {{{"type", "perspective"},
+                      {"perspective", {{"yfov", 0.8}, {"znear", 0.01}, {"zfar", 10000.0}}}}};
+  if (times.size() >= 2) {
+    const int time_acc = buf.add(gltf, times, 1, "SCALAR", true);
+    const int tr_acc = buf.add(gltf, translations, 3, "VEC3", false);
+    json samplers = {{{"input", time_acc}, {"output", tr_acc}, {"interpolation", "LINEAR"}}};
+    json channels = {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}};
+    if (!rotations.empty()) {
+      const int rot_acc = buf.add(gltf, rotations, 4, "VEC4", false);
+      samplers.push_back({{"input", time_acc}, {"output", rot_acc}, {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}});
+    }
+    gltf["animations"] = {{{"name", "flight"}, {"samplers", samplers}, {"channels", channels}}};
+  } else if (!translations.empty()) {
+    nodes[0]["translation"] = {translations[0], translations[1], translations[2]};
+  }
+  gltf["nodes"] = nodes;
+  gltf["meshes"] = meshes;
+  gltf["scenes"] = {{{"nodes", {0, 1, 2}}}};
+  std::vector<std::uint8_t>& bytes = buf.bytes();
+  while (bytes.size() % 4) bytes.push_back(0);
+  if (!binary) {
+    gltf["buffers"] = {{{"byteLength", bytes.size()},
+                        {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
+    out << gltf.dump() << '\n';
+    return;
+  }
+  gltf["buffers"] = {{{"byteLength", bytes.size()}}};
+  std::string text = gltf.dump();
+  while (text.size() % 4) text += ' ';
+  // GLB: header, JSON chunk, BIN chunk (glTF 2.0 specification, section 4.4).
+  const std::uint32_t total = 12 + 8 + static_cast<std::uint32_t>(text.size()) + 8 +
+                              static_cast<std::uint32_t>(bytes.size());
+  put_u32(out, 0x46546C67);  // "glTF"
+  put_u32(out, 2);
+  put_u32(out, total);
+  put_u32(out, static_cast<std::uint32_t>(text.size()));
+  put_u32(out, 0x4E4F534A);  // "JSON"
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  put_u32(out, static_cast<std::uint32_t>(bytes.size()));
+  put_u32(out, 0x004E4942);  // "BIN\0"
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace flightpath

@@ -1,0 +1,154 @@
+// The SVG preview: three projections and two plots along s, self-contained.
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "flightpath/writers.hpp"
+#include "io/number_format.hpp"
+
+namespace flightpath {
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+std::string label(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+struct Panel {
+  double x, y, w, h;              // Pixels.
+  double lo_a, hi_a, lo_b, hi_b;  // Data range.
+  double px(double a) const { return x + (a - lo_a) / (hi_a - lo_a) * w; }
+  double py(double b) const { return y + h - (b - lo_b) / (hi_b - lo_b) * h; }
+};
+
+void frame(std::string& s, const Panel& p, const std::string& title, const std::string& a_name,
+           const std::string& b_name) {
+  s += "<rect x=\"" + fmt(p.x) + "\" y=\"" + fmt(p.y) + "\" width=\"" + fmt(p.w) + "\" height=\"" +
+       fmt(p.h) + "\" fill=\"#fafafa\" stroke=\"#888\"/>\n";
+  s += "<text x=\"" + fmt(p.x) + "\" y=\"" + fmt(p.y - 8) + "\" font-weight=\"bold\">" + title +
+       "</text>\n";
+  s += "<text class=\"axis\" x=\"" + fmt(p.x + p.w / 2) + "\" y=\"" + fmt(p.y + p.h + 30) +
+       "\" text-anchor=\"middle\">" + a_name + "</text>\n";
+  s += "<text class=\"axis\" x=\"" + fmt(p.x - 36) + "\" y=\"" + fmt(p.y + p.h / 2) +
+       "\" text-anchor=\"middle\" transform=\"rotate(-90 " + fmt(p.x - 36) + " " +
+       fmt(p.y + p.h / 2) + ")\">" + b_name + "</text>\n";
+  s += "<text class=\"tick\" x=\"" + fmt(p.x) + "\" y=\"" + fmt(p.y + p.h + 14) + "\">" +
+       label(p.lo_a) + "</text>\n";
+  s += "<text class=\"tick\" x=\"" + fmt(p.x + p.w) + "\" y=\"" + fmt(p.y + p.h + 14) +
+       "\" text-anchor=\"end\">" + label(p.hi_a) + "</text>\n";
+  s += "<text class=\"tick\" x=\"" + fmt(p.x - 4) + "\" y=\"" + fmt(p.y + p.h) +
+       "\" text-anchor=\"end\">" + label(p.lo_b) + "</text>\n";
+  s += "<text class=\"tick\" x=\"" + fmt(p.x - 4) + "\" y=\"" + fmt(p.y + 10) +
+       "\" text-anchor=\"end\">" + label(p.hi_b) + "</text>\n";
+}
+
+void polyline(std::string& s, const Panel& p, const std::vector<std::pair<double, double>>& pts,
+              const char* cls) {
+  s += std::string("<polyline class=\"") + cls + "\" points=\"";
+  for (const auto& [a, b] : pts) s += fmt(p.px(a)) + "," + fmt(p.py(b)) + " ";
+  s += "\"/>\n";
+}
+
+// A square data range around [lo, hi] in both axes (equal scale in the projections).
+void square_range(double lo_a, double hi_a, double lo_b, double hi_b, Panel* p) {
+  const double span = std::max({hi_a - lo_a, hi_b - lo_b, 1e-9}) * 1.1;
+  const double ca = 0.5 * (lo_a + hi_a), cb = 0.5 * (lo_b + hi_b);
+  p->lo_a = ca - span / 2;
+  p->hi_a = ca + span / 2;
+  p->lo_b = cb - span / 2;
+  p->hi_b = cb + span / 2;
+}
+
+}  // namespace
+
+void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out) {
+  const Path& path = *plan.path;
+  std::vector<Vec3> dense;  // The curve itself, 64 points per segment.
+  for (int i = 0; i < path.segment_count(); ++i)
+    for (int k = 0; k < 64; ++k) dense.push_back(path.position(i + k / 64.0));
+  dense.push_back(path.position(path.u_max()));
+  Box3 box;
+  for (const Vec3& p : dense) box.extend(p);
+  for (int i = 0; i < path.segment_count(); ++i)
+    for (const Vec3& c : path.segment(i).control_points()) box.extend(c);
+  std::string s =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1100\" height=\"760\" viewBox=\"0 0 1100 "
+      "760\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      "<style>.curve{fill:none;stroke:#1f77b4;stroke-width:1.5}.handle{stroke:#e377c2;"
+      "stroke-width:1}.plot{fill:none;stroke:#2ca02c;stroke-width:1.5}.tick{fill:#555;"
+      "font-size:10px}.axis{fill:#333}</style>\n"
+      "<rect width=\"1100\" height=\"760\" fill=\"white\"/>\n";
+  s += "<text x=\"20\" y=\"24\" font-size=\"16\">flightpath preview: " +
+       std::to_string(path.segment_count()) + " segments, length " + label(plan.length) +
+       (plan.timeline ? ", duration " + label(plan.timeline->duration()) + " s" : "") + ", " +
+       std::to_string(samples.size()) + " samples</text>\n";
+  const int axes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  const char* names[3] = {"top (x, y)", "front (x, z)", "side (y, z)"};
+  const char* axis_names[3] = {"x", "y", "z"};
+  for (int v = 0; v < 3; ++v) {
+    const int a = axes[v][0], b = axes[v][1];
+    Panel p{60.0 + v * 350.0, 60.0, 300.0, 300.0, 0, 1, 0, 1};
+    square_range(box.min[a], box.max[a], box.min[b], box.max[b], &p);
+    frame(s, p, names[v], axis_names[a], axis_names[b]);
+    for (int i = 0; i < path.segment_count(); ++i) {  // Handles: p0-p1 and p(n-1)-p(n).
+      const auto& c = path.segment(i).control_points();
+      if (c.size() < 3) continue;
+      for (const auto& [from, to] :
+           {std::pair{c[0], c[1]}, std::pair{c[c.size() - 1], c[c.size() - 2]}})
+        s += "<line class=\"handle\" x1=\"" + fmt(p.px(from[a])) + "\" y1=\"" + fmt(p.py(from[b])) +
+             "\" x2=\"" + fmt(p.px(to[a])) + "\" y2=\"" + fmt(p.py(to[b])) + "\"/>\n";
+    }
+    std::vector<std::pair<double, double>> pts;
+    for (const Vec3& q : dense) pts.emplace_back(q[a], q[b]);
+    polyline(s, p, pts, "curve");
+    const size_t stride = std::max<size_t>(1, samples.size() / 400);
+    for (size_t k = 0; k < samples.size(); k += stride)
+      s += "<circle cx=\"" + fmt(p.px(samples.position[k][a])) + "\" cy=\"" +
+           fmt(p.py(samples.position[k][b])) + "\" r=\"1.5\" fill=\"#d62728\"/>\n";
+    for (double u : plan.keyframe_u) {
+      const Vec3 q = path.position(u);
+      s += "<circle cx=\"" + fmt(p.px(q[a])) + "\" cy=\"" + fmt(p.py(q[b])) +
+           "\" r=\"4\" fill=\"#2ca02c\" stroke=\"black\"/>\n";
+    }
+  }
+  // Plots along s: speed (timed paths) and curvature.
+  const double L = std::max(plan.length, 1e-12);
+  for (int plot = 0; plot < 2; ++plot) {
+    const bool speed = plot == 0;
+    std::vector<std::pair<double, double>> pts;
+    if (speed && !samples.time.empty()) {
+      for (size_t k = 0; k < samples.size(); ++k) pts.emplace_back(samples.s[k], samples.speed[k]);
+    } else if (!speed) {
+      for (int i = 0; i < path.segment_count(); ++i)
+        for (int k = 0; k <= 64; ++k) {
+          const double u = i + k / 64.0;
+          pts.emplace_back(plan.segment_start[static_cast<size_t>(i)] +
+                               segment_arc_length(path, i, 0.0, k / 64.0),
+                           path.curvature(u));
+        }
+    }
+    Panel p{60.0 + plot * 520.0, 460.0, 460.0, 220.0, 0.0, L, 0.0, 1.0};
+    double hi = 0.0;
+    for (const auto& [x, y] : pts) hi = std::max(hi, y);
+    p.hi_b = hi > 0 ? hi * 1.05 : 1.0;
+    frame(s, p, speed ? "speed along the path" : "curvature along the path", "s (arc length)",
+          speed ? "speed (units/s)" : "curvature (1/units)");
+    if (pts.empty()) {
+      s += "<text x=\"" + fmt(p.x + 20) + "\" y=\"" + fmt(p.y + 110) +
+           "\" fill=\"#888\">not timed: no speed</text>\n";
+    } else {
+      polyline(s, p, pts, "plot");
+    }
+  }
+  s += "<text x=\"20\" y=\"745\" class=\"tick\">green: keyframes, pink: handles, blue: curve, "
+       "red: samples</text>\n</svg>\n";
+  out << s;
+}
+
+}  // namespace flightpath

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# glTF and GLB output of several examples pass the Khronos glTF-Validator with zero errors and
+# zero warnings (tests/node, installed by .ci/test with npm ci).
+set -euo pipefail
+tool=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+files=()
+for ex in camera_timed drone_loop_banked camera_flythrough seed_piecewise_2 closed_loop; do
+  "$tool" plan "$src/examples/$ex.json" --format gltf -o "$tmp/$ex.gltf"
+  "$tool" plan "$src/examples/$ex.json" --format glb -o "$tmp/$ex.glb"
+  files+=("$tmp/$ex.gltf" "$tmp/$ex.glb")
+done
+# A point path and a two-key line too.
+echo '[[1, 2, 3]]' | "$tool" plan - --format gltf -o "$tmp/point.gltf"
+echo '[[0, 0, 0], [1, 0, 0]]' | "$tool" plan - --format glb --samples 5 -o "$tmp/line.glb"
+files+=("$tmp/point.gltf" "$tmp/line.glb")
+node "$src/tests/node/gltf_check.mjs" "${files[@]}"
