@@ -12,6 +12,7 @@ option(FLIGHTPATH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_fp_t
 option(FLIGHTPATH_BUILD_TOOL "Build the flightpath command-line tool" ON)
 option(FLIGHTPATH_WERROR "Treat warnings as errors" OFF)
 option(FLIGHTPATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLIGHTPATH_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -107,6 +108,13 @@ install(FILES ${PROJECT_BINARY_DIR}/flightpathConfig.cmake
 if(FLIGHTPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FLIGHTPATH_FUZZ)
+  # The libraries get the sanitizers (not the fuzzer's main) so that the targets see everything.
+  foreach(t flightpath_runtime flightpath_flightpath)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
+  add_subdirectory(tests/fuzz)
 endif()
 if(FLIGHTPATH_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/bench/CMakeLists.txt)
   add_subdirectory(tests/bench)

@@ -1,0 +1,7 @@
+# libFuzzer targets (clang only): -fsanitize=fuzzer,address,undefined.
+foreach(target read_document_fuzz plan_fuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE flightpath_flightpath)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
