@@ -1,0 +1,31 @@
+// The peer: three.js CatmullRomCurve3 (centripetal) through the same keyframes, N points equally
+// spaced in arc length by getSpacedPoints, written as JSON with each point's curve parameter u
+// (in our convention: segment index + local t) so that the spacing can be checked.
+// Usage: node threejs_spaced.mjs KEYS.json N OUT.json [arcLengthDivisions]
+import fs from "node:fs";
+import * as THREE from "three";
+
+const [keysFile, nText, outFile, divisionsText] = process.argv.slice(2);
+const keys = JSON.parse(fs.readFileSync(keysFile, "utf8")).keyframes;
+const curve = new THREE.CatmullRomCurve3(keys.map((p) => new THREE.Vector3(p[0], p[1], p[2])),
+                                         false, "centripetal");
+if (divisionsText) curve.arcLengthDivisions = Number(divisionsText);
+const n = Number(nText);
+const t0 = performance.now();
+const points = curve.getSpacedPoints(n - 1);
+// getSpacedPoints(d) calls getPointAt(i/d) = getPoint(getUtoTmapping(i/d)); recover t the same way.
+const segments = keys.length - 1;
+const fd = fs.openSync(outFile, "w");
+let chunk = "{\"samples\":[";
+for (let i = 0; i < points.length; i++) {
+  const t = curve.getUtoTmapping(i / (n - 1));
+  const p = points[i];
+  chunk += (i ? ",\n" : "\n") + `{"u":${t * segments},"position":[${p.x},${p.y},${p.z}]}`;
+  if (chunk.length > 65536) {
+    fs.writeSync(fd, chunk);
+    chunk = "";
+  }
+}
+fs.writeSync(fd, chunk + "]}\n");
+fs.closeSync(fd);
+console.error(`three.js: ${points.length} points in ${((performance.now() - t0) / 1000).toFixed(3)} s`);
