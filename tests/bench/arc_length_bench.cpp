@@ -73,7 +73,8 @@ void BM_Query_PositionAtDistanceRandom(benchmark::State& state) {
 }
 BENCHMARK(BM_Query_PositionAtDistanceRandom);
 
-// Building the map: time and bytes per segment, for 10^3, 10^4, 10^5 segments.
+// Building the map: time and bytes per segment, for 10^3, 10^4, 10^5 segments of a random walk
+// (sharp turns where the speed nearly stops at the keys: the hard case).
 void BM_Build_ArcLengthMap(benchmark::State& state) {
   const auto path = random_path(static_cast<int>(state.range(0)), 3);
   flightpath::ArcLengthReport report;
@@ -86,10 +87,7 @@ void BM_Build_ArcLengthMap(benchmark::State& state) {
   state.counters["intervals_per_segment"] =
       static_cast<double>(report.intervals) / static_cast<double>(report.segments);
   state.counters["max_rel_error"] = report.max_relative_error;
-  state.counters["us_per_segment"] = benchmark::Counter(
-      static_cast<double>(state.range(0)),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["us_per_segment"] = state.counters["us_per_segment"] * 1e6;
+  state.counters["us_per_segment"] = report.seconds * 1e6 / static_cast<double>(report.segments);
 }
 BENCHMARK(BM_Build_ArcLengthMap)
     ->Arg(1000)
