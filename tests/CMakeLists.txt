@@ -27,6 +27,7 @@ flightpath_test(baked_path_test)
 flightpath_test(runtime_alloc_test)
 flightpath_test(cli_test)
 flightpath_test(bad_input_test)
+flightpath_test(property_test)
 
 # Each public header compiles on its own.
 file(GLOB _fp_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/flightpath/*.hpp)

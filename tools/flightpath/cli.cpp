@@ -124,6 +124,7 @@ struct Common {
   std::optional<int> per_segment;
   std::optional<long long> samples;
   std::optional<double> spacing;
+  std::optional<double> fps;
   bool report = false;
   std::vector<std::string> points;
 };
@@ -149,6 +150,10 @@ Result<bool> apply_overrides(const Common& c, Document* doc) {
     doc->sampling.mode = SamplingOptions::Mode::kArcLength;
     doc->sampling.count = *c.samples;
     doc->sampling.spacing.reset();
+  }
+  if (c.fps) {
+    doc->sampling.mode = SamplingOptions::Mode::kTime;
+    doc->sampling.fps = *c.fps;
   }
   if (c.spacing) {
     doc->sampling.mode = SamplingOptions::Mode::kArcLength;
@@ -181,6 +186,26 @@ void print_report(std::ostream& err, const ArcLengthReport& r) {
       << format_double(r.max_relative_error) << " of the length, " << r.bytes << " bytes, "
       << format_double(r.seconds) << " s\n";
 }
+
+// Progress on standard error for large batches, only when it is a terminal: one line, rewritten
+// in place, cleared at the end.
+class Progress {
+ public:
+  Progress(std::ostream& err, bool large)
+      : err_(err), enabled_(large && &err == &std::cerr && ::isatty(2)) {}
+  ~Progress() {
+    if (shown_) err_ << "\r\033[K" << std::flush;
+  }
+  void stage(const std::string& what) {
+    if (!enabled_) return;
+    err_ << "\r\033[Kflightpath: " << what << "..." << std::flush;
+    shown_ = true;
+  }
+
+ private:
+  std::ostream& err_;
+  bool enabled_, shown_ = false;
+};
 
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
@@ -402,6 +427,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                    "arc-length sampling with N samples, both ends included")
       ->check(CLI::Range(2LL, 1'000'000'000'000LL));
   plan->add_option("--spacing", plan_opts.spacing, "arc-length sampling every D world units")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--fps", plan_opts.fps, "time sampling at F frames per second (timed paths)")
       ->check(CLI::PositiveNumber);
   plan->add_flag("--report", plan_opts.report,
                  "print the arc-length solver report on standard error");
