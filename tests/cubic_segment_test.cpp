@@ -18,7 +18,7 @@ TEST(CubicSegment, PowerBasisAgreesWithBernsteinTo1e15Relative) {
     for (const Vec3& q : p) scale = std::max(scale, q.norm());
     for (int s = 0; s <= 64; ++s) {
       const double t = s / 64.0;
-      EXPECT_LE((c.position(t) - c.position_bernstein(t)).norm(), 4e-15 * scale);
+      EXPECT_LE((c.position(t) - c.position_bernstein(t)).norm(), 2e-15 * scale);  // ~1.1e-15 seen.
     }
   }
 }
