@@ -25,6 +25,7 @@ include(cmake/FlightpathWarnings.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.0 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 
 # ---- flightpath::runtime: evaluation only (Eigen) -------------------------------------------
 add_library(flightpath_runtime
@@ -69,7 +70,7 @@ set_target_properties(flightpath_flightpath PROPERTIES EXPORT_NAME flightpath OU
 target_include_directories(flightpath_flightpath PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flightpath_flightpath
   PUBLIC flightpath_runtime
-  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json)
+  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
 flightpath_set_warnings(flightpath_flightpath)
 
 # ---- the command-line tool ------------------------------------------------------------------

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "flightpath/arc_length_build.hpp"
 #include "quadrature.hpp"
@@ -349,6 +352,66 @@ double measure(const Path& path, const Piece& p) {
   return worst;
 }
 
+struct RefineResult {
+  std::vector<Piece> done;
+  SolveStats stats;
+  int rounds = 0;
+  std::string error;  // An exception's message (exceptions do not cross threads).
+};
+
+// Builds and refines the pieces of segments [lo, hi).
+RefineResult refine(const Path& path, const std::vector<double>& seg_len, int lo, int hi,
+                    double total, double tol_abs, const ArcLengthOptions& options) {
+  RefineResult out;
+  try {
+    quadrature_tolerance = 1e-4 * tol_abs;
+    // One piece per segment of positive length to start with; its ends are t = 0 and 1.
+    std::vector<Piece> active;
+    for (int i = lo; i < hi; ++i)
+      if (seg_len[i] > 0.0) active.push_back({i, 0.0, seg_len[i], 0.0, 1.0});
+    std::vector<Node> nodes;
+    std::vector<SpeedSeries> series;
+    add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
+    solve_nodes(path, nodes, options, tol_abs, &out.stats);
+    for (int round = 0; !active.empty(); ++round) {
+      std::vector<Piece> failed;
+      for (Piece& p : active) {
+        // No query can miss by more than the piece's own width in s: that bounds pieces too
+        // small to measure (a segment of length 1e-25 next to ones of length 1).
+        p.error = std::min(measure(path, p), p.s_hi - p.s_lo);
+        const bool too_small = (p.s_hi - p.s_lo) <= 1e-14 * total || p.t_hi - p.t_lo <= 1e-15;
+        if (p.error <= tol_abs || round >= options.max_refinements || too_small) {
+          out.done.push_back(p);
+        } else {
+          failed.push_back(p);
+        }
+      }
+      if (failed.empty()) break;
+      out.rounds = round + 1;
+      // Halve each failed piece in t (not in s): near a point where the speed nearly vanishes
+      // t(s) behaves like a square root, and halving t shrinks s there four times faster. The
+      // new boundary's distance is a quadrature from the nearest node below it, no solve.
+      active.clear();
+      active.reserve(2 * failed.size());
+      for (const Piece& p : failed) {
+        const double t_mid = 0.5 * (p.t_lo + p.t_hi);
+        int k = 0;
+        while (k + 1 < kNodes && p.t[k + 1] <= t_mid) ++k;
+        const double s_mid =
+            std::clamp(local_s(path, p.segment, p.t[k], node_s(p, k), t_mid), p.s_lo, p.s_hi);
+        active.push_back({p.segment, p.s_lo, s_mid, p.t_lo, t_mid, {}, p.depth + 1});
+        active.push_back({p.segment, s_mid, p.s_hi, t_mid, p.t_hi, {}, p.depth + 1});
+      }
+      nodes.clear();
+      add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
+      solve_nodes(path, nodes, options, tol_abs, &out.stats);
+    }
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
@@ -373,48 +436,29 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     }
     const double tol_abs = std::max(options.relative_tolerance * total,
                                     8 * std::numeric_limits<double>::epsilon() * total);
-    quadrature_tolerance = 1e-4 * tol_abs;
+    // Segments are independent: split them between worker threads (each with its own Ceres
+    // problems), then merge the finished pieces.
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int workers = n >= 512 ? static_cast<int>(std::min(hw, 8u)) : 1;
+    std::vector<RefineResult> results(static_cast<size_t>(workers));
+    const auto work = [&](int w) {
+      const int lo = static_cast<int>(static_cast<long long>(n) * w / workers);
+      const int hi = static_cast<int>(static_cast<long long>(n) * (w + 1) / workers);
+      results[static_cast<size_t>(w)] = refine(path, seg_len, lo, hi, total, tol_abs, options);
+    };
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : threads) t.join();
     SolveStats stats;
-    // One piece per segment of positive length to start with; its ends are t = 0 and 1.
-    std::vector<Piece> active, done;
-    for (int i = 0; i < n; ++i)
-      if (seg_len[i] > 0.0) active.push_back({i, 0.0, seg_len[i], 0.0, 1.0});
-    std::vector<Node> nodes;
-    std::vector<SpeedSeries> series;
-    add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
-    solve_nodes(path, nodes, options, tol_abs, &stats);
-    for (int round = 0; !active.empty(); ++round) {
-      std::vector<Piece> failed;
-      for (Piece& p : active) {
-        // No query can miss by more than the piece's own width in s: that bounds pieces too
-        // small to measure (a segment of length 1e-25 next to ones of length 1).
-        p.error = std::min(measure(path, p), p.s_hi - p.s_lo);
-        const bool too_small = (p.s_hi - p.s_lo) <= 1e-14 * total || p.t_hi - p.t_lo <= 1e-15;
-        if (p.error <= tol_abs || round >= options.max_refinements || too_small) {
-          done.push_back(p);
-        } else {
-          failed.push_back(p);
-        }
-      }
-      if (failed.empty()) break;
-      rep.refinement_rounds = round + 1;
-      // Halve each failed piece in t (not in s): near a point where the speed nearly vanishes
-      // t(s) behaves like a square root, and halving t shrinks s there four times faster. The
-      // new boundary's distance is a quadrature from the nearest node below it, no solve.
-      active.clear();
-      active.reserve(2 * failed.size());
-      for (const Piece& p : failed) {
-        const double t_mid = 0.5 * (p.t_lo + p.t_hi);
-        int k = 0;
-        while (k + 1 < kNodes && p.t[k + 1] <= t_mid) ++k;
-        const double s_mid =
-            std::clamp(local_s(path, p.segment, p.t[k], node_s(p, k), t_mid), p.s_lo, p.s_hi);
-        active.push_back({p.segment, p.s_lo, s_mid, p.t_lo, t_mid, {}, p.depth + 1});
-        active.push_back({p.segment, s_mid, p.s_hi, t_mid, p.t_hi, {}, p.depth + 1});
-      }
-      nodes.clear();
-      add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
-      solve_nodes(path, nodes, options, tol_abs, &stats);
+    std::vector<Piece> done;
+    for (RefineResult& r : results) {
+      if (!r.error.empty()) throw std::runtime_error(r.error);
+      stats.nodes += r.stats.nodes;
+      stats.iterations += r.stats.iterations;
+      stats.polished += r.stats.polished;
+      rep.refinement_rounds = std::max(rep.refinement_rounds, r.rounds);
+      done.insert(done.end(), r.done.begin(), r.done.end());
     }
     std::sort(done.begin(), done.end(), [](const Piece& a, const Piece& b) {
       return a.segment != b.segment ? a.segment < b.segment : a.s_lo < b.s_lo;
