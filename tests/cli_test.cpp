@@ -284,12 +284,13 @@ TEST(Cli, TimedPlanWithFramesThroughTheTool) {
 // Decodes standard base64 (for the glTF data URI).
 std::vector<unsigned char> from_base64(const std::string& in) {
   std::vector<unsigned char> out;
-  int value = 0, bits = -8;
+  unsigned value = 0;
+  int bits = -8;
   for (char c : in) {
     const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     const char* at = std::strchr(table, c);
     if (!at || c == '\0') break;
-    value = (value << 6) + static_cast<int>(at - table);
+    value = ((value << 6) | static_cast<unsigned>(at - table)) & 0xFFFFFFu;
     bits += 6;
     if (bits >= 0) {
       out.push_back(static_cast<unsigned char>((value >> bits) & 0xFF));
