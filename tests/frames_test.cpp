@@ -77,27 +77,28 @@ TEST(Frames, RmfMatchesDenseParallelTransportOnAHelix) {
   expect_unit_continuous_and_aligned(map, q, 0.2);
 }
 
+// Every flip-free mode on one path: unit, sign-continuous, aligned, no step above max_step.
+void expect_no_flips(std::shared_ptr<const Path> path, int samples, double max_step) {
+  const ArcLengthMap map = build_arc_length_map(std::move(path)).value();
+  for (auto mode : {FrameOptions::Mode::kRmf, FrameOptions::Mode::kFrenet, FrameOptions::Mode::kUp})
+    expect_unit_continuous_and_aligned(map, frames(map, samples, mode), max_step);
+}
+
 TEST(Frames, NoFlipsOnHelixVerticalClimbAndInflection) {
-  // Helix in every mode.
-  const ArcLengthMap h = build_arc_length_map(helix()).value();
-  for (auto mode : {FrameOptions::Mode::kRmf, FrameOptions::Mode::kFrenet, FrameOptions::Mode::kUp})
-    expect_unit_continuous_and_aligned(h, frames(h, 400, mode), 0.2);
+  expect_no_flips(helix(), 400, 0.2);
   // Level flight, a vertical climb straight up, then level again.
-  const auto climb = std::make_shared<const Path>(std::vector<BezierCurve>{
-      BezierCurve({Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(4, 0, 0), Vec3(4, 0, 1)}),
-      BezierCurve({Vec3(4, 0, 1), Vec3(4, 0, 4), Vec3(4, 0, 6), Vec3(4, 0, 9)}),
-      BezierCurve({Vec3(4, 0, 9), Vec3(4, 0, 10), Vec3(5, 0, 10), Vec3(8, 0, 10)})});
-  const ArcLengthMap c = build_arc_length_map(climb).value();
-  for (auto mode : {FrameOptions::Mode::kRmf, FrameOptions::Mode::kFrenet, FrameOptions::Mode::kUp})
-    expect_unit_continuous_and_aligned(c, frames(c, 600, mode), 0.1);
+  expect_no_flips(
+      std::make_shared<const Path>(std::vector<BezierCurve>{
+          BezierCurve({Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(4, 0, 0), Vec3(4, 0, 1)}),
+          BezierCurve({Vec3(4, 0, 1), Vec3(4, 0, 4), Vec3(4, 0, 6), Vec3(4, 0, 9)}),
+          BezierCurve({Vec3(4, 0, 9), Vec3(4, 0, 10), Vec3(5, 0, 10), Vec3(8, 0, 10)})}),
+      600, 0.1);
   // An S: curvature changes sign (inflection) and passes a straight stretch.
-  const auto s_curve = std::make_shared<const Path>(std::vector<BezierCurve>{
-      BezierCurve({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0), Vec3(4, 2, 0)}),
-      BezierCurve({Vec3(4, 2, 0), Vec3(5, 2, 0), Vec3(6, 2, 0), Vec3(7, 2, 0)}),
-      BezierCurve({Vec3(7, 2, 0), Vec3(9, 2, 0), Vec3(9, 0, 0), Vec3(11, 0, 0)})});
-  const ArcLengthMap sc = build_arc_length_map(s_curve).value();
-  for (auto mode : {FrameOptions::Mode::kRmf, FrameOptions::Mode::kFrenet, FrameOptions::Mode::kUp})
-    expect_unit_continuous_and_aligned(sc, frames(sc, 600, mode), 0.1);
+  expect_no_flips(std::make_shared<const Path>(std::vector<BezierCurve>{
+                      BezierCurve({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0), Vec3(4, 2, 0)}),
+                      BezierCurve({Vec3(4, 2, 0), Vec3(5, 2, 0), Vec3(6, 2, 0), Vec3(7, 2, 0)}),
+                      BezierCurve({Vec3(7, 2, 0), Vec3(9, 2, 0), Vec3(9, 0, 0), Vec3(11, 0, 0)})}),
+                  600, 0.1);
 }
 
 TEST(Frames, UpModeStaysLevelAndBankLeansIntoTurns) {
