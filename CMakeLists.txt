@@ -59,6 +59,7 @@ add_library(flightpath_flightpath
   src/tangents.cpp
   src/timeline.cpp
   src/io/baked_path.cpp
+  src/io/block_writer.cpp
   src/io/csv_writer.cpp
   src/io/gltf_writer.cpp
   src/io/json_writer.cpp

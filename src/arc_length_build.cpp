@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -95,8 +96,15 @@ class SpeedSeries {
       const double prev = c[k - 1], next = k + 1 < kN ? c[k + 1] : 0.0;
       coefficients_[k] = (prev - next) / (2.0 * k);
     }
+    // Drop the tail terms whose total contribution stays below a tenth of the tolerance: they
+    // cost Clenshaw steps in every evaluation without changing S(t) measurably.
+    terms_ = kN;
+    for (double dropped = 0.0; terms_ > 1; --terms_) {
+      dropped += std::abs(coefficients_[terms_]) * 0.5 * (b - a);
+      if (dropped > 0.1 * tolerance) break;
+    }
     offset_ = 0.0;
-    for (int k = 1; k <= kN; ++k) offset_ += (k % 2 ? -1.0 : 1.0) * coefficients_[k];
+    for (int k = 1; k <= terms_; ++k) offset_ += (k % 2 ? -1.0 : 1.0) * coefficients_[k];
     const double tail = (std::abs(c[kN - 1]) + std::abs(c[kN - 2])) * (b - a);
     return tail <= tolerance;
   }
@@ -104,7 +112,7 @@ class SpeedSeries {
   double integral(double t) const {
     const double x = std::clamp((2.0 * t - a_ - b_) / (b_ - a_), -1.0, 1.0);
     double b1 = 0.0, b2 = 0.0;  // Clenshaw.
-    for (int k = kN; k >= 1; --k) {
+    for (int k = terms_; k >= 1; --k) {
       const double b0 = 2.0 * x * b1 - b2 + coefficients_[k];
       b2 = b1;
       b1 = b0;
@@ -115,6 +123,7 @@ class SpeedSeries {
 
  private:
   double a_ = 0.0, b_ = 1.0, offset_ = 0.0;
+  int terms_ = kN;  // Terms 1..terms_ are evaluated.
   std::array<double, kN + 1> coefficients_{};
 };
 
@@ -150,6 +159,16 @@ class InverseResidual final : public ceres::SizedCostFunction<1, 1> {
   const Path* path_;
   Node node_;
   double inv_scale_;
+};
+
+// Ends a solve once its cost is below a threshold (Ceres has no absolute cost tolerance).
+class ConvergedCallback final : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    return summary.cost <= cost_threshold ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                          : ceres::SOLVER_CONTINUE;
+  }
+  double cost_threshold = 0.0;
 };
 
 struct SolveStats {
@@ -206,11 +225,14 @@ void solve_nodes(const Path& path, std::vector<Node>& nodes, const ArcLengthOpti
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;
+  ConvergedCallback converged;
+  so.callbacks.push_back(&converged);
   for (size_t start = 0; start < nodes.size(); start += kBatch) {
     const size_t end = std::min(nodes.size(), start + kBatch);
     std::vector<double> t(end - start);
     ceres::Problem problem;
     size_t in_problem = 0;
+    double max_scale = 0.0;
     for (size_t k = start; k < end; ++k) {
       Node& n = nodes[k];
       double& x = t[k - start];
@@ -219,15 +241,16 @@ void solve_nodes(const Path& path, std::vector<Node>& nodes, const ArcLengthOpti
       if (std::abs(node_distance(path, n, x) - n.target) <= 1e-3 * tol_abs) continue;
       ++in_problem;
       const double scale = std::max(std::abs(n.target - n.s_ref), tol_abs);
+      max_scale = std::max(max_scale, scale);
       problem.AddResidualBlock(new InverseResidual(&path, n, scale), nullptr, &x);
-      if (n.t_hi > n.t_lo) {
-        problem.SetParameterLowerBound(&x, 0, n.t_lo);
-        problem.SetParameterUpperBound(&x, 0, n.t_hi);
-      } else {
-        problem.SetParameterBlockConstant(&x);
-      }
+      if (!(n.t_hi > n.t_lo)) problem.SetParameterBlockConstant(&x);
     }
     if (in_problem > 0) {
+      // Every |S(t) - s_k| = |r_k|·scale_k is within the nodes' tolerance once the cost
+      // ½Σr² is below ½(0.01·tol / max scale)²: stop there rather than iterate until the steps
+      // vanish (Newton from close guesses gets there in an iteration or two).
+      const double r_max = 0.01 * tol_abs / max_scale;
+      converged.cost_threshold = 0.5 * r_max * r_max;
       ceres::Solver::Summary summary;
       ceres::Solve(so, &problem, &summary);
       stats->iterations += static_cast<int>(summary.iterations.size());
@@ -275,32 +298,48 @@ double eval(const std::array<double, kNodes>& c, double x) {
   return r;
 }
 
+// t(s) on a piece through the forward points (S(t_k), t_k) at its Chebyshev–Lobatto parameters
+// t_k, in barycentric form (Berrut and Trefethen, "Barycentric Lagrange Interpolation", 2004).
+class ForwardInterpolant {
+ public:
+  ForwardInterpolant(const Piece& p, const SpeedSeries& series) {
+    for (int k = 0; k < kNodes; ++k) {
+      t_[k] = p.t_lo + 0.5 * (node_x()[k] + 1.0) * (p.t_hi - p.t_lo);
+      s_[k] = p.s_lo + series.integral(t_[k]);
+    }
+    for (int i = 0; i < kNodes; ++i) {
+      double prod = 1.0;
+      for (int j = 0; j < kNodes; ++j)
+        if (j != i) prod *= s_[i] - s_[j];
+      w_[i] = 1.0 / prod;
+    }
+  }
+  double operator()(double s) const {
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < kNodes; ++i) {
+      const double d = s - s_[i];
+      if (d == 0.0) return t_[i];
+      const double c = w_[i] / d;
+      num += c * t_[i];
+      den += c;
+    }
+    return num / den;
+  }
+
+ private:
+  std::array<double, kNodes> s_{}, t_{}, w_{};
+};
+
 // Adds the interior-node solves of a piece whose end parameters are known. With a series, the
-// initial guesses interpolate t(s) through the points (S(t_k), t_k) at the Chebyshev–Lobatto
-// parameters t_k (forward evaluations, no solve); without one, they come from the cubic Hermite
-// interpolant with end slopes dt/ds = 1/|B'|, limited to stay monotone (Fritsch–Carlson).
+// initial guesses come from the forward interpolant (no solve); without one, from the cubic
+// Hermite interpolant with end slopes dt/ds = 1/|B'|, limited to stay monotone (Fritsch–Carlson).
 void add_interior_nodes(const Path& path, Piece& p, const SpeedSeries* series,
                         std::vector<Node>& nodes) {
   p.t[0] = p.t_lo;
   p.t[kNodes - 1] = p.t_hi;
   const double w = p.s_hi - p.s_lo, dt = p.t_hi - p.t_lo;
-  std::array<double, kNodes> fs{}, ft{};
-  if (series) {
-    for (int k = 0; k < kNodes; ++k) {
-      ft[k] = p.t_lo + 0.5 * (node_x()[k] + 1.0) * dt;
-      fs[k] = p.s_lo + series->integral(ft[k]);
-    }
-  }
-  const auto interpolate = [&](double s) {  // Lagrange through (fs, ft).
-    double sum = 0.0;
-    for (int i = 0; i < kNodes; ++i) {
-      double l = 1.0;
-      for (int j = 0; j < kNodes; ++j)
-        if (j != i) l *= (s - fs[j]) / (fs[i] - fs[j]);
-      sum += l * ft[i];
-    }
-    return sum;
-  };
+  std::optional<ForwardInterpolant> forward;
+  if (series) forward.emplace(p, *series);
   const double secant = w > 0.0 ? dt / w : 0.0;
   const auto slope = [&](double t) {
     const double v = segment_speed(path, p.segment, t);
@@ -310,8 +349,8 @@ void add_interior_nodes(const Path& path, Piece& p, const SpeedSeries* series,
   for (int k = 1; k < kNodes - 1; ++k) {
     const double s = node_s(p, k);
     double guess;
-    if (series) {
-      guess = interpolate(s);
+    if (forward) {
+      guess = (*forward)(s);
     } else {
       const double f = w > 0.0 ? (s - p.s_lo) / w : 0.0;
       const double h00 = (1 + 2 * f) * (1 - f) * (1 - f), h10 = f * (1 - f) * (1 - f);
@@ -323,16 +362,58 @@ void add_interior_nodes(const Path& path, Piece& p, const SpeedSeries* series,
   }
 }
 
+// What a piece may be split into before any solve.
+struct SplitLimits {
+  double tol_abs, total;
+  int max_depth;
+};
+
+bool too_small(const Piece& p, double total) {
+  return (p.s_hi - p.s_lo) <= 1e-14 * total || p.t_hi - p.t_lo <= 1e-15;
+}
+
 // Fits a series for every piece (where it resolves the speed) and adds their interior nodes.
+// A piece whose forward interpolant already misses t(s) between its points by more than the
+// tolerance (an estimate of the degree-7 inverse's own error, from series evaluations only)
+// is halved in t first, as the verification pass would after solving it: its solves and
+// checks are saved. The verification still decides.
 void add_all_interior_nodes(const Path& path, std::vector<Piece>& pieces,
                             std::vector<SpeedSeries>& series, double tolerance,
-                            std::vector<Node>& nodes) {
-  series.assign(pieces.size(), SpeedSeries());
-  for (size_t k = 0; k < pieces.size(); ++k) {
-    Piece& p = pieces[k];
-    const bool ok = series[k].fit(path, p.segment, p.t_lo, p.t_hi, tolerance);
-    add_interior_nodes(path, p, ok ? &series[k] : nullptr, nodes);
+                            const SplitLimits& limits, std::vector<Node>& nodes) {
+  std::vector<Piece> work(pieces.rbegin(), pieces.rend()), ready;
+  std::vector<SpeedSeries> fitted;
+  std::vector<char> has_series;
+  ready.reserve(pieces.size());
+  while (!work.empty()) {
+    Piece p = work.back();
+    work.pop_back();
+    SpeedSeries fit;
+    const bool ok = fit.fit(path, p.segment, p.t_lo, p.t_hi, tolerance);
+    if (ok && p.depth < limits.max_depth && !too_small(p, limits.total)) {
+      const ForwardInterpolant forward(p, fit);
+      double worst = 0.0;
+      for (int k = 0; k + 1 < kNodes; ++k) {
+        const double x = 0.5 * (node_x()[k] + node_x()[k + 1]);
+        const double t = p.t_lo + 0.5 * (x + 1.0) * (p.t_hi - p.t_lo);
+        const double miss = std::abs(forward(p.s_lo + fit.integral(t)) - t);
+        worst = std::max(worst, miss * segment_speed(path, p.segment, t));
+      }
+      if (worst > limits.tol_abs) {  // NaN (a stalled speed) keeps the piece.
+        const double t_mid = 0.5 * (p.t_lo + p.t_hi);
+        const double s_mid = std::clamp(p.s_lo + fit.integral(t_mid), p.s_lo, p.s_hi);
+        work.push_back({p.segment, s_mid, p.s_hi, t_mid, p.t_hi, {}, p.depth + 1});
+        work.push_back({p.segment, p.s_lo, s_mid, p.t_lo, t_mid, {}, p.depth + 1});
+        continue;
+      }
+    }
+    ready.push_back(p);
+    fitted.push_back(fit);
+    has_series.push_back(ok);
   }
+  pieces = std::move(ready);
+  series = std::move(fitted);
+  for (size_t k = 0; k < pieces.size(); ++k)
+    add_interior_nodes(path, pieces[k], has_series[k] ? &series[k] : nullptr, nodes);
 }
 
 // The largest |S(t(s)) - s| between the nodes; infinity when t(s) is not increasing there.
@@ -371,7 +452,8 @@ RefineResult refine(const Path& path, const std::vector<double>& seg_len, int lo
       if (seg_len[i] > 0.0) active.push_back({i, 0.0, seg_len[i], 0.0, 1.0});
     std::vector<Node> nodes;
     std::vector<SpeedSeries> series;
-    add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
+    const SplitLimits limits{tol_abs, total, options.max_refinements};
+    add_all_interior_nodes(path, active, series, quadrature_tolerance, limits, nodes);
     solve_nodes(path, nodes, options, tol_abs, &out.stats);
     for (int round = 0; !active.empty(); ++round) {
       std::vector<Piece> failed;
@@ -379,8 +461,7 @@ RefineResult refine(const Path& path, const std::vector<double>& seg_len, int lo
         // No query can miss by more than the piece's own width in s: that bounds pieces too
         // small to measure (a segment of length 1e-25 next to ones of length 1).
         p.error = std::min(measure(path, p), p.s_hi - p.s_lo);
-        const bool too_small = (p.s_hi - p.s_lo) <= 1e-14 * total || p.t_hi - p.t_lo <= 1e-15;
-        if (p.error <= tol_abs || round >= options.max_refinements || too_small) {
+        if (p.error <= tol_abs || p.depth >= options.max_refinements || too_small(p, total)) {
           out.done.push_back(p);
         } else {
           failed.push_back(p);
@@ -403,7 +484,7 @@ RefineResult refine(const Path& path, const std::vector<double>& seg_len, int lo
         active.push_back({p.segment, s_mid, p.s_hi, t_mid, p.t_hi, {}, p.depth + 1});
       }
       nodes.clear();
-      add_all_interior_nodes(path, active, series, quadrature_tolerance, nodes);
+      add_all_interior_nodes(path, active, series, quadrature_tolerance, limits, nodes);
       solve_nodes(path, nodes, options, tol_abs, &out.stats);
     }
   } catch (const std::exception& e) {

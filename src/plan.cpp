@@ -1,7 +1,9 @@
 // The build pipeline: document → path → samples.
 #include "flightpath/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "flightpath/arc_length.hpp"
 #include "flightpath/frames.hpp"
@@ -82,6 +84,30 @@ Result<Plan> build_plan(const Document& doc) {
 
 namespace {
 
+// fill_samples_at_distances, split over worker threads for large counts: each sample is
+// independent, and each thread's run of s stays sorted (O(1) lookups).
+void fill_in_parallel(const ArcLengthMap& map, Samples* out) {
+  const size_t n = out->s.size();
+  out->u.resize(n);
+  out->position.resize(n);
+  out->tangent.resize(n);
+  out->curvature.resize(n);
+  const auto run = [&](size_t lo, size_t hi) {
+    samples_at_distances(map, Span<const double>(out->s.data() + lo, hi - lo),
+                         Span<double>(out->u.data() + lo, hi - lo),
+                         Span<Vec3>(out->position.data() + lo, hi - lo),
+                         Span<Vec3>(out->tangent.data() + lo, hi - lo),
+                         Span<double>(out->curvature.data() + lo, hi - lo));
+  };
+  const size_t workers =
+      n < (1u << 16) ? 1 : std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w)
+    threads.emplace_back(run, n * w / workers, n * (w + 1) / workers);
+  run(0, n / workers);
+  for (std::thread& t : threads) t.join();
+}
+
 // Parameter and arc-length sampling (no timing, no frames).
 Result<Samples> sample_geometry(const Plan& plan, const SamplingOptions& sampling,
                                 long long max_samples, const ArcLengthMap* map) {
@@ -124,7 +150,7 @@ Result<Samples> sample_geometry(const Plan& plan, const SamplingOptions& samplin
               length * static_cast<double>(k) / static_cast<double>(count - 1);
         out.s.back() = length;
       }
-      fill_samples_at_distances(*map, &out);
+      fill_in_parallel(*map, &out);
       return out;
     }
     case SamplingOptions::Mode::kTime:
@@ -188,7 +214,7 @@ Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
     if (out.time.back() < duration) out.time.push_back(duration);
     out.s.resize(out.time.size());
     for (size_t k = 0; k < out.time.size(); ++k) out.s[k] = plan.timeline->distance_at(out.time[k]);
-    fill_samples_at_distances(*map, &out);
+    fill_in_parallel(*map, &out);
   } else {
     Result<Samples> base = sample_geometry(plan, sampling, max_samples, map ? &*map : nullptr);
     if (!base) return base.error();

@@ -1,6 +1,8 @@
 // Sampling a path at given parameters.
 #include "flightpath/sampling.hpp"
 
+#include <algorithm>
+
 #include "flightpath/arc_length.hpp"
 
 namespace flightpath {
@@ -27,20 +29,28 @@ void fill_samples_at_parameters(const Path& path, Samples* samples) {
   }
 }
 
+void samples_at_distances(const ArcLengthMap& map, Span<const double> s, Span<double> u,
+                          Span<Vec3> position, Span<Vec3> tangent,
+                          Span<double> curvature) noexcept {
+  const size_t n =
+      std::min({s.size(), u.size(), position.size(), tangent.size(), curvature.size()});
+  map.parameters_at(Span<const double>(s.data(), n), Span<double>(u.data(), n));
+  const Path& path = map.path();
+  for (size_t k = 0; k < n; ++k) {
+    position[k] = path.position(u[k]);
+    tangent[k] = path.tangent(u[k]);
+    curvature[k] = path.curvature(u[k]);
+  }
+}
+
 void fill_samples_at_distances(const ArcLengthMap& map, Samples* samples) {
   const size_t n = samples->s.size();
   samples->u.resize(n);
-  map.parameters_at(samples->s, samples->u);
   samples->position.resize(n);
   samples->tangent.resize(n);
   samples->curvature.resize(n);
-  const Path& path = map.path();
-  for (size_t k = 0; k < n; ++k) {
-    const double u = samples->u[k];
-    samples->position[k] = path.position(u);
-    samples->tangent[k] = path.tangent(u);
-    samples->curvature[k] = path.curvature(u);
-  }
+  samples_at_distances(map, samples->s, samples->u, samples->position, samples->tangent,
+                       samples->curvature);
 }
 
 Samples sample_by_parameter(const Path& path, int per_segment) {

@@ -28,6 +28,8 @@ flightpath_test(runtime_alloc_test)
 flightpath_test(cli_test)
 flightpath_test(bad_input_test)
 flightpath_test(property_test)
+flightpath_test(block_writer_test)
+target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Each public header compiles on its own.
 file(GLOB _fp_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/flightpath/*.hpp)

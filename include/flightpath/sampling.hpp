@@ -8,6 +8,7 @@
 
 #include "flightpath/arc_length.hpp"
 #include "flightpath/path.hpp"
+#include "flightpath/span.hpp"
 
 namespace flightpath {
 
@@ -38,5 +39,11 @@ void fill_samples_at_parameters(const Path& path, Samples* samples);
 /// Fills every field of `samples` from its `s` (non-decreasing distances in [0, L]): u through
 /// the map, then position, tangent, curvature. Allocates the result arrays.
 void fill_samples_at_distances(const ArcLengthMap& map, Samples* samples);
+
+/// The allocation-free batch form over spans of equal size, for callers that split the work
+/// (an engine's job system, the plan's worker threads): u through the map for each s (sorted
+/// runs are fastest), then position, tangent and curvature at u.
+void samples_at_distances(const ArcLengthMap& map, Span<const double> s, Span<double> u,
+                          Span<Vec3> position, Span<Vec3> tangent, Span<double> curvature) noexcept;
 
 }  // namespace flightpath

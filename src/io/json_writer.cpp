@@ -1,30 +1,29 @@
 // The JSON output document, written straight to the stream in chunks (no document tree).
 #include <ostream>
 
+#include "flightpath/arc_length.hpp"
 #include "flightpath/writers.hpp"
+#include "io/block_writer.hpp"
 #include "io/number_format.hpp"
 
 namespace flightpath {
 namespace {
 
-// Appends to a buffer and hands it to the stream every 64 KiB, so memory stays flat however
-// many samples there are.
-class ChunkedWriter {
+constexpr size_t kRowsPerBlock = 4096;
+
+// Appends JSON text to a string.
+class Text {
  public:
-  ChunkedWriter(std::ostream& out, int precision) : out_(out), precision_(precision) {
-    buf_.reserve(kChunk + 4096);
-  }
-  ~ChunkedWriter() { flush(); }
-  ChunkedWriter& raw(std::string_view s) {
+  Text(std::string& buf, int precision) : buf_(buf), precision_(precision) {}
+  Text& raw(std::string_view s) {
     buf_.append(s);
-    maybe_flush();
     return *this;
   }
-  ChunkedWriter& num(double v) {
+  Text& num(double v) {
     append_number(buf_, v, precision_);
     return *this;
   }
-  ChunkedWriter& vec(const Vec3& p) {
+  Text& vec(const Vec3& p) {
     buf_ += '[';
     num(p.x());
     buf_ += ',';
@@ -34,20 +33,84 @@ class ChunkedWriter {
     buf_ += ']';
     return *this;
   }
+
+ protected:
+  std::string& buf_;
+  int precision_;
+};
+
+// Text handed to the stream every 64 KiB, so memory stays flat however long the document.
+class ChunkedWriter : public Text {
+ public:
+  ChunkedWriter(std::ostream& out, int precision) : Text(own_, precision), out_(out) {
+    own_.reserve(kChunk + 4096);
+  }
+  ~ChunkedWriter() { flush(); }
+  ChunkedWriter& raw(std::string_view s) {
+    Text::raw(s);
+    if (own_.size() >= kChunk) flush();
+    return *this;
+  }
   void flush() {
-    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-    buf_.clear();
+    out_.write(own_.data(), static_cast<std::streamsize>(own_.size()));
+    own_.clear();
   }
 
  private:
   static constexpr size_t kChunk = 1 << 16;
-  void maybe_flush() {
-    if (buf_.size() >= kChunk) flush();
-  }
   std::ostream& out_;
-  int precision_;
-  std::string buf_;
+  std::string own_;
 };
+
+// One row at a time into a stack buffer (at most 16 numbers and 150 characters of names).
+void format_samples(const Samples& samples, size_t first, size_t last, int precision,
+                    std::string& buf) {
+  char row[16 * kMaxNumberChars + 256];
+  const auto vec = [precision](char* p, const Vec3& v) {
+    *p++ = '[';
+    p = put_number(p, v.x(), precision);
+    *p++ = ',';
+    p = put_number(p, v.y(), precision);
+    *p++ = ',';
+    p = put_number(p, v.z(), precision);
+    *p++ = ']';
+    return p;
+  };
+  for (size_t k = first; k < last; ++k) {
+    char* p = row;
+    if (k) *p++ = ',';
+    p = put(p, "\n{\"u\":");
+    p = put_number(p, samples.u[k], precision);
+    p = put(p, ",\"s\":");
+    p = put_number(p, samples.s[k], precision);
+    if (k < samples.time.size()) {
+      p = put(p, ",\"time\":");
+      p = put_number(p, samples.time[k], precision);
+      p = put(p, ",\"speed\":");
+      p = put_number(p, samples.speed[k], precision);
+      p = put(p, ",\"acceleration\":");
+      p = put_number(p, samples.acceleration[k], precision);
+    }
+    p = vec(put(p, ",\"position\":"), samples.position[k]);
+    p = vec(put(p, ",\"tangent\":"), samples.tangent[k]);
+    p = put(p, ",\"curvature\":");
+    p = put_number(p, samples.curvature[k], precision);
+    if (k < samples.orientation.size()) {
+      const Eigen::Quaterniond& q = samples.orientation[k];
+      p = put(p, ",\"orientation\":[");
+      p = put_number(p, q.x(), precision);
+      *p++ = ',';
+      p = put_number(p, q.y(), precision);
+      *p++ = ',';
+      p = put_number(p, q.z(), precision);
+      *p++ = ',';
+      p = put_number(p, q.w(), precision);
+      *p++ = ']';
+    }
+    *p++ = '}';
+    buf.append(row, static_cast<size_t>(p - row));
+  }
+}
 
 }  // namespace
 
@@ -76,27 +139,18 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
       if (k) w.raw(",");
       w.vec(pts[k]);
     }
-    w.raw("],\"length\":").num(plan.segment_length[static_cast<size_t>(i)]).raw("}");
+    // A hand-made Plan may lack the lengths build_plan fills in.
+    const size_t at = static_cast<size_t>(i);
+    const double length = at < plan.segment_length.size() ? plan.segment_length[at]
+                                                          : segment_arc_length(*plan.path, i);
+    w.raw("],\"length\":").num(length).raw("}");
   }
   w.raw("],\n\"samples\":[");
-  for (size_t k = 0; k < samples.size(); ++k) {
-    w.raw(k ? ",\n{\"u\":" : "\n{\"u\":").num(samples.u[k]);
-    w.raw(",\"s\":").num(samples.s[k]);
-    if (k < samples.time.size()) {
-      w.raw(",\"time\":").num(samples.time[k]);
-      w.raw(",\"speed\":").num(samples.speed[k]);
-      w.raw(",\"acceleration\":").num(samples.acceleration[k]);
-    }
-    w.raw(",\"position\":").vec(samples.position[k]);
-    w.raw(",\"tangent\":").vec(samples.tangent[k]);
-    w.raw(",\"curvature\":").num(samples.curvature[k]);
-    if (k < samples.orientation.size()) {
-      const Eigen::Quaterniond& q = samples.orientation[k];
-      w.raw(",\"orientation\":[").num(q.x()).raw(",").num(q.y()).raw(",").num(q.z());
-      w.raw(",").num(q.w()).raw("]");
-    }
-    w.raw("}");
-  }
+  w.flush();
+  detail::write_rows(out, samples.size(), kRowsPerBlock,
+                     [&](size_t first, size_t last, std::string& buf) {
+                       format_samples(samples, first, last, options.precision, buf);
+                     });
   w.raw("]}\n");
 }
 

@@ -1,0 +1,22 @@
+// Formatting many rows of text on worker threads while the caller's thread writes them, in
+// order. Shortest round-trip number formatting dominates writing 10^6 samples; it is
+// independent per row, so blocks of rows are formatted in parallel and written as they finish.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace flightpath::detail {
+
+/// Appends the text of rows [first, last) to `out`. Called concurrently for distinct ranges.
+using FormatRows = std::function<void(std::size_t first, std::size_t last, std::string& out)>;
+
+/// Writes rows [0, count) to `out` in blocks of `block` rows, formatted by `format` on up to
+/// hardware_concurrency() threads; memory stays bounded by a window of a few blocks per thread.
+/// Small counts are formatted on the calling thread. An exception thrown by `format` is
+/// rethrown here after the workers stop.
+void write_rows(std::ostream& out, std::size_t count, std::size_t block, const FormatRows& format);
+
+}  // namespace flightpath::detail
