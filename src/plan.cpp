@@ -82,146 +82,191 @@ Result<Plan> build_plan(const Document& doc) {
   return plan;
 }
 
-namespace {
-
-// fill_samples_at_distances, split over worker threads for large counts: each sample is
-// independent, and each thread's run of s stays sorted (O(1) lookups).
-void fill_in_parallel(const ArcLengthMap& map, Samples* out) {
-  const size_t n = out->s.size();
-  out->u.resize(n);
-  out->position.resize(n);
-  out->tangent.resize(n);
-  out->curvature.resize(n);
-  const auto run = [&](size_t lo, size_t hi) {
-    samples_at_distances(map, Span<const double>(out->s.data() + lo, hi - lo),
-                         Span<double>(out->u.data() + lo, hi - lo),
-                         Span<Vec3>(out->position.data() + lo, hi - lo),
-                         Span<Vec3>(out->tangent.data() + lo, hi - lo),
-                         Span<double>(out->curvature.data() + lo, hi - lo));
+Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& sampling,
+                                      long long max_samples, ArcLengthReport* report) {
+  PlanSampler out;
+  out.plan_ = &plan;
+  out.mode_ = sampling.mode;
+  const auto too_many = [&](const char* where, const std::string& what) {
+    return Error{ErrorCode::kLimitExceeded, where,
+                 what + " gives more than the limit of " + std::to_string(max_samples) +
+                     " samples (raise it with --max-samples)"};
   };
-  const size_t workers =
-      n < (1u << 16) ? 1 : std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
-  std::vector<std::thread> threads;
-  for (size_t w = 1; w < workers; ++w)
-    threads.emplace_back(run, n * w / workers, n * (w + 1) / workers);
-  run(0, n / workers);
-  for (std::thread& t : threads) t.join();
-}
-
-// Parameter and arc-length sampling (no timing, no frames).
-Result<Samples> sample_geometry(const Plan& plan, const SamplingOptions& sampling,
-                                long long max_samples, const ArcLengthMap* map) {
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
+      out.per_segment_ = std::max(1, sampling.per_segment);
       const long long count =
-          static_cast<long long>(plan.path->segment_count()) * sampling.per_segment + 1;
+          static_cast<long long>(plan.path->segment_count()) * out.per_segment_ + 1;
       if (count > max_samples)
-        return Error{ErrorCode::kLimitExceeded, "/sampling/per_segment",
-                     "the request gives " + std::to_string(count) +
-                         " samples, more than the limit of " + std::to_string(max_samples) +
-                         " (raise it with --max-samples)"};
-      return sample_by_parameter(*plan.path, sampling.per_segment);
+        return too_many("/sampling/per_segment",
+                        "the request for " + std::to_string(count) + " samples");
+      out.count_ = static_cast<size_t>(count);
+      break;
     }
-    case SamplingOptions::Mode::kArcLength: {
+    case SamplingOptions::Mode::kArcLength:
       // s_k = k·L/(N-1) with `count`; s_k = k·d for k·d ≤ L and then L with `spacing`.
-      const double length = plan.length;
-      Samples out;
       if (sampling.spacing) {
         const double d = *sampling.spacing;
-        const double steps = std::floor(length / d);
+        const double steps = std::floor(plan.length / d);
         if (steps + 2 > static_cast<double>(max_samples))
-          return Error{ErrorCode::kLimitExceeded, "/sampling/spacing",
-                       "spacing " + std::to_string(d) + " over a length of " +
-                           std::to_string(length) + " gives more than the limit of " +
-                           std::to_string(max_samples) + " samples (raise it with --max-samples)"};
-        const size_t k_max = static_cast<size_t>(steps);
-        out.s.reserve(k_max + 2);
-        for (size_t k = 0; k <= k_max; ++k) out.s.push_back(std::min(k * d, length));
-        if (out.s.back() < length) out.s.push_back(length);
+          return too_many(
+              "/sampling/spacing",
+              "spacing " + std::to_string(d) + " over a length of " + std::to_string(plan.length));
+        out.spacing_ = d;
+        out.count_ = static_cast<size_t>(steps) + 1;
+        if (static_cast<double>(out.count_ - 1) * d < plan.length) ++out.count_;
       } else {
         const long long count = sampling.count.value_or(100);
         if (count > max_samples)
           return Error{ErrorCode::kLimitExceeded, "/sampling/count",
                        "expected at most " + std::to_string(max_samples) + " samples, got " +
                            std::to_string(count) + " (raise the limit with --max-samples)"};
-        out.s.resize(static_cast<size_t>(count));
-        for (long long k = 0; k < count; ++k)
-          out.s[static_cast<size_t>(k)] =
-              length * static_cast<double>(k) / static_cast<double>(count - 1);
-        out.s.back() = length;
+        out.count_ = static_cast<size_t>(std::max(1LL, count));
       }
-      fill_in_parallel(*map, &out);
-      return out;
-    }
-    case SamplingOptions::Mode::kTime:
       break;
+    case SamplingOptions::Mode::kTime: {
+      if (!plan.timeline)
+        return Error{ErrorCode::kInvalidInput, "/sampling/mode",
+                     "\"time\" sampling needs a timed path (\"timing\" or keyframe times)"};
+      out.fps_ = sampling.fps.value_or(30.0);
+      const double duration = plan.timeline->duration();
+      const double frames = std::floor(duration * out.fps_ + 1e-9);
+      if (frames + 2 > static_cast<double>(max_samples))
+        return too_many("/sampling/fps", "the request");
+      // t_k = k/fps up to the duration, the end included.
+      out.count_ = static_cast<size_t>(frames) + 1;
+      if (std::min(static_cast<double>(out.count_ - 1) / out.fps_, duration) < duration)
+        ++out.count_;
+      break;
+    }
+    default:
+      return Error{ErrorCode::kInternal, "/sampling/mode", "unknown sampling mode"};
   }
-  return Error{ErrorCode::kInternal, "/sampling/mode", "unknown sampling mode"};
+  if (sampling.mode != SamplingOptions::Mode::kParameter ||
+      plan.frames.mode != FrameOptions::Mode::kNone) {
+    Result<ArcLengthMap> m = build_arc_length_map(plan.path, {}, report);
+    if (!m) return m.error();
+    out.map_ = std::make_shared<const ArcLengthMap>(std::move(m).value());
+  }
+  return out;
 }
 
-// Times, speeds, accelerations and orientations of samples whose s and u are known.
-Result<bool> finish_samples(const Plan& plan, const ArcLengthMap* map, Samples* out) {
-  if (plan.timeline) {
-    const Timeline& tl = *plan.timeline;
-    const size_t n = out->s.size();
-    if (out->time.size() != n) {
-      out->time.resize(n);
-      for (size_t k = 0; k < n; ++k) out->time[k] = tl.time_at_distance(out->s[k]);
+void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const {
+  const Plan& plan = *plan_;
+  const Path& path = *plan.path;
+  const size_t n = last - first;
+  const double length = plan.length;
+  const bool timed = plan.timeline.has_value();
+  // The driving value of each sample: u (parameter sampling), s, or time.
+  switch (mode_) {
+    case SamplingOptions::Mode::kParameter:
+      for (size_t k = 0; k < n; ++k) {
+        const size_t g = first + k;
+        const size_t seg = g / static_cast<size_t>(per_segment_);
+        out->u[at + k] =
+            seg >= static_cast<size_t>(path.segment_count())
+                ? path.u_max()
+                : static_cast<double>(seg) +
+                      static_cast<double>(g % static_cast<size_t>(per_segment_)) / per_segment_;
+      }
+      break;
+    case SamplingOptions::Mode::kArcLength:
+      for (size_t k = 0; k < n; ++k) {
+        const size_t g = first + k;
+        double s;
+        if (spacing_)
+          s = std::min(static_cast<double>(g) * *spacing_, length);
+        else
+          s = count_ > 1 ? length * static_cast<double>(g) / static_cast<double>(count_ - 1)
+                         : length;
+        out->s[at + k] = g + 1 == count_ ? length : s;
+      }
+      break;
+    case SamplingOptions::Mode::kTime: {
+      const double duration = plan.timeline->duration();
+      for (size_t k = 0; k < n; ++k) {
+        const size_t g = first + k;
+        const double t =
+            g + 1 == count_ ? duration : std::min(static_cast<double>(g) / fps_, duration);
+        out->time[at + k] = t;
+        out->s[at + k] = plan.timeline->distance_at(t);
+      }
+      break;
     }
-    out->speed.resize(n);
-    out->acceleration.resize(n);
-    for (size_t k = 0; k < n; ++k) {
+  }
+  if (mode_ == SamplingOptions::Mode::kParameter) {
+    for (size_t k = at; k < at + n; ++k) {
+      const double u = out->u[k];
+      int i;
+      double t;
+      path.locate(u, &i, &t);
+      out->s[k] = plan.segment_start[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t);
+      out->position[k] = path.position(u);
+      out->tangent[k] = path.tangent(u);
+      out->curvature[k] = path.curvature(u);
+    }
+  } else {
+    samples_at_distances(
+        *map_, Span<const double>(out->s.data() + at, n), Span<double>(out->u.data() + at, n),
+        Span<Vec3>(out->position.data() + at, n), Span<Vec3>(out->tangent.data() + at, n),
+        Span<double>(out->curvature.data() + at, n));
+  }
+  if (timed) {
+    const Timeline& tl = *plan.timeline;
+    for (size_t k = at; k < at + n; ++k) {
+      if (mode_ != SamplingOptions::Mode::kTime) out->time[k] = tl.time_at_distance(out->s[k]);
       out->speed[k] = tl.speed_at(out->time[k]);
       out->acceleration[k] = tl.acceleration_at(out->time[k]);
     }
   }
-  if (plan.frames.mode != FrameOptions::Mode::kNone) {
-    Result<std::vector<Eigen::Quaterniond>> q = compute_orientations(
-        *map, out->s, out->speed, plan.keyframe_s, plan.keyframe_roll, plan.frames);
-    if (!q) return q.error();
-    out->orientation = std::move(q).value();
-  }
-  return true;
+}
+
+namespace {
+
+void resize_samples(Samples* out, size_t n, bool timed) {
+  out->u.resize(n);
+  out->s.resize(n);
+  out->position.resize(n);
+  out->tangent.resize(n);
+  out->curvature.resize(n);
+  out->time.resize(timed ? n : 0);
+  out->speed.resize(timed ? n : 0);
+  out->acceleration.resize(timed ? n : 0);
+  out->orientation.clear();
 }
 
 }  // namespace
 
+void PlanSampler::sample(size_t first, size_t last, Samples* out) const {
+  last = std::min(last, count_);
+  first = std::min(first, last);
+  resize_samples(out, last - first, plan_->timeline.has_value());
+  fill(first, last, out, 0);
+}
+
 Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
                             long long max_samples, ArcLengthReport* report) {
-  const bool needs_map = sampling.mode != SamplingOptions::Mode::kParameter ||
-                         plan.frames.mode != FrameOptions::Mode::kNone;
-  std::optional<ArcLengthMap> map;
-  if (needs_map) {
-    Result<ArcLengthMap> m = build_arc_length_map(plan.path, {}, report);
-    if (!m) return m.error();
-    map = std::move(m).value();
-  }
+  Result<PlanSampler> made = make_plan_sampler(plan, sampling, max_samples, report);
+  if (!made) return made.error();
+  const PlanSampler& sampler = made.value();
+  const size_t n = sampler.size();
   Samples out;
-  if (sampling.mode == SamplingOptions::Mode::kTime) {
-    if (!plan.timeline)
-      return Error{ErrorCode::kInvalidInput, "/sampling/mode",
-                   "\"time\" sampling needs a timed path (\"timing\" or keyframe times)"};
-    const double fps = sampling.fps.value_or(30.0);
-    const double duration = plan.timeline->duration();
-    const double frames = std::floor(duration * fps + 1e-9);
-    if (frames + 2 > static_cast<double>(max_samples))
-      return Error{ErrorCode::kLimitExceeded, "/sampling/fps",
-                   "the request gives more than the limit of " + std::to_string(max_samples) +
-                       " samples (raise it with --max-samples)"};
-    // t_k = k/fps up to the duration, the end included.
-    for (size_t k = 0; k <= static_cast<size_t>(frames); ++k)
-      out.time.push_back(std::min(static_cast<double>(k) / fps, duration));
-    if (out.time.back() < duration) out.time.push_back(duration);
-    out.s.resize(out.time.size());
-    for (size_t k = 0; k < out.time.size(); ++k) out.s[k] = plan.timeline->distance_at(out.time[k]);
-    fill_in_parallel(*map, &out);
-  } else {
-    Result<Samples> base = sample_geometry(plan, sampling, max_samples, map ? &*map : nullptr);
-    if (!base) return base.error();
-    out = std::move(base).value();
+  resize_samples(&out, n, plan.timeline.has_value());
+  // Each sample is independent: large counts are split over worker threads.
+  const size_t workers =
+      n < (1u << 16) ? 1 : std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
+  const auto run = [&](size_t lo, size_t hi) { sampler.fill(lo, hi, &out, lo); };
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w)
+    threads.emplace_back(run, n * w / workers, n * (w + 1) / workers);
+  run(0, n / workers);
+  for (std::thread& t : threads) t.join();
+  if (plan.frames.mode != FrameOptions::Mode::kNone) {
+    Result<std::vector<Eigen::Quaterniond>> q = compute_orientations(
+        *sampler.map_, out.s, out.speed, plan.keyframe_s, plan.keyframe_roll, plan.frames);
+    if (!q) return q.error();
+    out.orientation = std::move(q).value();
   }
-  Result<bool> done = finish_samples(plan, map ? &*map : nullptr, &out);
-  if (!done) return done.error();
   return out;
 }
 

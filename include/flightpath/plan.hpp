@@ -36,6 +36,43 @@ struct Plan {
 /// document, or a feature this version does not support), kLimitExceeded.
 Result<Plan> build_plan(const Document& document);
 
+/// The samples a document's `sampling` asks for, produced by range in any order (build half):
+/// what sample_plan fills, without holding them all, for writers that stream. Orientations are
+/// not produced here (rotation-minimizing and banked frames propagate along the samples); use
+/// sample_plan when the plan has frames. The plan must outlive the sampler.
+class PlanSampler {
+ public:
+  std::size_t size() const noexcept { return count_; }
+  /// Whether samples carry time, speed and acceleration.
+  bool timed() const noexcept { return plan_ && plan_->timeline.has_value(); }
+  /// Samples [first, last) into `out` (resized; `time`, `speed` and `acceleration` when the
+  /// plan is timed). Thread-safe: distinct threads may sample distinct ranges.
+  void sample(std::size_t first, std::size_t last, Samples* out) const;
+  /// The arc-length map built for the sampling (null for parameter sampling without frames).
+  const ArcLengthMap* map() const noexcept { return map_.get(); }
+
+ private:
+  friend Result<PlanSampler> make_plan_sampler(const Plan&, const SamplingOptions&, long long,
+                                               ArcLengthReport*);
+  friend Result<Samples> sample_plan(const Plan&, const SamplingOptions&, long long,
+                                     ArcLengthReport*);
+  // Writes samples [first, last) at out[at..] (arrays already sized).
+  void fill(std::size_t first, std::size_t last, Samples* out, std::size_t at) const;
+  const Plan* plan_ = nullptr;
+  std::shared_ptr<const ArcLengthMap> map_;
+  SamplingOptions::Mode mode_ = SamplingOptions::Mode::kParameter;
+  std::size_t count_ = 0;
+  int per_segment_ = 1;
+  std::optional<double> spacing_;
+  double fps_ = 30.0;
+};
+
+/// Validates the sampling request against `max_samples` (kLimitExceeded beyond it; kInvalidInput
+/// for time sampling of an untimed path) and builds the ArcLengthMap it needs, filling `report`
+/// (not owned; may be null).
+Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& sampling,
+                                      long long max_samples, ArcLengthReport* report = nullptr);
+
 /// Samples the plan as the document's `sampling` asks. `max_samples` bounds the count
 /// (kLimitExceeded beyond it). Arc-length sampling builds the plan's ArcLengthMap and fills
 /// `report` (not owned; may be null).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flightpath/bezier_surface.hpp"
+#include "flightpath/error.hpp"
 #include "flightpath/plan.hpp"
 #include "flightpath/sampling.hpp"
 
@@ -20,10 +21,20 @@ struct WriteOptions {
 void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
                      std::ostream& out);
 
+/// The same document from a sampler: samples are produced and formatted block by block on
+/// worker threads, so memory stays flat however many there are. Errors: kInternal when a sample
+/// is not finite (a bug; the output is then incomplete and must be discarded).
+Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
+                             const WriteOptions& options, std::ostream& out);
+
 /// CSV: a header row, then one line per sample with the same fields as the JSON samples
 /// (u, s, time, speed, acceleration when timed, x, y, z, tx, ty, tz, curvature, and qx, qy, qz,
 /// qw with frames).
 void write_plan_csv(const Samples& samples, const WriteOptions& options, std::ostream& out);
+
+/// CSV from a sampler, streamed as write_plan_json streams (same errors).
+Result<bool> write_plan_csv(const PlanSampler& sampler, const WriteOptions& options,
+                            std::ostream& out);
 
 /// Geomview OOGL, as the seed draws curves: a LIST of the sampled curve (grey VECT) and the
 /// control polygon of every segment (pink VECT).

@@ -1,10 +1,12 @@
 #include "io/block_writer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -84,6 +86,48 @@ void write_rows(std::ostream& out, std::size_t count, std::size_t block, const F
   }
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+namespace {
+
+struct NotFinite {
+  std::size_t index;
+};
+
+bool finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool finite(const std::vector<Vec3>& v) {
+  for (const Vec3& x : v)
+    if (!x.allFinite()) return false;
+  return true;
+}
+
+}  // namespace
+
+Result<bool> write_sampled_rows(std::ostream& out, const PlanSampler& sampler, std::size_t block,
+                                const FormatSamples& format) {
+  try {
+    write_rows(
+        out, sampler.size(), block, [&](std::size_t first, std::size_t last, std::string& text) {
+          thread_local Samples samples;  // Reused by each worker across its blocks.
+          sampler.sample(first, last, &samples);
+          if (!finite(samples.u) || !finite(samples.s) || !finite(samples.position) ||
+              !finite(samples.tangent) || !finite(samples.curvature) || !finite(samples.time) ||
+              !finite(samples.speed) || !finite(samples.acceleration))
+            throw NotFinite{first};
+          format(samples, first, text);
+        });
+  } catch (const NotFinite& e) {
+    return Error{ErrorCode::kInternal, "",
+                 "a sample near " + std::to_string(e.index) + " is not finite (a bug)"};
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::kInternal, "", "out of memory while writing the samples"};
+  }
+  return true;
 }
 
 }  // namespace flightpath::detail

@@ -8,6 +8,10 @@
 #include <ostream>
 #include <string>
 
+#include "flightpath/error.hpp"
+#include "flightpath/plan.hpp"
+#include "flightpath/sampling.hpp"
+
 namespace flightpath::detail {
 
 /// Appends the text of rows [first, last) to `out`. Called concurrently for distinct ranges.
@@ -18,5 +22,14 @@ using FormatRows = std::function<void(std::size_t first, std::size_t last, std::
 /// Small counts are formatted on the calling thread. An exception thrown by `format` is
 /// rethrown here after the workers stop.
 void write_rows(std::ostream& out, std::size_t count, std::size_t block, const FormatRows& format);
+
+/// Appends the text of the samples in `block`, the first being sample `index` of the whole.
+using FormatSamples =
+    std::function<void(const Samples& block, std::size_t index, std::string& out)>;
+
+/// write_rows over a sampler's samples: each block is sampled and checked on the worker that
+/// formats it. Errors: kInternal when a sample is not finite (writing stops there).
+Result<bool> write_sampled_rows(std::ostream& out, const PlanSampler& sampler, std::size_t block,
+                                const FormatSamples& format);
 
 }  // namespace flightpath::detail

@@ -63,8 +63,9 @@ class ChunkedWriter : public Text {
 };
 
 // One row at a time into a stack buffer (at most 16 numbers and 150 characters of names).
+// Rows [first, last) of `samples`; `index` is the first row's place in the whole array.
 void format_samples(const Samples& samples, size_t first, size_t last, int precision,
-                    std::string& buf) {
+                    std::string& buf, size_t index) {
   char row[16 * kMaxNumberChars + 256];
   const auto vec = [precision](char* p, const Vec3& v) {
     *p++ = '[';
@@ -78,7 +79,7 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
   };
   for (size_t k = first; k < last; ++k) {
     char* p = row;
-    if (k) *p++ = ',';
+    if (k - first + index) *p++ = ',';
     p = put(p, "\n{\"u\":");
     p = put_number(p, samples.u[k], precision);
     p = put(p, ",\"s\":");
@@ -112,10 +113,7 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
   }
 }
 
-}  // namespace
-
-void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
-                     std::ostream& out) {
+void write_header(const Plan& plan, const WriteOptions& options, std::ostream& out) {
   ChunkedWriter w(out, options.precision);
   w.raw("{\"flightpath\":1");
   if (!plan.strategy.empty()) w.raw(",\"strategy\":\"").raw(plan.strategy).raw("\"");
@@ -146,12 +144,29 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
     w.raw("],\"length\":").num(length).raw("}");
   }
   w.raw("],\n\"samples\":[");
-  w.flush();
+}
+
+}  // namespace
+
+void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
+                     std::ostream& out) {
+  write_header(plan, options, out);
   detail::write_rows(out, samples.size(), kRowsPerBlock,
                      [&](size_t first, size_t last, std::string& buf) {
-                       format_samples(samples, first, last, options.precision, buf);
+                       format_samples(samples, first, last, options.precision, buf, first);
                      });
-  w.raw("]}\n");
+  out << "]}\n";
+}
+
+Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
+                             const WriteOptions& options, std::ostream& out) {
+  write_header(plan, options, out);
+  Result<bool> rows = detail::write_sampled_rows(
+      out, sampler, kRowsPerBlock, [&](const Samples& block, size_t index, std::string& buf) {
+        format_samples(block, 0, block.size(), options.precision, buf, index);
+      });
+  if (rows) out << "]}\n";
+  return rows;
 }
 
 void write_surface_json(const SurfaceMesh& mesh, const WriteOptions& options, std::ostream& out) {

@@ -1,5 +1,5 @@
 // The peer: three.js CatmullRomCurve3 (centripetal) through the same keyframes, N points equally
-// spaced in arc length by getSpacedPoints, written as JSON with each point's curve parameter u
+// spaced in arc length as getSpacedPoints spaces them, written as JSON with each point's curve parameter u
 // (in our convention: segment index + local t) so that the spacing can be checked.
 // Usage: node threejs_spaced.mjs KEYS.json N OUT.json [arcLengthDivisions]
 import fs from "node:fs";
@@ -12,14 +12,15 @@ const curve = new THREE.CatmullRomCurve3(keys.map((p) => new THREE.Vector3(p[0],
 if (divisionsText) curve.arcLengthDivisions = Number(divisionsText);
 const n = Number(nText);
 const t0 = performance.now();
-const points = curve.getSpacedPoints(n - 1);
-// getSpacedPoints(d) calls getPointAt(i/d) = getPoint(getUtoTmapping(i/d)); recover t the same way.
+// getSpacedPoints(n - 1) is `for d in 0..n-1: getPointAt(d / (n - 1))`, and getPointAt(u) is
+// getPoint(getUtoTmapping(u)): its body inlined, so that t (needed for the spacing check) is
+// computed once, exactly as three.js computes it, and the points are the same objects.
 const segments = keys.length - 1;
 const fd = fs.openSync(outFile, "w");
 let chunk = "{\"samples\":[";
-for (let i = 0; i < points.length; i++) {
+for (let i = 0; i < n; i++) {
   const t = curve.getUtoTmapping(i / (n - 1));
-  const p = points[i];
+  const p = curve.getPoint(t);
   chunk += (i ? ",\n" : "\n") + `{"u":${t * segments},"position":[${p.x},${p.y},${p.z}]}`;
   if (chunk.length > 65536) {
     fs.writeSync(fd, chunk);
@@ -28,4 +29,4 @@ for (let i = 0; i < points.length; i++) {
 }
 fs.writeSync(fd, chunk + "]}\n");
 fs.closeSync(fd);
-console.error(`three.js: ${points.length} points in ${((performance.now() - t0) / 1000).toFixed(3)} s`);
+console.error(`three.js: ${n} points in ${((performance.now() - t0) / 1000).toFixed(3)} s`);

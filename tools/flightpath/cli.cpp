@@ -78,12 +78,14 @@ std::string source_name(const std::string& name) {
 }
 
 // Writes through `emit` to standard output, or to `path` whole or not at all: a temporary file
-// next to it, then rename(2), so a failure never leaves a partial or clobbered file.
-Result<bool> write_output(const std::string& path, std::ostream& out,
-                          const std::function<void(std::ostream&)>& emit) {
+// next to it, then rename(2), so a failure never leaves a partial or clobbered file. An emit
+// that fails returns its error; the file is then not written.
+Result<bool> write_output_checked(const std::string& path, std::ostream& out,
+                                  const std::function<Result<bool>(std::ostream&)>& emit) {
   if (path.empty() || path == "-") {
-    emit(out);
+    Result<bool> emitted = emit(out);
     out.flush();
+    if (!emitted) return emitted;
     if (!out) return Error{ErrorCode::kIo, "<stdout>", "cannot write standard output"};
     return true;
   }
@@ -92,10 +94,12 @@ Result<bool> write_output(const std::string& path, std::ostream& out,
     std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
     if (!file)
       return Error{ErrorCode::kIo, path, std::string("cannot create: ") + std::strerror(errno)};
-    emit(file);
+    Result<bool> emitted = emit(file);
     file.flush();
-    if (!file) {
+    if (!emitted || !file) {
+      file.close();
       std::remove(tmp.c_str());
+      if (!emitted) return emitted;
       return Error{ErrorCode::kIo, path, "cannot write"};
     }
   }
@@ -105,6 +109,14 @@ Result<bool> write_output(const std::string& path, std::ostream& out,
     return Error{ErrorCode::kIo, path, "cannot replace: " + why};
   }
   return true;
+}
+
+Result<bool> write_output(const std::string& path, std::ostream& out,
+                          const std::function<void(std::ostream&)>& emit) {
+  return write_output_checked(path, out, [&](std::ostream& os) -> Result<bool> {
+    emit(os);
+    return true;
+  });
 }
 
 Result<Document> load(const std::string& input, std::istream& in, const ReadLimits& limits) {
@@ -228,12 +240,27 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if ((c.format == "gltf" || c.format == "glb") &&
       doc.value().frames.mode == FrameOptions::Mode::kNone)
     plan.value().frames.mode = FrameOptions::Mode::kUp;
+  const WriteOptions options{c.precision};
+  // JSON and CSV of paths without frames stream: samples are made and written block by block.
+  if ((c.format == "json" || c.format == "csv") &&
+      plan.value().frames.mode == FrameOptions::Mode::kNone) {
+    ArcLengthReport rep;
+    Result<PlanSampler> sampler =
+        make_plan_sampler(plan.value(), doc.value().sampling, c.max_samples, &rep);
+    if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
+      print_report(err, rep);
+    if (!sampler) return report(err, sampler.error());
+    Result<bool> written = write_output_checked(c.output, out, [&](std::ostream& os) {
+      return c.format == "csv" ? write_plan_csv(sampler.value(), options, os)
+                               : write_plan_json(plan.value(), sampler.value(), options, os);
+    });
+    return written ? kExitOk : report(err, written.error());
+  }
   ArcLengthReport rep;
   Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples, &rep);
   if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
     print_report(err, rep);
   if (!samples) return report(err, samples.error());
-  const WriteOptions options{c.precision};
   for (size_t k = 0; k < samples.value().size(); ++k)
     if (!samples.value().position[k].allFinite())
       return report(err, Error{ErrorCode::kInternal, "", "a sample is not finite (a bug)"});
