@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # End-to-end: the same 10^4 keyframes, centripetal Catmull–Rom, 10^6 equal-arc-length samples
 # written as JSON, by flightpath and by three.js (CatmullRomCurve3 centripetal, getSpacedPoints)
-# in one run; wall time and peak memory of both, their ratio, and both tools' spacing error
-# against an independent Gauss–Kronrod reference; then three.js with arcLengthDivisions raised.
+# in one run; wall time and peak memory of both (median of REPEAT alternating runs), their ratio,
+# and both tools' spacing error against an independent Gauss–Kronrod reference; then three.js
+# with arcLengthDivisions raised, and the divisions, time and memory it would need to match us.
 # Usage: tests/bench/e2e_threejs.sh [BUILD_DIR]   (needs tests/node: npm ci)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
 keys=${KEYS:-10000}
 n=${SAMPLES:-1000000}
+repeat=${REPEAT:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # A smooth, wandering 3D flight: keys along a Lissajous-like curve with a seeded jitter.
@@ -17,21 +19,53 @@ node -e '
   const k = []; for (let i = 0; i < '"$keys"'; i++) { const a = i * 0.05;
     k.push([100*Math.cos(a) + 20*Math.cos(3.1*a) + rnd(), 80*Math.sin(1.3*a) + rnd(), 10*Math.sin(0.7*a) + rnd()]); }
   process.stdout.write(JSON.stringify({keyframes: k, tangents: {strategy: "catmull-rom", alpha: 0.5}}));' > "$tmp/keys.json"
-measure() {  # prints "seconds peak_MiB"
+measure() {  # appends "seconds peak_MiB" to the file $1 for the command that follows
+  local log=$1
+  shift
   /usr/bin/time -f "%e %M" -o "$tmp/time" "$@" >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr"; exit 1; }
-  awk '{printf "%s %.0f\n", $1, $2/1024}' "$tmp/time"
+  awk '{printf "%s %.0f\n", $1, $2/1024}' "$tmp/time" >> "$log"
 }
-read -r fp_s fp_mb < <(measure "$build/flightpath" plan "$tmp/keys.json" --samples "$n" -o "$tmp/fp.json")
-read -r th_s th_mb < <(measure node tests/node/threejs_spaced.mjs "$tmp/keys.json" "$n" "$tmp/three.json")
-fp_err=$("$build/tests/bench/spacing_reference" "$tmp/keys.json" "$tmp/fp.json")
-th_err=$("$build/tests/bench/spacing_reference" "$tmp/keys.json" "$tmp/three.json")
-echo "keyframes $keys, samples $n"
-printf "%-28s %9s %9s %12s %10s\n" tool seconds peak_MiB spacing_err output_MB
-printf "%-28s %9s %9s %12s %10.0f\n" flightpath "$fp_s" "$fp_mb" "$fp_err" "$(($(stat -c %s "$tmp/fp.json") / 1000000))"
-printf "%-28s %9s %9s %12s %10.0f\n" "three.js (divisions 200)" "$th_s" "$th_mb" "$th_err" "$(($(stat -c %s "$tmp/three.json") / 1000000))"
-awk -v a="$th_s" -v b="$fp_s" -v c="$th_err" -v d="$fp_err" 'BEGIN {printf "ratio: flightpath %.1fx faster, %.3gx more accurate\n", a/b, c/d}'
-for div in ${DIVISIONS:-2000 20000 200000}; do
-  read -r s mb < <(measure node tests/node/threejs_spaced.mjs "$tmp/keys.json" "$n" "$tmp/three.json" "$div")
-  err=$("$build/tests/bench/spacing_reference" "$tmp/keys.json" "$tmp/three.json")
-  printf "%-28s %9s %9s %12s\n" "three.js (divisions $div)" "$s" "$mb" "$err"
+median() { sort -n -k1,1 "$1" | awk '{a[NR]=$0} END {print a[int((NR+1)/2)]}'; }
+fp=("$build/flightpath" plan "$tmp/keys.json" --samples "$n" -o "$tmp/fp.json")
+th=(node tests/node/threejs_spaced.mjs "$tmp/keys.json" "$n")
+for ((r = 0; r < repeat; r++)); do  # Alternating, so that both see the same machine.
+  measure "$tmp/fp.log" "${fp[@]}"
+  measure "$tmp/stream.log" "${th[@]}" "$tmp/three.json" default stream
+  measure "$tmp/array.log" "${th[@]}" "$tmp/three_array.json" default array
 done
+read -r fp_s fp_mb < <(median "$tmp/fp.log")
+read -r st_s st_mb < <(median "$tmp/stream.log")
+read -r ar_s ar_mb < <(median "$tmp/array.log")
+ref="$build/tests/bench/spacing_reference"
+fp_err=$("$ref" "$tmp/keys.json" "$tmp/fp.json")
+th_err=$("$ref" "$tmp/keys.json" "$tmp/three.json")
+ar_err=$("$ref" "$tmp/keys.json" "$tmp/three_array.json")
+mb() { echo $(($(stat -c %s "$1") / 1000000)); }
+echo "keyframes $keys, samples $n, median of $repeat runs"
+printf "%-36s %9s %9s %12s %10s\n" tool seconds peak_MiB spacing_err output_MB
+printf "%-36s %9s %9s %12s %10s\n" flightpath "$fp_s" "$fp_mb" "$fp_err" "$(mb "$tmp/fp.json")"
+printf "%-36s %9s %9s %12s %10s\n" "three.js streamed (divisions 200)" "$st_s" "$st_mb" "$th_err" \
+  "$(mb "$tmp/three.json")"
+printf "%-36s %9s %9s %12s %10s\n" "three.js getSpacedPoints array" "$ar_s" "$ar_mb" "$ar_err" \
+  "$(mb "$tmp/three_array.json")"
+awk -v a="$st_s" -v g="$ar_s" -v b="$fp_s" -v c="$th_err" -v d="$fp_err" 'BEGIN {
+  printf "ratio: flightpath %.1fx faster than three.js streamed (%.1fx than its array), %.3gx more accurate\n",
+    a/b, g/b, c/d}'
+: > "$tmp/div.log"
+for div in ${DIVISIONS:-2000 20000 200000 2000000 20000000}; do
+  : > "$tmp/one.log"
+  measure "$tmp/one.log" "${th[@]}" "$tmp/three.json" "$div" stream
+  read -r s m < "$tmp/one.log"
+  err=$("$ref" "$tmp/keys.json" "$tmp/three.json")
+  printf "%-36s %9s %9s %12s\n" "three.js streamed (divisions $div)" "$s" "$m" "$err"
+  echo "$div $s $m $err" >> "$tmp/div.log"
+done
+# three.js's error falls as 1/divisions (its u → t lookup interpolates linearly); from the last
+# two runs, the divisions that would reach our error, and the time and memory they would take.
+tail -n 2 "$tmp/div.log" | awk -v target="$fp_err" '
+  NR == 1 {d1 = $1; s1 = $2; m1 = $3; e1 = $4}
+  NR == 2 {d2 = $1; s2 = $2; m2 = $3; e2 = $4
+    p = log(e1 / e2) / log(d2 / d1); need = d2 * exp(log(e2 / target) / p)
+    secs = s2 + (need - d2) * (s2 - s1) / (d2 - d1); gib = (m2 + (need - d2) * (m2 - m1) / (d2 - d1)) / 1024
+    printf "three.js to match %.2g: error ~ divisions^-%.2f, so ~%.2g divisions, ~%.0f s and ~%.0f GiB\n",
+      target, p, need, secs, gib}'
