@@ -95,6 +95,13 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
       out.per_segment_ = std::max(1, sampling.per_segment);
+      // Where each segment starts in s: the plan's, or measured here for a hand-made plan.
+      out.segment_start_ = plan.segment_start;
+      if (out.segment_start_.size() != static_cast<size_t>(plan.path->segment_count())) {
+        out.segment_start_.assign(static_cast<size_t>(plan.path->segment_count()), 0.0);
+        for (int i = 1; i < plan.path->segment_count(); ++i)
+          out.segment_start_[i] = out.segment_start_[i - 1] + segment_arc_length(*plan.path, i - 1);
+      }
       const long long count =
           static_cast<long long>(plan.path->segment_count()) * out.per_segment_ + 1;
       if (count > max_samples)
@@ -200,7 +207,7 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
       int i;
       double t;
       path.locate(u, &i, &t);
-      out->s[k] = plan.segment_start[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t);
+      out->s[k] = segment_start_[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t);
       out->position[k] = path.position(u);
       out->tangent[k] = path.tangent(u);
       out->curvature[k] = path.curvature(u);

@@ -44,6 +44,9 @@ double adaptive_integral(const F& speed, double t0, double t1,
   std::array<Piece, 64> stack;
   int top = 0;
   const double first = gauss16(speed, t0, t1);
+  // A non-finite speed (a hand-made path with NaN points) would split every piece down to the
+  // depth limit, 2^20 of them: give the non-finite value back at once.
+  if (!std::isfinite(first)) return first;
   stack[top++] = {t0, t1, first, 0};
   double total = 0.0;
   const double scale = std::abs(first);
@@ -53,7 +56,7 @@ double adaptive_integral(const F& speed, double t0, double t1,
     const double left = gauss16(speed, p.a, m), right = gauss16(speed, m, p.b);
     const double error = std::abs(left + right - p.whole);
     const double share = abs_tolerance * (p.b - p.a) / (t1 - t0);
-    if (error <= std::max(1e-15 * scale, share) || p.depth >= 20 ||
+    if (!(error > std::max(1e-15 * scale, share)) || p.depth >= 20 ||
         top + 2 > static_cast<int>(stack.size())) {
       total += left + right;
       continue;

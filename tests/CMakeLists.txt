@@ -28,6 +28,7 @@ flightpath_test(runtime_alloc_test)
 flightpath_test(cli_test)
 flightpath_test(bad_input_test)
 flightpath_test(property_test)
+flightpath_test(plan_test)
 flightpath_test(block_writer_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
@@ -51,3 +52,14 @@ add_test(NAME schema_agrees_with_reader
 # glTF output against the Khronos glTF-Validator (npm gltf-validator, from tests/node).
 add_test(NAME gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
+
+# The fuzz targets as ordinary tests (no libFuzzer): every example, every bad document and every
+# kept finding (tests/fuzz/regressions/) goes through the same checks as under the fuzzer.
+foreach(target read_document_fuzz plan_fuzz)
+  add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(${target}_replay PRIVATE flightpath::flightpath)
+  flightpath_set_warnings(${target}_replay)
+  add_test(NAME ${target}_replay
+    COMMAND ${target}_replay ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/data/bad
+            ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions)
+endforeach()

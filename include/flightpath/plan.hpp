@@ -63,6 +63,7 @@ class PlanSampler {
   SamplingOptions::Mode mode_ = SamplingOptions::Mode::kParameter;
   std::size_t count_ = 0;
   int per_segment_ = 1;
+  std::vector<double> segment_start_;  // Parameter sampling: s at each segment's start.
   std::optional<double> spacing_;
   double fps_ = 30.0;
 };

@@ -1,4 +1,5 @@
 // The JSON output document, written straight to the stream in chunks (no document tree).
+#include <cmath>
 #include <ostream>
 
 #include "flightpath/arc_length.hpp"
@@ -160,6 +161,11 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
 
 Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
                              const WriteOptions& options, std::ostream& out) {
+  // The header holds every control point: check them before writing anything.
+  bool finite = std::isfinite(plan.length);
+  for (int i = 0; finite && i < plan.path->segment_count(); ++i)
+    for (const Vec3& p : plan.path->segment(i).control_points()) finite = finite && p.allFinite();
+  if (!finite) return Error{ErrorCode::kInternal, "", "the path has a non-finite point (a bug)"};
   write_header(plan, options, out);
   Result<bool> rows = detail::write_sampled_rows(
       out, sampler, kRowsPerBlock, [&](const Samples& block, size_t index, std::string& buf) {

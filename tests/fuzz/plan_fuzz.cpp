@@ -1,5 +1,6 @@
 // libFuzzer target: the whole plan pipeline (read, tangents, arc length, timing, frames, sample,
-// write) must never crash, and never write a NaN or an infinity.
+// write) must never crash, and never write a NaN or an infinity; without frames, the streamed
+// writer must give the same bytes as the materialized one.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -25,5 +26,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string json = out.str();
   if (json.find("nan") != std::string::npos || json.find("inf") != std::string::npos)
     __builtin_trap();
+  if (plan.value().frames.mode == flightpath::FrameOptions::Mode::kNone) {
+    auto sampler = flightpath::make_plan_sampler(plan.value(), doc.value().sampling, 20000);
+    if (!sampler.ok()) __builtin_trap();
+    std::ostringstream streamed;
+    if (!flightpath::write_plan_json(plan.value(), sampler.value(), {}, streamed).ok() ||
+        streamed.str() != json)
+      __builtin_trap();
+  }
   return 0;
 }
