@@ -50,6 +50,10 @@ add_test(NAME schema_agrees_with_reader
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
 
 # glTF output against the Khronos glTF-Validator (npm gltf-validator, from tests/node).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME progress_on_terminal
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py
+          $<TARGET_FILE:flightpath_tool>)
 add_test(NAME gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
 

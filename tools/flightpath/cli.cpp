@@ -200,24 +200,30 @@ void print_report(std::ostream& err, const ArcLengthReport& r) {
 }
 
 // Progress on standard error for large batches, only when it is a terminal: one line, rewritten
-// in place, cleared at the end.
+// in place, cleared before anything else is printed and at the end.
 class Progress {
  public:
-  Progress(std::ostream& err, bool large)
-      : err_(err), enabled_(large && &err == &std::cerr && ::isatty(2)) {}
-  ~Progress() {
-    if (shown_) err_ << "\r\033[K" << std::flush;
-  }
-  void stage(const std::string& what) {
-    if (!enabled_) return;
+  explicit Progress(std::ostream& err) : err_(err), terminal_(&err == &std::cerr && ::isatty(2)) {}
+  ~Progress() { clear(); }
+  /// Shows `what` when the job is large (a batch worth watching).
+  void stage(const std::string& what, bool large) {
+    if (!terminal_ || !large) return;
     err_ << "\r\033[Kflightpath: " << what << "..." << std::flush;
     shown_ = true;
+  }
+  void clear() {
+    if (shown_) err_ << "\r\033[K" << std::flush;
+    shown_ = false;
   }
 
  private:
   std::ostream& err_;
-  bool enabled_, shown_ = false;
+  bool terminal_, shown_ = false;
 };
+
+// Jobs that take long enough (about a second) to show progress for.
+constexpr int kLargeSegments = 2000;
+constexpr std::size_t kLargeSamples = 200'000;
 
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
@@ -225,16 +231,27 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   Result<Document> doc = load(c.input, in, limits);
   if (!doc) return report(err, doc.error());
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+  Progress progress(err);
+  const auto fail = [&](const Error& e) {  // The error line must not share the progress line.
+    progress.clear();
+    return report(err, e);
+  };
+  const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
+                         static_cast<std::size_t>(kLargeSegments);
+  progress.stage("building the path", many_keys);
   Result<Plan> plan = build_plan(doc.value());
-  if (!plan) return report(err, plan.error());
+  if (!plan) return fail(plan.error());
+  const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
   if (c.format == "baked") {
+    progress.stage("building the arc-length map", large_path);
     ArcLengthReport rep;
     Result<ArcLengthMap> map = build_arc_length_map(plan.value().path, {}, &rep);
+    progress.clear();
     if (c.report) print_report(err, rep);
-    if (!map) return report(err, map.error());
+    if (!map) return fail(map.error());
     Result<bool> written =
         write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
-    return written ? kExitOk : report(err, written.error());
+    return written ? kExitOk : fail(written.error());
   }
   // glTF animates a node's rotation too: without frames, keep it level to the world up.
   if ((c.format == "gltf" || c.format == "glb") &&
@@ -245,25 +262,31 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if ((c.format == "json" || c.format == "csv") &&
       plan.value().frames.mode == FrameOptions::Mode::kNone) {
     ArcLengthReport rep;
+    progress.stage("building the arc-length map", large_path);
     Result<PlanSampler> sampler =
         make_plan_sampler(plan.value(), doc.value().sampling, c.max_samples, &rep);
+    progress.clear();
     if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
       print_report(err, rep);
-    if (!sampler) return report(err, sampler.error());
+    if (!sampler) return fail(sampler.error());
+    progress.stage("writing " + std::to_string(sampler.value().size()) + " samples",
+                   large_path || sampler.value().size() >= kLargeSamples);
     Result<bool> written = write_output_checked(c.output, out, [&](std::ostream& os) {
       return c.format == "csv" ? write_plan_csv(sampler.value(), options, os)
                                : write_plan_json(plan.value(), sampler.value(), options, os);
     });
-    return written ? kExitOk : report(err, written.error());
+    return written ? kExitOk : fail(written.error());
   }
   ArcLengthReport rep;
+  progress.stage("sampling", large_path);
   Result<Samples> samples = sample_plan(plan.value(), doc.value().sampling, c.max_samples, &rep);
+  progress.clear();
   if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
     print_report(err, rep);
-  if (!samples) return report(err, samples.error());
+  if (!samples) return fail(samples.error());
   for (size_t k = 0; k < samples.value().size(); ++k)
     if (!samples.value().position[k].allFinite())
-      return report(err, Error{ErrorCode::kInternal, "", "a sample is not finite (a bug)"});
+      return fail(Error{ErrorCode::kInternal, "", "a sample is not finite (a bug)"});
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     const Samples& smp = samples.value();
     if (c.format == "csv")
@@ -277,7 +300,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     else
       write_plan_json(plan.value(), smp, options, os);
   });
-  if (!written) return report(err, written.error());
+  if (!written) return fail(written.error());
   return kExitOk;
 }
 
