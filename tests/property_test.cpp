@@ -37,6 +37,8 @@ std::vector<Keyframe> random_keys(std::mt19937_64& rng) {
   return keys;
 }
 
+constexpr int kTrials = 2000;
+
 TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
   std::mt19937_64 rng(2026);
   const auto& strategies = all_strategies();
@@ -44,7 +46,7 @@ TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
                                       FrameOptions::Mode::kRmf, FrameOptions::Mode::kUp,
                                       FrameOptions::Mode::kBank};
   int checked = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
+  for (int trial = 0; trial < kTrials; ++trial) {
     Document doc;
     doc.keyframes = random_keys(rng);
     doc.closed = trial % 3 == 0;
@@ -77,6 +79,42 @@ TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
         EXPECT_GT(a.normalized().dot(b.normalized()), 1 - 1e-9);
       }
     }
+    // What each strategy promises beyond G1, at every join (and a closed path's seam) between
+    // segments of non-negligible length: uniform Catmull–Rom (naive) is C1 in u; non-uniform
+    // Catmull–Rom is C1, and the natural spline C2, in the knot parameter, whose interval over
+    // segment j is h_j = |p_{j+1} − p_j|^alpha (README, "Tangent strategies").
+    const int n_seg = path.segment_count();
+    std::vector<double> chord(static_cast<size_t>(n_seg)), h(static_cast<size_t>(n_seg));
+    for (int j = 0; j < n_seg; ++j) {
+      const auto& cp = path.segment(j).control_points();
+      chord[j] = (cp.back() - cp.front()).norm();
+      h[j] = std::pow(chord[j], doc.tangents.alpha);
+    }
+    const int joins = path.closed() ? n_seg : n_seg - 1;
+    for (int j = 0; j < joins && n_seg > 1; ++j) {
+      const int k = (j + 1) % n_seg;
+      if (chord[j] <= 1e-6 * scale || chord[k] <= 1e-6 * scale) continue;
+      const TangentStrategy st = doc.tangents.strategy;
+      const bool knots = st == TangentStrategy::kCatmullRom || st == TangentStrategy::kNatural;
+      const double hj = knots ? h[j] : 1.0, hk = knots ? h[k] : 1.0;
+      // Relative, with a floor at the path's own scale: collinear runs and hairpins give
+      // derivatives that are zero up to rounding.
+      const double hmin = std::min(hj, hk);
+      const auto close = [](const Vec3& x, const Vec3& y, double floor) {
+        return (x - y).norm() <= 1e-8 * std::max(x.norm(), y.norm()) + floor;
+      };
+      if (st == TangentStrategy::kNaive || knots) {
+        EXPECT_TRUE(close(path.segment(j).derivative(1.0, 1) / hj,
+                          path.segment(k).derivative(0.0, 1) / hk, 1e-9 * scale / hmin))
+            << "C1 at join " << j;
+      }
+      if (st == TangentStrategy::kNatural) {
+        EXPECT_TRUE(close(path.segment(j).derivative(1.0, 2) / (hj * hj),
+                          path.segment(k).derivative(0.0, 2) / (hk * hk),
+                          1e-9 * scale / (hmin * hmin)))
+            << "C2 at join " << j;
+      }
+    }
     Result<Samples> samples = sample_plan(plan.value(), doc.sampling, 100000);
     ASSERT_TRUE(samples.ok()) << samples.error().to_string();
     const Samples& s = samples.value();
@@ -100,7 +138,7 @@ TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 1000);
+  EXPECT_EQ(checked, kTrials);
 }
 
 }  // namespace
