@@ -5,6 +5,8 @@
 # and both tools' spacing error against an independent Gauss–Kronrod reference; then three.js
 # with arcLengthDivisions raised, and the divisions, time and memory it would need to match us.
 # Usage: tests/bench/e2e_threejs.sh [BUILD_DIR]   (needs tests/node: npm ci)
+# KEYS, SAMPLES, REPEAT and DIVISIONS change the run; CHECK=1 fails unless our spacing error is
+# below 1e-9 and below three.js's (CI runs a small one so that the benchmark cannot rot).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -51,6 +53,10 @@ printf "%-36s %9s %9s %12s %10s\n" "three.js getSpacedPoints array" "$ar_s" "$ar
 awk -v a="$st_s" -v g="$ar_s" -v b="$fp_s" -v c="$th_err" -v d="$fp_err" 'BEGIN {
   printf "ratio: flightpath %.1fx faster than three.js streamed (%.1fx than its array), %.3gx more accurate\n",
     a/b, g/b, c/d}'
+if [[ ${CHECK:-0} == 1 ]]; then
+  awk -v ours="$fp_err" -v theirs="$th_err" 'BEGIN {exit !(ours < 1e-9 && ours < theirs)}' ||
+    { echo "FAILED: spacing error $fp_err (three.js $th_err)"; exit 1; }
+fi
 : > "$tmp/div.log"
 for div in ${DIVISIONS:-2000 20000 200000 2000000 20000000}; do
   : > "$tmp/one.log"
