@@ -37,16 +37,20 @@ std::vector<Keyframe> random_keys(std::mt19937_64& rng) {
   return keys;
 }
 
-constexpr int kTrials = 2000;
+// 2000 sets in 4 shards of 500, each its own test (they run in parallel, and each stays well
+// inside the test timeout under the sanitizers).
+constexpr int kShards = 4, kTrials = 500;
 
-TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
-  std::mt19937_64 rng(2026);
+class Properties : public ::testing::TestWithParam<int> {};
+
+TEST_P(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
+  std::mt19937_64 rng(2026 + static_cast<unsigned>(GetParam()));
   const auto& strategies = all_strategies();
   const FrameOptions::Mode modes[] = {FrameOptions::Mode::kNone, FrameOptions::Mode::kFrenet,
                                       FrameOptions::Mode::kRmf, FrameOptions::Mode::kUp,
                                       FrameOptions::Mode::kBank};
   int checked = 0;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  for (int trial = GetParam() * kTrials; trial < (GetParam() + 1) * kTrials; ++trial) {
     Document doc;
     doc.keyframes = random_keys(rng);
     doc.closed = trial % 3 == 0;
@@ -140,6 +144,8 @@ TEST(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
   }
   EXPECT_EQ(checked, kTrials);
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, Properties, ::testing::Range(0, kShards));
 
 }  // namespace
 }  // namespace flightpath
