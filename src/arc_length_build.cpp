@@ -15,9 +15,9 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "flightpath/arc_length_build.hpp"
+#include "parallel.hpp"
 #include "quadrature.hpp"
 
 namespace flightpath {
@@ -519,18 +519,12 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
                                     8 * std::numeric_limits<double>::epsilon() * total);
     // Segments are independent: split them between worker threads (each with its own Ceres
     // problems), then merge the finished pieces.
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    const int workers = n >= 512 ? static_cast<int>(std::min(hw, 8u)) : 1;
-    std::vector<RefineResult> results(static_cast<size_t>(workers));
-    const auto work = [&](int w) {
-      const int lo = static_cast<int>(static_cast<long long>(n) * w / workers);
-      const int hi = static_cast<int>(static_cast<long long>(n) * (w + 1) / workers);
-      results[static_cast<size_t>(w)] = refine(path, seg_len, lo, hi, total, tol_abs, options);
-    };
-    std::vector<std::thread> threads;
-    for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
-    work(0);
-    for (std::thread& t : threads) t.join();
+    const unsigned workers = n >= 512 ? detail::worker_count() : 1;
+    std::vector<RefineResult> results(workers);
+    detail::for_each_range(static_cast<size_t>(n), workers, [&](unsigned w, size_t lo, size_t hi) {
+      results[w] = refine(path, seg_len, static_cast<int>(lo), static_cast<int>(hi), total, tol_abs,
+                          options);
+    });
     SolveStats stats;
     std::vector<Piece> done;
     for (RefineResult& r : results) {

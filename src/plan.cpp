@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "flightpath/arc_length.hpp"
 #include "flightpath/frames.hpp"
+#include "parallel.hpp"
 
 namespace flightpath {
 
@@ -260,14 +260,8 @@ Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
   Samples out;
   resize_samples(&out, n, plan.timeline.has_value());
   // Each sample is independent: large counts are split over worker threads.
-  const size_t workers =
-      n < (1u << 16) ? 1 : std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
-  const auto run = [&](size_t lo, size_t hi) { sampler.fill(lo, hi, &out, lo); };
-  std::vector<std::thread> threads;
-  for (size_t w = 1; w < workers; ++w)
-    threads.emplace_back(run, n * w / workers, n * (w + 1) / workers);
-  run(0, n / workers);
-  for (std::thread& t : threads) t.join();
+  detail::for_each_range(n, n < (1u << 16) ? 1 : detail::worker_count(),
+                         [&](unsigned, size_t lo, size_t hi) { sampler.fill(lo, hi, &out, lo); });
   if (plan.frames.mode != FrameOptions::Mode::kNone) {
     Result<std::vector<Eigen::Quaterniond>> q = compute_orientations(
         *sampler.map_, out.s, out.speed, plan.keyframe_s, plan.keyframe_roll, plan.frames);

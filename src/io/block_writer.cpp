@@ -1,5 +1,7 @@
 #include "io/block_writer.hpp"
 
+#include "parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
@@ -23,7 +25,7 @@ void write_text(std::ostream& out, std::string& text) {
 void write_rows(std::ostream& out, std::size_t count, std::size_t block, const FormatRows& format) {
   block = std::max<std::size_t>(block, 1);
   const std::size_t blocks = (count + block - 1) / block;
-  const unsigned workers = std::min(std::max(1u, std::thread::hardware_concurrency()), 8u);
+  const unsigned workers = worker_count();
   if (workers < 2 || blocks < 4) {
     std::string text;
     for (std::size_t b = 0; b < blocks; ++b) {

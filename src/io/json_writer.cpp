@@ -12,19 +12,24 @@ namespace {
 
 constexpr size_t kRowsPerBlock = 4096;
 
-// Appends JSON text to a string.
-class Text {
+// Appends to a buffer and hands it to the stream every 64 KiB (the header: control points and
+// keyframes), so memory stays flat however long the path.
+class ChunkedWriter {
  public:
-  Text(std::string& buf, int precision) : buf_(buf), precision_(precision) {}
-  Text& raw(std::string_view s) {
+  ChunkedWriter(std::ostream& out, int precision) : out_(out), precision_(precision) {
+    buf_.reserve(kChunk + 4096);
+  }
+  ~ChunkedWriter() { flush(); }
+  ChunkedWriter& raw(std::string_view s) {
     buf_.append(s);
+    if (buf_.size() >= kChunk) flush();
     return *this;
   }
-  Text& num(double v) {
+  ChunkedWriter& num(double v) {
     append_number(buf_, v, precision_);
     return *this;
   }
-  Text& vec(const Vec3& p) {
+  ChunkedWriter& vec(const Vec3& p) {
     buf_ += '[';
     num(p.x());
     buf_ += ',';
@@ -34,33 +39,16 @@ class Text {
     buf_ += ']';
     return *this;
   }
-
- protected:
-  std::string& buf_;
-  int precision_;
-};
-
-// Text handed to the stream every 64 KiB, so memory stays flat however long the document.
-class ChunkedWriter : public Text {
- public:
-  ChunkedWriter(std::ostream& out, int precision) : Text(own_, precision), out_(out) {
-    own_.reserve(kChunk + 4096);
-  }
-  ~ChunkedWriter() { flush(); }
-  ChunkedWriter& raw(std::string_view s) {
-    Text::raw(s);
-    if (own_.size() >= kChunk) flush();
-    return *this;
-  }
   void flush() {
-    out_.write(own_.data(), static_cast<std::streamsize>(own_.size()));
-    own_.clear();
+    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
   }
 
  private:
   static constexpr size_t kChunk = 1 << 16;
   std::ostream& out_;
-  std::string own_;
+  int precision_;
+  std::string buf_;
 };
 
 // One row at a time into a stack buffer (at most 16 numbers and 150 characters of names).
