@@ -27,52 +27,68 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
-# ---- flightpath::runtime: evaluation only (Eigen) -------------------------------------------
-add_library(flightpath_runtime
-  src/arc_length.cpp
-  src/bezier_curve.cpp
-  src/cubic_segment.cpp
-  src/bezier_surface.cpp
-  src/closest_point.cpp
-  src/path.cpp
-  src/sampling.cpp)
-add_library(flightpath::runtime ALIAS flightpath_runtime)
-set_target_properties(flightpath_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME flightpath_runtime
-  POSITION_INDEPENDENT_CODE ON)
-target_compile_features(flightpath_runtime PUBLIC cxx_std_17)
-target_include_directories(flightpath_runtime PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(flightpath_runtime PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(flightpath_runtime PUBLIC Eigen3::Eigen)
-flightpath_set_warnings(flightpath_runtime)
+# ---- the three layers -----------------------------------------------------------------------
+# runtime (Eigen only) <- build (Ceres private) <- io (nlohmann_json private), one target each.
+# In this build tree each layer sees only its own headers and those below it: every target gets
+# an include root holding links to its own layer's folder only, so that a runtime source that
+# includes a build or io header fails to compile (tests/layering checks it). Installed, the
+# headers share one root.
+function(flightpath_layer_root layer)
+  set(root ${PROJECT_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${root}/flightpath)
+  if(NOT EXISTS ${root}/flightpath/${layer})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/flightpath/${layer} ${root}/flightpath/${layer}
+      SYMBOLIC)
+  endif()
+endfunction()
 
-# ---- flightpath::flightpath: builders and I/O (Ceres, nlohmann_json private) -----------------
-add_library(flightpath_flightpath
-  src/error.cpp
-  src/arc_length_build.cpp
-  src/document.cpp
-  src/frames.cpp
-  src/plan.cpp
-  src/quality.cpp
-  src/schema.cpp
-  src/tangents.cpp
-  src/timeline.cpp
-  src/io/baked_path.cpp
-  src/io/block_writer.cpp
-  src/io/csv_writer.cpp
-  src/io/gltf_writer.cpp
-  src/io/json_writer.cpp
-  src/io/svg_writer.cpp
-  src/io/mesh_writers.cpp)
+function(flightpath_layer target layer)
+  flightpath_layer_root(${layer})
+  add_library(flightpath::${layer} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME flightpath_${layer}
+    POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/layers/${layer}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  flightpath_set_warnings(${target})
+endfunction()
+
+file(GLOB _fp_runtime_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/runtime/*.cpp)
+file(GLOB _fp_build_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/build/*.cpp)
+file(GLOB _fp_io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+
+# flightpath::runtime: what an engine links. Evaluation, trajectories and asset loading.
+add_library(flightpath_runtime ${_fp_runtime_sources})
+flightpath_layer(flightpath_runtime runtime)
+target_link_libraries(flightpath_runtime PUBLIC Eigen3::Eigen)
+
+# flightpath::build: keyframes to paths, arc-length maps (Ceres), timelines, frames, plans.
+add_library(flightpath_build ${_fp_build_sources})
+flightpath_layer(flightpath_build build)
+target_link_libraries(flightpath_build PUBLIC flightpath_runtime PRIVATE Ceres::ceres Threads::Threads)
+
+# flightpath::io: documents and their schema, writers, baked assets (nlohmann_json private).
+add_library(flightpath_io ${_fp_io_sources})
+flightpath_layer(flightpath_io io)
+target_link_libraries(flightpath_io PUBLIC flightpath_build
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+
+# flightpath::flightpath: the umbrella (all three layers and flightpath/flightpath.hpp).
+set(_fp_umbrella ${PROJECT_BINARY_DIR}/layers/umbrella/flightpath)
+file(MAKE_DIRECTORY ${_fp_umbrella})
+if(NOT EXISTS ${_fp_umbrella}/flightpath.hpp)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/flightpath/flightpath.hpp
+    ${_fp_umbrella}/flightpath.hpp SYMBOLIC)
+endif()
+add_library(flightpath_flightpath INTERFACE)
 add_library(flightpath::flightpath ALIAS flightpath_flightpath)
-set_target_properties(flightpath_flightpath PROPERTIES EXPORT_NAME flightpath OUTPUT_NAME flightpath
-  POSITION_INDEPENDENT_CODE ON)
-target_include_directories(flightpath_flightpath PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(flightpath_flightpath
-  PUBLIC flightpath_runtime
-  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
-flightpath_set_warnings(flightpath_flightpath)
+set_target_properties(flightpath_flightpath PROPERTIES EXPORT_NAME flightpath)
+target_include_directories(flightpath_flightpath INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/layers/umbrella>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(flightpath_flightpath INTERFACE flightpath_io)
 
 # ---- the command-line tool ------------------------------------------------------------------
 if(FLIGHTPATH_BUILD_TOOL)
@@ -93,7 +109,7 @@ endif()
 
 # ---- install and package export -------------------------------------------------------------
 include(CMakePackageConfigHelpers)
-install(TARGETS flightpath_runtime flightpath_flightpath EXPORT flightpathTargets
+install(TARGETS flightpath_runtime flightpath_build flightpath_io flightpath_flightpath EXPORT flightpathTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -113,7 +129,7 @@ if(FLIGHTPATH_BUILD_TESTS)
 endif()
 if(FLIGHTPATH_FUZZ)
   # The libraries get the sanitizers (not the fuzzer's main) so that the targets see everything.
-  foreach(t flightpath_runtime flightpath_flightpath)
+  foreach(t flightpath_runtime flightpath_build flightpath_io)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   endforeach()
   add_subdirectory(tests/fuzz)

@@ -1,49 +1,70 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One GoogleTest executable per module, as the layout promises.
-function(flightpath_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+# One GoogleTest executable per module, in the folder of its layer (tests/runtime/x_test.cpp
+# tests include/flightpath/runtime/x.hpp).
+function(flightpath_test dir name)
+  add_executable(${name} ${dir}/${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE flightpath_cli nlohmann_json::nlohmann_json GTest::gtest
     GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FLIGHTPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   flightpath_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-flightpath_test(bezier_curve_test)
-flightpath_test(cubic_segment_test)
-flightpath_test(bezier_surface_test)
-flightpath_test(path_test)
-flightpath_test(arc_length_test)
-flightpath_test(document_test)
-flightpath_test(tangents_test)
-flightpath_test(quality_test)
-flightpath_test(timeline_test)
-flightpath_test(frames_test)
-flightpath_test(closest_point_test)
-flightpath_test(baked_path_test)
-flightpath_test(runtime_alloc_test)
-flightpath_test(cli_test)
-flightpath_test(bad_input_test)
-flightpath_test(property_test)
-flightpath_test(plan_test)
-flightpath_test(block_writer_test)
+flightpath_test(runtime bezier_curve_test)
+flightpath_test(runtime cubic_segment_test)
+flightpath_test(runtime bezier_surface_test)
+flightpath_test(runtime path_test)
+flightpath_test(runtime arc_length_test)
+flightpath_test(runtime closest_point_test)
+flightpath_test(runtime runtime_alloc_test)
+flightpath_test(build tangents_test)
+flightpath_test(build quality_test)
+flightpath_test(build timeline_test)
+flightpath_test(build frames_test)
+flightpath_test(build plan_test)
+flightpath_test(build property_test)
+flightpath_test(io document_test)
+flightpath_test(io baked_path_test)
+flightpath_test(io block_writer_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+flightpath_test(tool cli_test)
+flightpath_test(tool bad_input_test)
 
-# Each public header compiles on its own.
-file(GLOB _fp_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/flightpath/*.hpp)
-set(_fp_header_sources)
-foreach(h ${_fp_headers})
-  string(MAKE_C_IDENTIFIER ${h} id)
-  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_${id}.cpp)
-  file(WRITE ${src} "#include \"${h}\"\n#include \"${h}\"\n")
-  list(APPEND _fp_header_sources ${src})
+# Each public header compiles on its own, against its own layer only: runtime headers see Eigen
+# and nothing else, build headers runtime, io headers build.
+foreach(layer runtime build io)
+  file(GLOB _fp_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+    ${PROJECT_SOURCE_DIR}/include/flightpath/${layer}/*.hpp)
+  set(_fp_header_sources)
+  foreach(h ${_fp_headers})
+    string(MAKE_C_IDENTIFIER ${h} id)
+    set(src ${CMAKE_CURRENT_BINARY_DIR}/header_${id}.cpp)
+    file(WRITE ${src} "#include \"${h}\"\n#include \"${h}\"\n")
+    list(APPEND _fp_header_sources ${src})
+  endforeach()
+  add_library(flightpath_header_check_${layer} OBJECT ${_fp_header_sources})
+  target_link_libraries(flightpath_header_check_${layer} PRIVATE flightpath_${layer})
+  flightpath_set_warnings(flightpath_header_check_${layer})
 endforeach()
-add_library(flightpath_header_check OBJECT ${_fp_header_sources})
-target_link_libraries(flightpath_header_check PRIVATE flightpath_runtime)
-flightpath_set_warnings(flightpath_header_check)
+
+# The layers are one-way: a runtime source that includes a build header, or a build source that
+# includes an io header, must fail to compile (the include roots above make it so).
+foreach(pair "runtime;build/plan.hpp" "runtime;io/writers.hpp" "build;io/document.hpp")
+  list(GET pair 0 layer)
+  list(GET pair 1 header)
+  string(MAKE_C_IDENTIFIER ${layer}_${header} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/layer_violation_${id}.cpp)
+  file(WRITE ${src} "#include \"flightpath/${header}\"\n")
+  add_library(layer_violation_${id} OBJECT EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(layer_violation_${id} PRIVATE flightpath_${layer})
+  add_test(NAME layering_${id}_does_not_compile
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layer_violation_${id})
+  set_tests_properties(layering_${id}_does_not_compile PROPERTIES WILL_FAIL TRUE)
+endforeach()
 
 # The schema against a real validator (ajv, from tests/node; .ci/test runs npm ci there).
 add_test(NAME schema_agrees_with_reader

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "flightpath/vec3.hpp"
+#include "flightpath/runtime/vec3.hpp"
 
 namespace flightpath::test {
 

@@ -1,10 +1,10 @@
 // Baked paths: save by hand-written streaming of the tables, load with nlohmann_json.
-#include "flightpath/baked_path.hpp"
+#include "flightpath/io/baked_path.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/number_format.hpp"
+#include "detail/number_format.hpp"
 
 namespace flightpath {
 

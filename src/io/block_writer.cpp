@@ -1,6 +1,6 @@
 #include "io/block_writer.hpp"
 
-#include "parallel.hpp"
+#include "detail/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>

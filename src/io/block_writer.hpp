@@ -8,9 +8,9 @@
 #include <ostream>
 #include <string>
 
-#include "flightpath/error.hpp"
-#include "flightpath/plan.hpp"
-#include "flightpath/sampling.hpp"
+#include "flightpath/build/plan.hpp"
+#include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/sampling.hpp"
 
 namespace flightpath::detail {
 

@@ -1,9 +1,9 @@
 // CSV samples.
 #include <ostream>
 
-#include "flightpath/writers.hpp"
+#include "detail/number_format.hpp"
+#include "flightpath/io/writers.hpp"
 #include "io/block_writer.hpp"
-#include "io/number_format.hpp"
 
 namespace flightpath {
 

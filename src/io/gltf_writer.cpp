@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "flightpath/writers.hpp"
+#include "flightpath/io/writers.hpp"
 
 namespace flightpath {
 namespace {

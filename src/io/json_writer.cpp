@@ -2,10 +2,10 @@
 #include <cmath>
 #include <ostream>
 
-#include "flightpath/arc_length.hpp"
-#include "flightpath/writers.hpp"
+#include "detail/number_format.hpp"
+#include "flightpath/io/writers.hpp"
+#include "flightpath/runtime/arc_length.hpp"
 #include "io/block_writer.hpp"
-#include "io/number_format.hpp"
 
 namespace flightpath {
 namespace {

@@ -1,8 +1,8 @@
 // Surface writers: the seed's Geomview OOGL listing and Wavefront OBJ.
 #include <ostream>
 
-#include "flightpath/writers.hpp"
-#include "io/number_format.hpp"
+#include "detail/number_format.hpp"
+#include "flightpath/io/writers.hpp"
 
 namespace flightpath {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <ostream>
 
-#include "flightpath/writers.hpp"
-#include "io/number_format.hpp"
+#include "detail/number_format.hpp"
+#include "flightpath/io/writers.hpp"
 
 namespace flightpath {
 namespace {

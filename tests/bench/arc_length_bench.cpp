@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "flightpath/arc_length_build.hpp"
-#include "flightpath/tangents.hpp"
+#include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/tangents.hpp"
 
 namespace {
 

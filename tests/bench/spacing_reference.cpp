@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "flightpath/tangents.hpp"
+#include "flightpath/build/tangents.hpp"
 
 namespace {
 

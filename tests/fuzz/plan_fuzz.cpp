@@ -7,8 +7,9 @@
 #include <sstream>
 #include <string_view>
 
-#include "flightpath/plan.hpp"
-#include "flightpath/writers.hpp"
+#include "flightpath/build/plan.hpp"
+#include "flightpath/io/document.hpp"
+#include "flightpath/io/writers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -17,13 +17,13 @@
 #include <optional>
 #include <sstream>
 
-#include "flightpath/arc_length_build.hpp"
-#include "flightpath/baked_path.hpp"
-#include "flightpath/closest_point.hpp"
-#include "flightpath/document.hpp"
-#include "flightpath/plan.hpp"
-#include "flightpath/quality.hpp"
-#include "flightpath/writers.hpp"
+#include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/plan.hpp"
+#include "flightpath/build/quality.hpp"
+#include "flightpath/io/baked_path.hpp"
+#include "flightpath/io/document.hpp"
+#include "flightpath/io/writers.hpp"
+#include "flightpath/runtime/closest_point.hpp"
 
 namespace flightpath {
 namespace {

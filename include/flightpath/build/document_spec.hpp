@@ -1,0 +1,50 @@
+// What an input document asks for (build half): keyframes or explicit segments or a surface
+// patch, with the tangent, timing, frame and sampling options the builders take. The io layer
+// reads it from JSON (io/document.hpp); library callers may fill it directly.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "flightpath/build/frames.hpp"
+#include "flightpath/build/tangents.hpp"
+#include "flightpath/build/timeline_build.hpp"
+#include "flightpath/runtime/vec3.hpp"
+
+namespace flightpath {
+
+/// How samples are placed along the path.
+struct SamplingOptions {
+  enum class Mode { kParameter, kArcLength, kTime };
+  Mode mode = Mode::kParameter;
+  int per_segment = 20;            ///< kParameter: samples per segment (≥ 1).
+  std::optional<long long> count;  ///< kArcLength: number of samples (≥ 2), both ends included.
+  std::optional<double> spacing;   ///< kArcLength: world units between samples (> 0).
+  std::optional<double> fps;       ///< kTime: samples per second (> 0).
+};
+
+/// A Bézier surface patch request: the control grid and the tessellation resolution.
+struct SurfaceSpec {
+  int rows = 0, columns = 0;               ///< Control grid size, (Ni+1)×(Nj+1).
+  std::vector<Vec3> points;                ///< Row-major control points.
+  int resolution_i = 0, resolution_j = 0;  ///< Output grid RI×RJ (each ≥ 2).
+};
+
+/// What a document describes.
+enum class DocumentKind { kKeyframes, kSegments, kSurface };
+
+/// A parsed, validated input document.
+struct Document {
+  DocumentKind kind = DocumentKind::kKeyframes;
+  std::vector<Keyframe> keyframes;          ///< kKeyframes: at least one.
+  std::vector<std::vector<Vec3>> segments;  ///< kSegments: control points per segment.
+  bool closed = false;
+  TangentOptions tangents;
+  SamplingOptions sampling;
+  bool timed = false;  ///< A `timing` block was given.
+  TimingOptions timing;
+  FrameOptions frames;
+  SurfaceSpec surface;  ///< kSurface.
+};
+
+}  // namespace flightpath

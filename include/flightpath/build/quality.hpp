@@ -1,0 +1,32 @@
+// Quality measures of a flight path against its keyframes (build half), for comparing tangent
+// strategies: the swerves, S-curves, loops and overshoot the seed FAQ warns of.
+#pragma once
+
+#include <vector>
+
+#include "flightpath/runtime/path.hpp"
+
+namespace flightpath {
+
+struct PathQuality {
+  double length = 0.0;          ///< Arc length, world units.
+  double max_curvature = 0.0;   ///< Largest curvature on a dense sampling, 1/world units.
+  double bending_energy = 0.0;  ///< ∫ κ² ds over the path, 1/world units.
+  /// Largest distance of the path from the keyframe polyline (each segment from the chord
+  /// between its two keys), world units.
+  double max_deviation = 0.0;
+  /// Largest distance the path runs past a segment's end keys along that segment's chord
+  /// (overshooting the next key, or backing up behind the previous one), world units.
+  double overshoot = 0.0;
+  int cusps = 0;        ///< Segments whose speed nearly vanishes inside (below 1e-3 of mean).
+  int loops = 0;        ///< Segments that cross themselves.
+  int inflections = 0;  ///< Segments that turn against the keyframe polygon's turn (S-curves).
+};
+
+/// Measures `path` (segment i joining keys[i] and keys[i+1], wrapping when closed) on a dense
+/// sampling of `samples_per_segment` points per segment (≥ 8), with the integrals by adaptive
+/// Gauss–Legendre. Allocates.
+PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
+                            int samples_per_segment = 256);
+
+}  // namespace flightpath

@@ -1,0 +1,31 @@
+// The input document (build half): keyframes or explicit segments or a surface, with the
+// options of DESIGN.md, read from JSON with every error reported as a value with its JSON
+// pointer.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "flightpath/build/document_spec.hpp"
+#include "flightpath/runtime/error.hpp"
+
+namespace flightpath {
+
+/// Limits the reader enforces so that hostile input cannot exhaust memory or time.
+struct ReadLimits {
+  long long max_samples = 10'000'000;  ///< Largest sample count a document may request.
+  std::size_t max_keyframes = 10'000'000;
+  int max_surface_resolution = 4096;  ///< Per direction.
+};
+
+/// Parses and validates `text`. `source_name` names the input in syntax errors
+/// ("FILE:LINE:COLUMN: ..."). Errors: kSyntax, kInvalidInput, kLimitExceeded.
+Result<Document> read_document(std::string_view text, std::string_view source_name,
+                               const ReadLimits& limits = {});
+
+/// The JSON Schema (2020-12) of the input document, as text.
+const char* input_schema() noexcept;
+
+}  // namespace flightpath

@@ -1,0 +1,67 @@
+// Writers for plans and surfaces (build half): the JSON output document of DESIGN.md, streamed,
+// with shortest round-trip numbers; OOGL (Geomview) and Wavefront OBJ for surfaces.
+#pragma once
+
+#include <iosfwd>
+#include <vector>
+
+#include "flightpath/build/plan.hpp"
+#include "flightpath/runtime/bezier_surface.hpp"
+#include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/sampling.hpp"
+
+namespace flightpath {
+
+struct WriteOptions {
+  int precision = 0;  ///< Significant digits; 0 writes the shortest round-trip form.
+};
+
+/// The output document {"flightpath": 1, ...} (DESIGN.md "Output document"). Samples are
+/// streamed in chunks; no document tree is held in memory.
+void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
+                     std::ostream& out);
+
+/// The same document from a sampler: samples are produced and formatted block by block on
+/// worker threads, so memory stays flat however many there are. Errors: kInternal when a sample
+/// is not finite (a bug; the output is then incomplete and must be discarded).
+Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
+                             const WriteOptions& options, std::ostream& out);
+
+/// CSV: a header row, then one line per sample with the same fields as the JSON samples
+/// (u, s, time, speed, acceleration when timed, x, y, z, tx, ty, tz, curvature, and qx, qy, qz,
+/// qw with frames).
+void write_plan_csv(const Samples& samples, const WriteOptions& options, std::ostream& out);
+
+/// CSV from a sampler, streamed as write_plan_json streams (same errors).
+Result<bool> write_plan_csv(const PlanSampler& sampler, const WriteOptions& options,
+                            std::ostream& out);
+
+/// Geomview OOGL, as the seed draws curves: a LIST of the sampled curve (grey VECT) and the
+/// control polygon of every segment (pink VECT).
+void write_plan_oogl(const Plan& plan, const Samples& samples, std::ostream& out);
+
+/// glTF 2.0: a node (with a perspective camera) animated by LINEAR translation and rotation
+/// channels over the samples' times, the path as a LINE_STRIP mesh and the keyframes as POINTS.
+/// glTF is +Y up and our documents +Z up: every position and rotation is turned by -90° about
+/// X ((x, y, z) → (x, z, -y)). `binary` writes GLB. Samples need orientations; untimed samples
+/// are timed at one world unit per second. Samples at repeated times are written once.
+void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std::ostream& out);
+
+/// A self-contained SVG preview: top, front and side projections with keyframes, handles and
+/// samples, and plots of speed (when timed) and curvature along s, axes labelled.
+void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out);
+
+/// A tessellated surface: grid size and row-major positions and normals.
+struct SurfaceMesh {
+  int ri = 0, rj = 0;
+  std::vector<Vec3> positions, normals;
+};
+
+/// {"grid": [RI, RJ], "positions": [...], "normals": [...]}.
+void write_surface_json(const SurfaceMesh& mesh, const WriteOptions& options, std::ostream& out);
+/// The seed's Geomview listing: LIST, the surface as CQUAD, the control polygon as SKEL.
+void write_surface_oogl(const BezierSurface& surface, const SurfaceMesh& mesh, std::ostream& out);
+/// Wavefront OBJ: v and vn per vertex, one quad face per grid cell.
+void write_surface_obj(const SurfaceMesh& mesh, const WriteOptions& options, std::ostream& out);
+
+}  // namespace flightpath

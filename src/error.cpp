@@ -1,8 +1,0 @@
-// Error formatting.
-#include "flightpath/error.hpp"
-
-namespace flightpath {
-
-std::string Error::to_string() const { return where.empty() ? message : where + ": " + message; }
-
-}  // namespace flightpath

@@ -1,0 +1,211 @@
+// Arc length by adaptive 16-point Gauss–Legendre quadrature.
+#include "flightpath/runtime/arc_length.hpp"
+
+#include <algorithm>
+
+#include "runtime/quadrature.hpp"
+
+namespace flightpath {
+
+double segment_arc_length(const Path& path, int segment, double t0, double t1) noexcept {
+  if (path.is_cubic(segment)) {
+    const CubicSegment& c = path.cubic(segment);
+    return detail::adaptive_integral([&c](double t) { return c.speed(t); }, t0, t1);
+  }
+  return curve_arc_length(path.segment(segment), t0, t1);
+}
+
+double curve_arc_length(const BezierCurve& curve, double t0, double t1) noexcept {
+  return detail::adaptive_integral([&curve](double t) { return curve.derivative(t, 1).norm(); }, t0,
+                                   t1);
+}
+
+}  // namespace flightpath
+
+namespace flightpath {
+namespace {
+
+using Coefficients = std::array<double, ArcLengthMap::kDegree + 1>;
+
+double horner(const Coefficients& c, double x) noexcept {
+  double r = c[ArcLengthMap::kDegree];
+  for (int k = ArcLengthMap::kDegree - 1; k >= 0; --k) r = r * x + c[static_cast<size_t>(k)];
+  return r;
+}
+
+double horner_derivative(const Coefficients& c, double x) noexcept {
+  double r = ArcLengthMap::kDegree * c[ArcLengthMap::kDegree];
+  for (int k = ArcLengthMap::kDegree - 1; k >= 1; --k) r = r * x + k * c[static_cast<size_t>(k)];
+  return r;
+}
+
+}  // namespace
+
+ArcLengthMap::ArcLengthMap() : ArcLengthMap(std::make_shared<const Path>(), 0.0, {}) {}
+
+ArcLengthMap::ArcLengthMap(std::shared_ptr<const Path> path, double length,
+                           std::vector<Interval> intervals)
+    : path_(path ? std::move(path) : std::make_shared<const Path>()),
+      length_(length),
+      intervals_(std::move(intervals)) {
+  starts_.reserve(intervals_.size());
+  for (const Interval& iv : intervals_) starts_.push_back(iv.s_start);
+  const int n = path_->segment_count();
+  first_interval_.assign(static_cast<size_t>(n) + 1, 0);
+  // first_interval_[i] = index of the first interval of segment i (or of the next segment
+  // with intervals, for a zero-length segment).
+  size_t j = 0;
+  for (int i = 0; i <= n; ++i) {
+    while (j < intervals_.size() && intervals_[j].segment < i) ++j;
+    first_interval_[static_cast<size_t>(i)] = static_cast<std::int32_t>(j);
+  }
+}
+
+size_t ArcLengthMap::interval_index(double s) const noexcept {
+  // The last interval starting at or before s.
+  const auto it = std::upper_bound(starts_.begin(), starts_.end(), s);
+  return it == starts_.begin() ? 0 : static_cast<size_t>(it - starts_.begin()) - 1;
+}
+
+double ArcLengthMap::local_parameter(size_t j, double s) const noexcept {
+  const Interval& iv = intervals_[j];
+  const double x = std::clamp((s - iv.s_start) * iv.inv_half_width - 1.0, -1.0, 1.0);
+  return std::clamp(horner(iv.coefficients, x), 0.0, 1.0);
+}
+
+double ArcLengthMap::parameter_at(double s) const noexcept {
+  if (intervals_.empty() || !(s > 0.0)) return 0.0;  // Also catches NaN.
+  if (s >= length_) return path_->u_max();
+  const size_t j = interval_index(s);
+  return intervals_[j].segment + local_parameter(j, s);
+}
+
+double ArcLengthMap::distance_at(double u) const noexcept {
+  if (intervals_.empty() || !(u > 0.0)) return 0.0;
+  if (u >= path_->u_max()) return length_;
+  int seg;
+  double t;
+  path_->locate(u, &seg, &t);
+  const size_t first = static_cast<size_t>(first_interval_[static_cast<size_t>(seg)]);
+  const size_t last = static_cast<size_t>(first_interval_[static_cast<size_t>(seg) + 1]);
+  if (first == last) return first < starts_.size() ? starts_[first] : length_;  // Zero length.
+  // The interval of this segment whose start parameter t(x = -1) is at or before t.
+  size_t lo = first, hi = last;
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    if (horner(intervals_[mid].coefficients, -1.0) <= t)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  // Invert the increasing polynomial t(x) on [-1, 1]: Newton steps kept inside a bisection
+  // bracket, so it converges even where the slope is steep (near a cusp).
+  const Interval& iv = intervals_[lo];
+  double a = -1.0, b = 1.0, x = 0.0;
+  for (int it = 0; it < 60; ++it) {
+    const double f = horner(iv.coefficients, x) - t;
+    if (f == 0.0) break;
+    if (f < 0.0)
+      a = x;
+    else
+      b = x;
+    const double df = horner_derivative(iv.coefficients, x);
+    double next = df > 0.0 ? x - f / df : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - x) <= 1e-16 * (1.0 + std::abs(x)) || b - a <= 1e-16) {
+      x = next;
+      break;
+    }
+    x = next;
+  }
+  const double s = iv.s_start + (x + 1.0) / iv.inv_half_width;
+  return std::clamp(s, 0.0, length_);
+}
+
+Vec3 ArcLengthMap::position_at_distance(double s) const noexcept {
+  return path_->position(parameter_at(s));
+}
+Vec3 ArcLengthMap::tangent_at_distance(double s) const noexcept {
+  return path_->tangent(parameter_at(s));
+}
+double ArcLengthMap::curvature_at_distance(double s) const noexcept {
+  return path_->curvature(parameter_at(s));
+}
+
+void ArcLengthMap::parameters_at(Span<const double> s, Span<double> u) const noexcept {
+  const size_t n = std::min(s.size(), u.size());
+  if (intervals_.empty()) {
+    for (size_t k = 0; k < n; ++k) u[k] = 0.0;
+    return;
+  }
+  size_t j = 0;
+  const size_t count = intervals_.size();
+  for (size_t k = 0; k < n; ++k) {
+    const double sk = s[k];
+    if (!(sk > 0.0)) {
+      u[k] = 0.0;
+      continue;
+    }
+    if (sk >= length_) {
+      u[k] = path_->u_max();
+      continue;
+    }
+    // Sorted input moves forward an interval or two at a time; anything else searches.
+    if (starts_[j] <= sk) {
+      int steps = 0;
+      while (j + 1 < count && starts_[j + 1] <= sk && steps < 4) ++j, ++steps;
+      if (j + 1 < count && starts_[j + 1] <= sk) j = interval_index(sk);
+    } else {
+      j = interval_index(sk);
+    }
+    u[k] = intervals_[j].segment + local_parameter(j, sk);
+  }
+}
+
+void ArcLengthMap::uniform_parameters(Span<double> u) const noexcept {
+  const size_t n = u.size();
+  if (n == 0) return;
+  if (n == 1) {
+    u[0] = 0.0;
+    return;
+  }
+  const double step = length_ / static_cast<double>(n - 1);
+  size_t j = 0;
+  const size_t count = intervals_.size();
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double s = static_cast<double>(k) * step;
+    if (count == 0 || k == 0) {
+      u[k] = 0.0;
+      continue;
+    }
+    while (j + 1 < count && starts_[j + 1] <= s) ++j;
+    u[k] = intervals_[j].segment + local_parameter(j, s);
+  }
+  u[n - 1] = path_->u_max();
+}
+
+void ArcLengthMap::uniform_positions(Span<Vec3> positions) const noexcept {
+  const size_t n = positions.size();
+  if (n == 0) return;
+  const Path& path = *path_;
+  if (n == 1 || intervals_.empty()) {
+    for (size_t k = 0; k < n; ++k)
+      positions[k] = path.position(k + 1 == n && n > 1 ? path.u_max() : 0.0);
+    return;
+  }
+  const double step = length_ / static_cast<double>(n - 1);
+  size_t j = 0;
+  const size_t count = intervals_.size();
+  positions[0] = path.position(0.0);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const double s = static_cast<double>(k) * step;
+    while (j + 1 < count && starts_[j + 1] <= s) ++j;
+    const Interval& iv = intervals_[j];
+    const double t = local_parameter(j, s);
+    positions[k] = path.is_cubic(iv.segment) ? path.cubic(iv.segment).position(t)
+                                             : path.segment(iv.segment).position(t);
+  }
+  positions[n - 1] = path.position(path.u_max());
+}
+
+}  // namespace flightpath

@@ -1,0 +1,59 @@
+// The cubic fast path against the Bernstein form and the seed's CubicBezier.
+#include "flightpath/runtime/cubic_segment.hpp"
+
+#include <gtest/gtest.h>
+
+#include "flightpath/runtime/bezier_curve.hpp"
+#include "test_util.hpp"
+
+namespace flightpath {
+namespace {
+
+TEST(CubicSegment, PowerBasisAgreesWithBernsteinTo1e15Relative) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto p = test::random_points(rng, 4, trial % 2 ? 1.0 : 1e6);
+    const CubicSegment c(p[0], p[1], p[2], p[3]);
+    double scale = 0;
+    for (const Vec3& q : p) scale = std::max(scale, q.norm());
+    for (int s = 0; s <= 64; ++s) {
+      const double t = s / 64.0;
+      EXPECT_LE((c.position(t) - c.position_bernstein(t)).norm(), 2e-15 * scale);  // ~1.1e-15 seen.
+    }
+  }
+}
+
+TEST(CubicSegment, MatchesSeedCubicBezierCoefficients) {
+  const Vec3 p0(0, 0, 1), p1(0.5, 0, 1), p2(1, 0, 0.5), p3(1, 0, 0);  // The seed's example 1.
+  const CubicSegment c(p0, p1, p2, p3);
+  const Vec3 cc = 3 * (p1 - p0), b = 3 * (p2 - p1) - cc, a = p3 - p0 - cc - b;
+  EXPECT_EQ(c.a(), a);
+  EXPECT_EQ(c.b(), b);
+  EXPECT_EQ(c.c(), cc);
+  EXPECT_EQ(c.position(0.0), p0);
+  EXPECT_EQ(c.position(1.0), p3);
+}
+
+TEST(CubicSegment, DerivativesMatchTheGeneralCurve) {
+  std::mt19937_64 rng(12);
+  const auto p = test::random_points(rng, 4);
+  const CubicSegment c(p[0], p[1], p[2], p[3]);
+  const BezierCurve g(p);
+  for (double t : {0.0, 0.2, 0.5, 0.77, 1.0}) {
+    EXPECT_LT((c.first_derivative(t) - g.derivative(t, 1)).norm(), 1e-14);
+    EXPECT_LT((c.second_derivative(t) - g.derivative(t, 2)).norm(), 1e-13);
+    EXPECT_LT((c.third_derivative() - g.derivative(t, 3)).norm(), 1e-13);
+    EXPECT_NEAR(c.curvature(t), g.curvature(t), 1e-12 * (1 + g.curvature(t)));
+  }
+}
+
+TEST(CubicSegment, CurvatureOfAStraightSegmentIsZeroAndOfADegeneratePointToo) {
+  const CubicSegment line(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(3, 0, 0));
+  EXPECT_EQ(line.curvature(0.4), 0.0);
+  const CubicSegment point(Vec3(1, 1, 1), Vec3(1, 1, 1), Vec3(1, 1, 1), Vec3(1, 1, 1));
+  EXPECT_EQ(point.curvature(0.5), 0.0);
+  EXPECT_EQ(point.speed(0.5), 0.0);
+}
+
+}  // namespace
+}  // namespace flightpath
