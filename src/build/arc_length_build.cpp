@@ -511,8 +511,8 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
       seg_start[i] = total;
       seg_len[i] = segment_arc_length(path, i);
       if (!std::isfinite(seg_len[i]))
-        return Error{ErrorCode::kInvalidInput, "/segments/" + std::to_string(i),
-                     "the segment's length is not finite"};
+        return Error::at(ErrorCode::kInvalidInput, Location::segment(i),
+                         "the segment's length is not finite");
       total += seg_len[i];
     }
     const double tol_abs = std::max(options.relative_tolerance * total,

@@ -77,8 +77,8 @@ Result<std::vector<Eigen::Quaterniond>> compute_orientations(
   std::vector<Eigen::Quaterniond> out;
   if (o.mode == Mode::kNone) return out;
   if (o.mode == Mode::kBank && speed.size() != s.size())
-    return Error{ErrorCode::kInvalidInput, "/frames/mode",
-                 "\"bank\" needs a timed path (\"timing\" or keyframe times) for its speeds"};
+    return Error::at(ErrorCode::kInvalidInput, Location::option("frames.mode"),
+                     "\"bank\" needs a timed path (\"timing\" or keyframe times) for its speeds");
   const Path& path = map.path();
   const double L = map.length();
   const Vec3 world_up = o.up.norm() > 0 ? Vec3(o.up.normalized()) : Vec3::UnitZ();

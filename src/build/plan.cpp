@@ -13,15 +13,15 @@ namespace flightpath {
 Result<Plan> build_plan(const Document& doc) {
   Plan plan;
   if (doc.kind == DocumentKind::kSurface)
-    return Error{ErrorCode::kInvalidInput, "/surface",
-                 "a surface document is planned with \"flightpath surface\", not \"plan\""};
+    return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
+                     "a surface is tessellated, not planned");
   if (doc.kind == DocumentKind::kSegments) {
     std::vector<BezierCurve> curves;
     curves.reserve(doc.segments.size());
     for (const auto& points : doc.segments) curves.emplace_back(points);
     if (doc.closed && doc.segments.front().front() != doc.segments.back().back())
-      return Error{ErrorCode::kInvalidInput, "/closed",
-                   "a closed segments document must end where it starts"};
+      return Error::at(ErrorCode::kInvalidInput, Location::option("closed"),
+                       "a closed segments document must end where it starts");
     plan.path = std::make_shared<const Path>(std::move(curves), doc.closed);
   } else {
     Result<Path> path = build_path(doc.keyframes, doc.closed, doc.tangents);
@@ -55,12 +55,12 @@ Result<Plan> build_plan(const Document& doc) {
     // A closed path passes its first key again at the end: the last key must repeat the first
     // and give that time.
     if (plan.path->closed() && doc.keyframes.size() == plan.keyframe_u.size())
-      return Error{ErrorCode::kInvalidInput, "/keyframes",
-                   "a closed path with keyframe times needs a last keyframe that repeats the "
-                   "first, with the time the loop closes"};
+      return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
+                       "a closed path with keyframe times needs a last keyframe that repeats the "
+                       "first, with the time the loop closes");
     if (doc.keyframes.size() < 2)
-      return Error{ErrorCode::kInvalidInput, "/keyframes",
-                   "keyframe times need at least 2 keyframes"};
+      return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
+                       "keyframe times need at least 2 keyframes");
     std::vector<double> times, dist;
     for (size_t k = 0; k < doc.keyframes.size(); ++k) {
       times.push_back(*doc.keyframes[k].time);
@@ -87,10 +87,10 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
   PlanSampler out;
   out.plan_ = &plan;
   out.mode_ = sampling.mode;
-  const auto too_many = [&](const char* where, const std::string& what) {
-    return Error{ErrorCode::kLimitExceeded, where,
-                 what + " gives more than the limit of " + std::to_string(max_samples) +
-                     " samples (raise it with --max-samples)"};
+  const auto too_many = [&](const char* option, const std::string& what) {
+    return Error::at(
+        ErrorCode::kLimitExceeded, Location::option(option),
+        what + " gives more than the limit of " + std::to_string(max_samples) + " samples");
   };
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
@@ -105,7 +105,7 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       const long long count =
           static_cast<long long>(plan.path->segment_count()) * out.per_segment_ + 1;
       if (count > max_samples)
-        return too_many("/sampling/per_segment",
+        return too_many("sampling.per_segment",
                         "the request for " + std::to_string(count) + " samples");
       out.count_ = static_cast<size_t>(count);
       break;
@@ -117,7 +117,7 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
         const double steps = std::floor(plan.length / d);
         if (steps + 2 > static_cast<double>(max_samples))
           return too_many(
-              "/sampling/spacing",
+              "sampling.spacing",
               "spacing " + std::to_string(d) + " over a length of " + std::to_string(plan.length));
         out.spacing_ = d;
         out.count_ = static_cast<size_t>(steps) + 1;
@@ -125,21 +125,21 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       } else {
         const long long count = sampling.count.value_or(100);
         if (count > max_samples)
-          return Error{ErrorCode::kLimitExceeded, "/sampling/count",
-                       "expected at most " + std::to_string(max_samples) + " samples, got " +
-                           std::to_string(count) + " (raise the limit with --max-samples)"};
+          return Error::at(ErrorCode::kLimitExceeded, Location::option("sampling.count"),
+                           "expected at most " + std::to_string(max_samples) + " samples, got " +
+                               std::to_string(count));
         out.count_ = static_cast<size_t>(std::max(1LL, count));
       }
       break;
     case SamplingOptions::Mode::kTime: {
       if (!plan.timeline)
-        return Error{ErrorCode::kInvalidInput, "/sampling/mode",
-                     "\"time\" sampling needs a timed path (\"timing\" or keyframe times)"};
+        return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
+                         "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
       out.fps_ = sampling.fps.value_or(30.0);
       const double duration = plan.timeline->duration();
       const double frames = std::floor(duration * out.fps_ + 1e-9);
       if (frames + 2 > static_cast<double>(max_samples))
-        return too_many("/sampling/fps", "the request");
+        return too_many("sampling.fps", "the request");
       // t_k = k/fps up to the duration, the end included.
       out.count_ = static_cast<size_t>(frames) + 1;
       if (std::min(static_cast<double>(out.count_ - 1) / out.fps_, duration) < duration)
@@ -147,7 +147,8 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       break;
     }
     default:
-      return Error{ErrorCode::kInternal, "/sampling/mode", "unknown sampling mode"};
+      return Error::at(ErrorCode::kInternal, Location::option("sampling.mode"),
+                       "unknown sampling mode");
   }
   if (sampling.mode != SamplingOptions::Mode::kParameter ||
       plan.frames.mode != FrameOptions::Mode::kNone) {

@@ -239,7 +239,8 @@ const std::vector<TangentStrategy>& all_strategies() {
 Result<Path> build_path(const std::vector<Keyframe>& keys_in, bool closed,
                         const TangentOptions& options) {
   if (keys_in.empty())
-    return Error{ErrorCode::kInvalidInput, "/keyframes", "expected at least 1 keyframe, got 0"};
+    return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
+                     "expected at least 1 keyframe, got 0");
   std::vector<Keyframe> keys = keys_in;
   // A closed path whose last key repeats the first means the same point, not a zero-length
   // closing segment.

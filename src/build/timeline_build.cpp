@@ -29,8 +29,8 @@ Piece accelerate(double t0, double s0, double v0, double a, double T) {
   return {t0, T, {s0, v0 * T, 0.5 * a * T * T, 0, 0}};
 }
 
-Error timing_error(const std::string& where, const std::string& what) {
-  return Error{ErrorCode::kInvalidInput, where, what};
+Error timing_error(Location where, const std::string& what) {
+  return Error::at(ErrorCode::kInvalidInput, std::move(where), what);
 }
 
 // Peak |speed| and |acceleration| of a cubic Hermite piece s(τ) (exactly: the speed is a
@@ -58,7 +58,8 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
     // that each piece stays within its two keys' distances: no backing up, no overshoot.
     const size_t n = T.size();
     if (S.size() != n || n < 2)
-      return timing_error("/keyframes", "keyframe times need at least 2 keys with distances");
+      return timing_error(Location::option("keyframes"),
+                          "keyframe times need at least 2 keys with distances");
     std::vector<double> h(n - 1), d(n - 1), m(n);
     for (size_t i = 0; i + 1 < n; ++i) {
       h[i] = T[i + 1] - T[i];
@@ -83,7 +84,7 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
       Piece p{T[i] - T[0], dt, {S[i], m0, 3 * ds - 2 * m0 - m1, m0 + m1 - 2 * ds, 0}};
       double vmax, amax;
       cubic_extremes(p, &vmax, &amax);
-      const std::string at = "/keyframes/" + std::to_string(i + 1) + "/time";
+      const Location at = Location::key(static_cast<int>(i + 1), "time");
       if (o.max_speed && vmax > *o.max_speed * (1 + kSlack))
         return timing_error(at, "reaching this key at " + format_number(T[i + 1]) +
                                     " s needs a speed of " + format_number(vmax) +
@@ -106,7 +107,8 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
 
   if (!o.speed && !o.duration) {
     if (!o.max_speed)
-      return timing_error("/timing", "expected \"speed\", \"duration\" or \"max_speed\"");
+      return timing_error(Location::option("timing"),
+                          "expected \"speed\", \"duration\" or \"max_speed\"");
     if (o.max_accel && ramps == 0) {
       // The fastest motion within the limits: accelerate at max_accel to max_speed, cruise,
       // decelerate (a trapezoid; a triangle when the path is too short to reach max_speed).
@@ -130,9 +132,9 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
     D = *o.duration;
     R = ramps ? o.ease_time.value_or(o.ease_fraction * D) : 0.0;
     if (ramps && R * ramps > D)
-      return timing_error("/timing/ease_time", "the easing ramps (" + format_number(R * ramps) +
-                                                   " s) are longer than the duration " +
-                                                   format_number(D));
+      return timing_error(Location::option("timing.ease_time"),
+                          "the easing ramps (" + format_number(R * ramps) +
+                              " s) are longer than the duration " + format_number(D));
     v = L / (D - 0.5 * R * ramps);
   } else {
     v = o.speed ? *o.speed : *o.max_speed;
@@ -145,11 +147,11 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
     D = L / v + 0.5 * R * ramps;
   }
   if (o.max_speed && v > *o.max_speed * (1 + kSlack))
-    return timing_error(o.duration ? "/timing/duration" : "/timing/speed",
+    return timing_error(Location::option(o.duration ? "timing.duration" : "timing.speed"),
                         "needs a speed of " + format_number(v) + ", above max_speed " +
                             format_number(*o.max_speed));
   if (o.max_accel && ramps && 1.5 * v / R > *o.max_accel * (1 + kSlack))
-    return timing_error(o.duration ? "/timing/duration" : "/timing/ease_time",
+    return timing_error(Location::option(o.duration ? "timing.duration" : "timing.ease_time"),
                         "the easing needs an acceleration of " + format_number(1.5 * v / R) +
                             ", above max_accel " + format_number(*o.max_accel));
   std::vector<Piece> p;

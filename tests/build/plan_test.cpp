@@ -143,7 +143,8 @@ TEST(PlanSampler, RequestsBeyondTheLimitsAreRefusedBeforeAnyWork) {
   Result<PlanSampler> r = make_plan_sampler(plan, too_many, 1'000'000);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, ErrorCode::kLimitExceeded);
-  EXPECT_EQ(r.error().where, "/sampling/count");
+  EXPECT_EQ(r.error().location.to_string(), "option sampling.count");
+  EXPECT_EQ(locate(r.error(), doc).where, "/sampling/count");
   SamplingOptions untimed;
   untimed.mode = SamplingOptions::Mode::kTime;
   r = make_plan_sampler(plan, untimed, 1'000'000);
@@ -154,7 +155,8 @@ TEST(PlanSampler, RequestsBeyondTheLimitsAreRefusedBeforeAnyWork) {
   tiny.spacing = 1e-300;
   r = make_plan_sampler(plan, tiny, 1'000'000);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().where, "/sampling/spacing");
+  EXPECT_EQ(r.error().location.to_string(), "option sampling.spacing");
+  EXPECT_EQ(r.error().message.find("--max-samples"), std::string::npos);  // No CLI flags here.
 }
 
 TEST(PlanSampler, StreamedWritersGiveTheBytesOfTheMaterializedOnes) {

@@ -339,7 +339,7 @@ TEST(Tangents, NoKeysIsAnError) {
   Result<Path> r = build_path({}, false, {});
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kInvalidInput);
-  EXPECT_EQ(r.error().to_string(), "/keyframes: expected at least 1 keyframe, got 0");
+  EXPECT_EQ(r.error().to_string(), "option keyframes: expected at least 1 keyframe, got 0");
 }
 
 }  // namespace

@@ -115,13 +115,13 @@ TEST(Timeline, LimitsGiveTheTrapezoidAndRejectInfeasibleKeys) {
   // Keyframe times needing speed 10 > max_speed 4 name the key.
   const Result<Timeline> bad = build_timeline(20.0, {0.0, 10.0, 20.0}, {0.0, 1.0, 6.0}, o);
   ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().where, "/keyframes/1/time");
+  EXPECT_EQ(bad.error().location.to_string(), "key 1 time");
   EXPECT_NE(bad.error().message.find("above max_speed 4"), std::string::npos);
   // Duration too short for the speed limit.
   TimingOptions d;
   d.duration = 1.0;
   d.max_speed = 4.0;
-  EXPECT_EQ(build_timeline(20.0, {}, {}, d).error().where, "/timing/duration");
+  EXPECT_EQ(build_timeline(20.0, {}, {}, d).error().location.to_string(), "option timing.duration");
 }
 
 TEST(Timeline, EasingWithAccelerationLimitStaysWithinIt) {

@@ -48,6 +48,14 @@ int report(std::ostream& err, const Error& e) {
   return exit_code_for(e.code);
 }
 
+// A builder's error located in the document, with the flag that raises a sample limit.
+int report(std::ostream& err, const Error& e, const Document& doc) {
+  Error located = locate(e, doc);
+  if (located.code == ErrorCode::kLimitExceeded && located.location.name.rfind("sampling.", 0) == 0)
+    located.message += " (raise the limit with --max-samples)";
+  return report(err, located);
+}
+
 // Reads the whole input: a file, or standard input for "-" or an empty name.
 Result<std::string> read_input(const std::string& name, std::istream& in) {
   if (name.empty() || name == "-") {
@@ -234,7 +242,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   Progress progress(err);
   const auto fail = [&](const Error& e) {  // The error line must not share the progress line.
     progress.clear();
-    return report(err, e);
+    return report(err, e, doc.value());
   };
   const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
                          static_cast<std::size_t>(kLargeSegments);
@@ -339,9 +347,9 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   if (!doc) return report(err, doc.error());
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Result<Plan> plan = build_plan(doc.value());
-  if (!plan) return report(err, plan.error());
+  if (!plan) return report(err, plan.error(), doc.value());
   Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
-  if (!map) return report(err, map.error());
+  if (!map) return report(err, map.error(), doc.value());
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     os << "{\"points\":[";
     for (size_t k = 0; k < queries.size(); ++k) {
@@ -406,7 +414,7 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
     TangentOptions options = d.tangents;
     options.strategy = s;
     Result<Path> path = build_path(d.keyframes, d.closed, options);
-    if (!path) return report(err, path.error());
+    if (!path) return report(err, path.error(), doc.value());
     rows.push_back({s, measure_quality(path.value(), keys, per_segment)});
   }
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
@@ -448,7 +456,7 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
   if (!doc) return report(err, doc.error());
   if (doc.value().kind != DocumentKind::kSurface) {
     Result<Plan> plan = build_plan(doc.value());
-    if (!plan) return report(err, plan.error());
+    if (!plan) return report(err, plan.error(), doc.value());
   }
   out << source_name(c.input) << ": valid\n";
   return kExitOk;

@@ -18,6 +18,9 @@ struct FrameOptions {
   Vec3 up = Vec3::UnitZ();         ///< World up (unit after normalization).
   double max_bank_degrees = 45.0;  ///< Bank: largest roll of a coordinated turn.
   double gravity = 9.81;           ///< Bank: world units per second².
+  /// Bank: the fastest the roll may change, degrees per second (a coordinated turn's roll
+  /// follows the curvature, which jumps at G1 keys; the roll is rate-limited instead).
+  double max_roll_rate_degrees = 60.0;
 };
 
 /// One orientation per query distance. The quaternion turns local axes into world axes: local

@@ -25,6 +25,14 @@ struct ReadLimits {
 Result<Document> read_document(std::string_view text, std::string_view source_name,
                                const ReadLimits& limits = {});
 
+/// The JSON pointer of a builder's location in `document` (`/keyframes/3/time`,
+/// `/timing/max_accel`; a segment of a keyframes document points at the key it starts from). Empty
+/// for kNone.
+std::string json_pointer(const Location& location, const Document& document);
+
+/// `error` with `where` set to the JSON pointer of its location, when it has one and no `where`.
+Error locate(Error error, const Document& document);
+
 /// The JSON Schema (2020-12) of the input document, as text.
 const char* input_schema() noexcept;
 

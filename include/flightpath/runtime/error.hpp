@@ -18,14 +18,50 @@ enum class ErrorCode {
   kInternal,       ///< A bug or an unexpected exception from a dependency (exit 1).
 };
 
+/// What a builder's error is about, in the caller's own terms: key 3's time, segment 7, the
+/// option `timing.max_accel`. The io layer turns it into a JSON pointer of the document the
+/// caller wrote (io/document.hpp, locate()).
+struct Location {
+  enum class Kind {
+    kNone,     ///< The whole request.
+    kKey,      ///< Keyframe `index`; `name` a member of it ("time"), or empty.
+    kSegment,  ///< Segment `index` of the path (from key `index` to key `index` + 1).
+    kOption,   ///< An option, dotted from the document's top ("timing.max_accel").
+  };
+  Kind kind = Kind::kNone;
+  int index = -1;
+  std::string name;
+
+  static Location key(int index, std::string member = {}) {
+    return {Kind::kKey, index, std::move(member)};
+  }
+  static Location segment(int index) { return {Kind::kSegment, index, {}}; }
+  static Location option(std::string dotted) { return {Kind::kOption, -1, std::move(dotted)}; }
+  /// "key 3 time", "segment 7", "option timing.max_accel"; empty for kNone.
+  std::string to_string() const;
+};
+
 /// A failure: `where` is a JSON pointer (`/keyframes/2/time`), `FILE:LINE:COLUMN` for a JSON
-/// syntax error, or a file name for I/O; `message` names the expectation and the finding.
+/// syntax error, or a file name for I/O; builders leave it empty and set `location` instead;
+/// `message` names the expectation and the finding.
 struct Error {
+  Error() = default;
+  Error(ErrorCode code_, std::string where_, std::string message_, Location location_ = {})
+      : code(code_),
+        where(std::move(where_)),
+        message(std::move(message_)),
+        location(std::move(location_)) {}
+
   ErrorCode code = ErrorCode::kInternal;
   std::string where;
   std::string message;
+  Location location;
 
-  /// "WHERE: WHAT", or "WHAT" when where is empty.
+  /// A builder's error: what it is about, in the caller's terms.
+  static Error at(ErrorCode code, Location location, std::string message) {
+    return Error{code, {}, std::move(message), std::move(location)};
+  }
+  /// "WHERE: WHAT"; the location's description when where is empty; "WHAT" when neither is set.
   std::string to_string() const;
 };
 
