@@ -1,25 +1,17 @@
-// Bézier curves of any degree: de Casteljau evaluation on a stack buffer, hodographs,
-// subdivision, elevation and the convex-hull bounding box.
+// Bézier curves of any degree: O(n) evaluation of the Bernstein sum (bernstein.hpp), hodographs
+// formed on the fly, subdivision by de Casteljau, elevation and the convex-hull bounding box.
 #include "flightpath/runtime/bezier_curve.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "runtime/bernstein.hpp"
+
 namespace flightpath {
 namespace {
 
 using Buffer = std::array<Vec3, kMaxBezierDegree + 1>;
-
-// de Casteljau on buf[0..n]: every step is a convex combination, so the result is accurate to a
-// few ulps of the control points' magnitude at any degree (no factorials, no division by 1 - u).
-Vec3 de_casteljau(Buffer& buf, int n, double u) noexcept {
-  const double v = 1.0 - u;
-  for (int r = 1; r <= n; ++r) {
-    for (int k = 0; k <= n - r; ++k) buf[k] = v * buf[k] + u * buf[k + 1];
-  }
-  return buf[0];
-}
 
 double clamp01(double u) noexcept { return std::isnan(u) ? 0.0 : std::clamp(u, 0.0, 1.0); }
 
@@ -34,12 +26,10 @@ BezierCurve::BezierCurve(std::vector<Vec3> control_points) : points_(std::move(c
 
 Vec3 BezierCurve::position(double u) const noexcept {
   u = clamp01(u);
-  const int n = degree();
   if (u == 0.0) return points_.front();
   if (u == 1.0) return points_.back();
-  Buffer buf;
-  std::copy(points_.begin(), points_.end(), buf.begin());
-  return de_casteljau(buf, n, u);
+  const Vec3* p = points_.data();
+  return detail::bernstein_sum<Vec3>(degree(), u, [p](int k) { return p[k]; });
 }
 
 Vec3 BezierCurve::derivative(double u, int order) const noexcept {
@@ -47,7 +37,25 @@ Vec3 BezierCurve::derivative(double u, int order) const noexcept {
   const int n = degree();
   if (order <= 0) return position(u);
   if (order > n) return Vec3::Zero();
-  // The order-th hodograph has control points n!/(n-order)! Δ^order P_k.
+  // The order-th hodograph has control points n!/(n-order)! Δ^order P_k; the differences of the
+  // first three orders are formed inside the sum, higher ones in a buffer.
+  const Vec3* p = points_.data();
+  const int m = n - order;
+  switch (order) {
+    case 1:
+      return n * detail::bernstein_sum<Vec3>(m, u, [p](int k) { return Vec3(p[k + 1] - p[k]); });
+    case 2:
+      return (n * (n - 1.0)) * detail::bernstein_sum<Vec3>(m, u, [p](int k) {
+               return Vec3((p[k + 2] - p[k + 1]) - (p[k + 1] - p[k]));
+             });
+    case 3:
+      return (n * (n - 1.0) * (n - 2.0)) * detail::bernstein_sum<Vec3>(m, u, [p](int k) {
+               return Vec3(((p[k + 3] - p[k + 2]) - (p[k + 2] - p[k + 1])) -
+                           ((p[k + 2] - p[k + 1]) - (p[k + 1] - p[k])));
+             });
+    default:
+      break;
+  }
   Buffer buf;
   std::copy(points_.begin(), points_.end(), buf.begin());
   double factor = 1.0;
@@ -55,7 +63,8 @@ Vec3 BezierCurve::derivative(double u, int order) const noexcept {
     factor *= n - r;
     for (int k = 0; k < n - r; ++k) buf[k] = buf[k + 1] - buf[k];
   }
-  return factor * de_casteljau(buf, n - order, u);
+  const Vec3* q = buf.data();
+  return factor * detail::bernstein_sum<Vec3>(m, u, [q](int k) { return q[k]; });
 }
 
 double BezierCurve::curvature(double u) const noexcept {
