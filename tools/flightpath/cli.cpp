@@ -1,7 +1,10 @@
-// The command-line tool: argument parsing (CLI11), input, output (atomic with -o) and the
-// mapping of error codes to exit codes.
+// The command-line tool: argument parsing (CLI11), input (bounded in size), output (atomic with
+// -o, output_file.hpp), the limits every request is checked against, and the mapping of error
+// codes to exit codes.
 #include "cli.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -18,12 +21,14 @@
 #include <sstream>
 
 #include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/limits.hpp"
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/quality.hpp"
 #include "flightpath/io/baked_path.hpp"
 #include "flightpath/io/document.hpp"
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/closest_point.hpp"
+#include "output_file.hpp"
 
 namespace flightpath {
 namespace {
@@ -51,23 +56,72 @@ int report(std::ostream& err, const Error& e) {
 // A builder's error located in the document, with the flag that raises a sample limit.
 int report(std::ostream& err, const Error& e, const Document& doc) {
   Error located = locate(e, doc);
-  if (located.code == ErrorCode::kLimitExceeded && located.location.name.rfind("sampling.", 0) == 0)
+  if (located.code == ErrorCode::kLimitExceeded &&
+      located.location.name.rfind("sampling.", 0) == 0 &&
+      located.message.find("(raise the limit") == std::string::npos)
     located.message += " (raise the limit with --max-samples)";
   return report(err, located);
 }
 
-// Reads the whole input: a file, or standard input for "-" or an empty name.
-Result<std::string> read_input(const std::string& name, std::istream& in) {
+constexpr long long kDefaultMaxInputBytes = 256LL << 20;
+
+Error input_too_large(const std::string& shown, long long max_bytes) {
+  return Error{ErrorCode::kLimitExceeded, shown,
+               "the input is larger than the limit of " + std::to_string(max_bytes) +
+                   " bytes (raise the limit with --max-input-bytes)"};
+}
+
+// Reads a descriptor to its end, at most `max_bytes`.
+Result<std::string> read_descriptor(int fd, const std::string& shown, long long max_bytes) {
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return Error{ErrorCode::kIo, shown, std::string("cannot read: ") + std::strerror(errno)};
+    }
+    if (n == 0) return text;
+    if (static_cast<long long>(text.size()) + n > max_bytes)
+      return input_too_large(shown, max_bytes);
+    text.append(buf.data(), static_cast<size_t>(n));
+  }
+}
+
+// Reads the whole input: a file, or standard input for "-" or an empty name. A folder, a closed
+// standard input or an unreadable device is an I/O error; more than `max_bytes` (an endless
+// device such as /dev/zero) a limit error.
+Result<std::string> read_input(const std::string& name, std::istream& in, long long max_bytes) {
   if (name.empty() || name == "-") {
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (&in == &std::cin) return read_descriptor(0, "<stdin>", max_bytes);
+    std::string text;
+    std::vector<char> buf(1 << 16);
+    try {
+      while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+        if (static_cast<long long>(text.size()) + in.gcount() > max_bytes)
+          return input_too_large("<stdin>", max_bytes);
+        text.append(buf.data(), static_cast<size_t>(in.gcount()));
+      }
+    } catch (const std::ios_base::failure&) {
+      return Error{ErrorCode::kIo, "<stdin>", "cannot read standard input"};
+    }
     if (in.bad()) return Error{ErrorCode::kIo, "<stdin>", "cannot read standard input"};
     return text;
   }
-  std::ifstream file(name, std::ios::binary);
-  if (!file)
+  const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0)
     return Error{ErrorCode::kIo, name, std::string("cannot open: ") + std::strerror(errno)};
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) return Error{ErrorCode::kIo, name, "cannot read"};
+  struct stat st;
+  Result<std::string> text = std::string();
+  if (::fstat(fd, &st) != 0)
+    text = Error{ErrorCode::kIo, name, std::string("cannot read: ") + std::strerror(errno)};
+  else if (S_ISDIR(st.st_mode))
+    text = Error{ErrorCode::kIo, name, std::string("cannot read: ") + std::strerror(EISDIR)};
+  else if (S_ISREG(st.st_mode) && st.st_size > max_bytes)
+    text = input_too_large(name, max_bytes);
+  else
+    text = read_descriptor(fd, name, max_bytes);
+  ::close(fd);
   return text;
 }
 
@@ -85,9 +139,8 @@ std::string source_name(const std::string& name) {
   return name.empty() || name == "-" ? "<stdin>" : name;
 }
 
-// Writes through `emit` to standard output, or to `path` whole or not at all: a temporary file
-// next to it, then rename(2), so a failure never leaves a partial or clobbered file. An emit
-// that fails returns its error; the file is then not written.
+// Writes through `emit` to standard output, or to `path` whole or not at all (output_file.hpp).
+// An emit that fails returns its error; the file is then not written.
 Result<bool> write_output_checked(const std::string& path, std::ostream& out,
                                   const std::function<Result<bool>(std::ostream&)>& emit) {
   if (path.empty() || path == "-") {
@@ -97,26 +150,16 @@ Result<bool> write_output_checked(const std::string& path, std::ostream& out,
     if (!out) return Error{ErrorCode::kIo, "<stdout>", "cannot write standard output"};
     return true;
   }
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file)
-      return Error{ErrorCode::kIo, path, std::string("cannot create: ") + std::strerror(errno)};
-    Result<bool> emitted = emit(file);
-    file.flush();
-    if (!emitted || !file) {
-      file.close();
-      std::remove(tmp.c_str());
-      if (!emitted) return emitted;
-      return Error{ErrorCode::kIo, path, "cannot write"};
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    return Error{ErrorCode::kIo, path, "cannot replace: " + why};
-  }
-  return true;
+  return write_file_atomically(path, emit);
+}
+
+// Standard output after a command that printed to it: exit 4 when it could not be written (a
+// full disk).
+int finish_stdout(std::ostream& out, std::ostream& err) {
+  out.flush();
+  if (out) return kExitOk;
+  err << "flightpath: error: <stdout>: cannot write standard output\n";
+  return kExitIo;
 }
 
 Result<bool> write_output(const std::string& path, std::ostream& out,
@@ -127,10 +170,15 @@ Result<bool> write_output(const std::string& path, std::ostream& out,
   });
 }
 
-Result<Document> load(const std::string& input, std::istream& in, const ReadLimits& limits) {
-  Result<std::string> text = read_input(input, in);
+Result<Document> load(const std::string& input, std::istream& in, const ReadLimits& limits,
+                      long long max_input_bytes) {
+  Result<std::string> text = read_input(input, in, max_input_bytes);
   if (!text) return text.error();
-  return read_document(text.value(), source_name(input), limits);
+  Result<Document> doc = read_document(text.value(), source_name(input), limits);
+  if (!doc) return doc;
+  // Magnitudes the reader does not check: every accepted number keeps the output finite.
+  if (Result<bool> r = check_extents(doc.value()); !r) return locate(r.error(), doc.value());
+  return doc;
 }
 
 struct Common {
@@ -138,6 +186,8 @@ struct Common {
   std::string output;
   std::string format = "json";
   long long max_samples = 10'000'000;
+  long long max_work = kDefaultMaxWork;
+  long long max_input_bytes = kDefaultMaxInputBytes;
   int precision = 0;
   std::string strategy;  // Overrides the document's tangent strategy when set.
   std::optional<bool> closed;
@@ -183,12 +233,33 @@ Result<bool> apply_overrides(const Common& c, Document* doc) {
   return true;
 }
 
-void add_common(CLI::App* cmd, Common* c, bool with_output) {
-  cmd->add_option("input", c->input, "input document (JSON); '-' or absent reads standard input");
-  if (!with_output) return;
-  cmd->add_option("-o,--output", c->output, "output file (written atomically); default stdout");
+// A finite number > 0 (CLI11's PositiveNumber lets NaN through).
+const CLI::Validator kFinitePositive(
+    [](std::string& text) -> std::string {
+      double v = 0.0;
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) ||
+          !(v > 0.0))
+        return "expected a finite number > 0, got " + text;
+      return {};
+    },
+    "NUMBER > 0");
+
+void add_limits(CLI::App* cmd, Common* c) {
   cmd->add_option("--max-samples", c->max_samples, "largest sample count accepted")
       ->check(CLI::Range(1LL, 1'000'000'000'000LL));
+  cmd->add_option("--max-work", c->max_work,
+                  "largest work accepted, in units of about 1.5 ns (README, Limits)")
+      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+  cmd->add_option("--max-input-bytes", c->max_input_bytes, "largest input accepted, in bytes")
+      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+}
+
+void add_common(CLI::App* cmd, Common* c, bool with_output) {
+  cmd->add_option("input", c->input, "input document (JSON); '-' or absent reads standard input");
+  add_limits(cmd, c);
+  if (!with_output) return;
+  cmd->add_option("-o,--output", c->output, "output file (written atomically); default stdout");
   cmd->add_option("--precision", c->precision,
                   "significant digits of written numbers (0: shortest round-trip)")
       ->check(CLI::Range(0, 17));
@@ -197,6 +268,91 @@ void add_common(CLI::App* cmd, Common* c, bool with_output) {
   cmd->add_option("--strategy", c->strategy, "override the tangent strategy")
       ->check(CLI::IsMember(names));
   cmd->add_option("--closed", c->closed, "override whether the path is closed (true/false)");
+}
+
+ReadLimits read_limits(const Common& c) {
+  ReadLimits limits;
+  limits.max_samples = c.max_samples;
+  return limits;
+}
+
+WorkLimits work_limits(const Common& c) {
+  WorkLimits limits;
+  limits.max_samples = c.max_samples;
+  limits.max_work = c.max_work;
+  return limits;
+}
+
+// A limit error of the cost model, with the flag that raises it.
+Error with_work_hint(Error e) {
+  if (e.code == ErrorCode::kLimitExceeded && e.message.find("units of work") != std::string::npos)
+    e.message += " (raise the limit with --max-work)";
+  return e;
+}
+
+// What plan and validate both check after building: the sampling request and its cost, and the
+// requests only a timed path can answer. `map` when an arc-length map will be built.
+Result<bool> check_request(const Plan& plan, const Document& doc, const Common& c, bool map) {
+  if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timeline)
+    return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
+                     "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
+  if (plan.frames.mode == FrameOptions::Mode::kBank && !plan.timeline)
+    return Error::at(ErrorCode::kInvalidInput, Location::option("frames.mode"),
+                     "\"bank\" needs a timed path (\"timing\" or keyframe times) for its speeds");
+  Result<bool> work = check_plan_work(plan, doc.sampling, map, work_limits(c));
+  if (!work) return with_work_hint(work.error());
+  return true;
+}
+
+// The closest-point search of each query visits every segment: about kClosestCubicWork units on
+// a cubic, kClosestWorkPerDegree·(d+1) on a segment of degree d > 3 (its Lipschitz bound prunes
+// less than a convex hull).
+constexpr long long kClosestCubicWork = 64;
+constexpr long long kClosestWorkPerDegree = 1 << 16;
+
+Result<bool> check_closest_work(const Plan& plan, size_t queries, long long max_work) {
+  const Path& path = *plan.path;
+  double per_query = 0.0;
+  for (int i = 0; i < path.segment_count(); ++i) {
+    const int d = path.segment(i).degree();
+    per_query += d > 3 ? static_cast<double>(kClosestWorkPerDegree) * (d + 1) : kClosestCubicWork;
+  }
+  const double work = per_query * static_cast<double>(queries);
+  if (work <= static_cast<double>(max_work)) return true;
+  char amount[64];
+  std::snprintf(amount, sizeof amount, "%.3g units of work, above the limit of %.3g", work,
+                static_cast<double>(max_work));
+  return Error{ErrorCode::kLimitExceeded, "--point",
+               std::to_string(queries) + " query points on " +
+                   std::to_string(path.segment_count()) + " segments cost " + amount +
+                   " (raise the limit with --max-work)"};
+}
+
+bool needs_map(const Plan& plan, const SamplingOptions& sampling) {
+  return sampling.mode != SamplingOptions::Mode::kParameter ||
+         plan.frames.mode != FrameOptions::Mode::kNone;
+}
+
+// Every number the non-streaming writers would write is finite (a NaN would be a bug: exit 1,
+// with nothing written).
+Result<bool> check_finite(const Samples& smp) {
+  const auto bad = [](size_t k, const char* what) {
+    return Error{
+        ErrorCode::kInternal, "",
+        std::string("sample ") + std::to_string(k) + "'s " + what + " is not finite (a bug)"};
+  };
+  for (size_t k = 0; k < smp.size(); ++k) {
+    if (!std::isfinite(smp.u[k]) || !std::isfinite(smp.s[k])) return bad(k, "u or s");
+    if (!smp.position[k].allFinite()) return bad(k, "position");
+    if (!smp.tangent[k].allFinite()) return bad(k, "tangent");
+    if (!std::isfinite(smp.curvature[k])) return bad(k, "curvature");
+    if (k < smp.time.size() && !(std::isfinite(smp.time[k]) && std::isfinite(smp.speed[k]) &&
+                                 std::isfinite(smp.acceleration[k])))
+      return bad(k, "time, speed or acceleration");
+    if (k < smp.orientation.size() && !smp.orientation[k].coeffs().allFinite())
+      return bad(k, "orientation");
+  }
+  return true;
 }
 
 void print_report(std::ostream& err, const ArcLengthReport& r) {
@@ -212,6 +368,11 @@ void print_report(std::ostream& err, const ArcLengthReport& r) {
 class Progress {
  public:
   explicit Progress(std::ostream& err) : err_(err), terminal_(&err == &std::cerr && ::isatty(2)) {}
+  /// Whether standard output is that same terminal (`out` the process's own): the output must
+  /// then not start on the progress line.
+  bool shares_terminal(const std::ostream& out) const {
+    return terminal_ && &out == &std::cout && ::isatty(1);
+  }
   ~Progress() { clear(); }
   /// Shows `what` when the job is large (a batch worth watching).
   void stage(const std::string& what, bool large) {
@@ -236,7 +397,7 @@ constexpr std::size_t kLargeSamples = 200'000;
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
   limits.max_samples = c.max_samples;
-  Result<Document> doc = load(c.input, in, limits);
+  Result<Document> doc = load(c.input, in, limits, c.max_input_bytes);
   if (!doc) return report(err, doc.error());
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Progress progress(err);
@@ -250,13 +411,26 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return fail(plan.error());
   const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
+  const bool to_stdout = c.output.empty() || c.output == "-";
+  const bool shared = to_stdout && progress.shares_terminal(out);
+  // What the writer stage shows; on a terminal shared with the output, the line is cleared
+  // instead, so that the output starts on a line of its own.
+  const auto writing = [&](const std::string& what, bool large) {
+    if (shared)
+      progress.clear();
+    else
+      progress.stage(what, large);
+  };
   if (c.format == "baked") {
+    Result<bool> request = check_request(plan.value(), doc.value(), c, true);
+    if (!request) return fail(request.error());
     progress.stage("building the arc-length map", large_path);
     ArcLengthReport rep;
     Result<ArcLengthMap> map = build_arc_length_map(plan.value().path, {}, &rep);
     progress.clear();
     if (c.report) print_report(err, rep);
     if (!map) return fail(map.error());
+    writing("writing", false);
     Result<bool> written =
         write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
     return written ? kExitOk : fail(written.error());
@@ -265,6 +439,9 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if ((c.format == "gltf" || c.format == "glb") &&
       doc.value().frames.mode == FrameOptions::Mode::kNone)
     plan.value().frames.mode = FrameOptions::Mode::kUp;
+  Result<bool> request =
+      check_request(plan.value(), doc.value(), c, needs_map(plan.value(), doc.value().sampling));
+  if (!request) return fail(request.error());
   const WriteOptions options{c.precision};
   // JSON and CSV of paths without frames stream: samples are made and written block by block.
   if ((c.format == "json" || c.format == "csv") &&
@@ -277,8 +454,8 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
       print_report(err, rep);
     if (!sampler) return fail(sampler.error());
-    progress.stage("writing " + std::to_string(sampler.value().size()) + " samples",
-                   large_path || sampler.value().size() >= kLargeSamples);
+    writing("writing " + std::to_string(sampler.value().size()) + " samples",
+            large_path || sampler.value().size() >= kLargeSamples);
     Result<bool> written = write_output_checked(c.output, out, [&](std::ostream& os) {
       return c.format == "csv" ? write_plan_csv(sampler.value(), options, os)
                                : write_plan_json(plan.value(), sampler.value(), options, os);
@@ -292,9 +469,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
     print_report(err, rep);
   if (!samples) return fail(samples.error());
-  for (size_t k = 0; k < samples.value().size(); ++k)
-    if (!samples.value().position[k].allFinite())
-      return fail(Error{ErrorCode::kInternal, "", "a sample is not finite (a bug)"});
+  // Everything is checked before the first byte: a failure leaves standard output empty.
+  if (Result<bool> finite = check_finite(samples.value()); !finite) return fail(finite.error());
+  writing("writing " + std::to_string(samples.value().size()) + " samples",
+          large_path || samples.value().size() >= kLargeSamples);
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     const Samples& smp = samples.value();
     if (c.format == "csv")
@@ -320,7 +498,7 @@ std::optional<Vec3> parse_point(const std::string& text) {
   for (int k = 0; k < 3; ++k) {
     while (at < end && *at == ' ') ++at;
     const auto r = std::from_chars(at, end, p[k]);
-    if (r.ec != std::errc() || !std::isfinite(p[k])) return std::nullopt;
+    if (r.ec != std::errc() || !(std::abs(p[k]) <= kMaxCoordinate)) return std::nullopt;
     at = r.ptr;
     while (at < end && *at == ' ') ++at;
     if (k < 2) {
@@ -338,16 +516,26 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
     const std::optional<Vec3> p = parse_point(c.points[k]);
     if (!p) {
       err << "flightpath: error: --point " << c.points[k]
-          << ": expected three finite numbers X,Y,Z\n";
+          << ": expected three numbers X,Y,Z within ±" << format_double(kMaxCoordinate) << '\n';
       return kExitUsage;
     }
     queries.push_back(*p);
   }
-  Result<Document> doc = load(c.input, in, ReadLimits{});
+  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
   if (!doc) return report(err, doc.error());
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+  if (doc.value().kind == DocumentKind::kSurface)
+    return report(err, Error{ErrorCode::kInvalidInput, "/surface",
+                             "closest points are found on paths, not on surfaces"});
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return report(err, plan.error(), doc.value());
+  // The map, then each query: a search that visits every segment.
+  SamplingOptions none;
+  none.per_segment = 1;
+  if (Result<bool> w = check_plan_work(plan.value(), none, true, work_limits(c)); !w)
+    return report(err, with_work_hint(w.error()), doc.value());
+  if (Result<bool> w = check_closest_work(plan.value(), queries.size(), c.max_work); !w)
+    return report(err, w.error(), doc.value());
   Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
   if (!map) return report(err, map.error(), doc.value());
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
@@ -366,12 +554,14 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
 }
 
 int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
-  Result<Document> doc = load(c.input, in, ReadLimits{});
+  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
   if (!doc) return report(err, doc.error());
   if (doc.value().kind != DocumentKind::kSurface)
     return report(err, Error{ErrorCode::kInvalidInput, "/",
                              "expected a surface document {\"surface\": {...}}"});
   const SurfaceSpec& spec = doc.value().surface;
+  if (Result<bool> w = check_surface_work(spec, work_limits(c)); !w)
+    return report(err, with_work_hint(w.error()), doc.value());
   const BezierSurface surface(spec.rows, spec.columns, spec.points);
   SurfaceMesh mesh;
   mesh.ri = spec.resolution_i;
@@ -391,7 +581,7 @@ int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostre
 }
 
 int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
-  Result<Document> doc = load(c.input, in, ReadLimits{});
+  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
   if (!doc) return report(err, doc.error());
   if (c.closed) doc.value().closed = *c.closed;
   const Document& d = doc.value();
@@ -452,14 +642,99 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
 }
 
 int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
-  Result<Document> doc = load(c.input, in, ReadLimits{});
+  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
   if (!doc) return report(err, doc.error());
-  if (doc.value().kind != DocumentKind::kSurface) {
+  // What plan (or surface) would refuse before writing, validate refuses: the same checks.
+  if (doc.value().kind == DocumentKind::kSurface) {
+    if (Result<bool> w = check_surface_work(doc.value().surface, work_limits(c)); !w)
+      return report(err, with_work_hint(w.error()), doc.value());
+  } else {
     Result<Plan> plan = build_plan(doc.value());
     if (!plan) return report(err, plan.error(), doc.value());
+    Result<bool> request =
+        check_request(plan.value(), doc.value(), c, needs_map(plan.value(), doc.value().sampling));
+    if (!request) return report(err, request.error(), doc.value());
   }
   out << source_name(c.input) << ": valid\n";
-  return kExitOk;
+  return finish_stdout(out, err);
+}
+
+constexpr const char* kCommands[] = {"plan", "compare", "closest", "surface", "validate", "schema"};
+
+std::string command_list() {
+  std::string list;
+  for (const char* c : kCommands) list += (list.empty() ? "" : ", ") + std::string(c);
+  return list;
+}
+
+int usage_error(std::ostream& err, const std::string& what) {
+  err << "flightpath: error: " << what << " (see flightpath --help)\n";
+  return kExitUsage;
+}
+
+// Levenshtein distance, for "did you mean" on commands.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// User text in a message: at most `max` bytes, control bytes and non-ASCII shown as \xHH.
+std::string shown(const std::string& text, size_t max = 40) {
+  std::string out;
+  for (size_t i = 0; i < text.size() && i < max; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  if (text.size() > max) out += "...";
+  return out;
+}
+
+// The message for a first argument that is not a command, or nothing when it is one.
+std::optional<std::string> unknown_command(const std::string& word) {
+  std::string best;
+  size_t best_distance = 3;
+  for (const char* c : kCommands) {
+    if (word == c) return std::nullopt;
+    const size_t d = edit_distance(word.substr(0, 64), c);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  std::string message = "unknown command \"" + shown(word) + "\"";
+  if (!best.empty())
+    message += " (did you mean \"" + best + "\"?)";
+  else
+    message += "; expected one of " + command_list();
+  return message;
+}
+
+// CLI11's message as one line, in our words where CLI11's are unclear.
+std::string parse_error_text(const CLI::ParseError& e) {
+  std::string what = e.what();
+  for (char& ch : what)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  const std::string extra = "The following argument was not expected: ";
+  const std::string extras = "The following arguments were not expected: ";
+  for (const std::string& prefix : {extra, extras}) {
+    if (what.rfind(prefix, 0) != 0) continue;
+    const std::string rest = what.substr(prefix.size());
+    return (rest.rfind("-", 0) == 0 ? "unknown option " : "unexpected argument ") + shown(rest);
+  }
+  return shown(what, 200);
 }
 
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
@@ -485,9 +760,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                    "arc-length sampling with N samples, both ends included")
       ->check(CLI::Range(2LL, 1'000'000'000'000LL));
   plan->add_option("--spacing", plan_opts.spacing, "arc-length sampling every D world units")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   plan->add_option("--fps", plan_opts.fps, "time sampling at F frames per second (timed paths)")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   plan->add_flag("--report", plan_opts.report,
                  "print the arc-length solver report on standard error");
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
@@ -522,12 +797,44 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   CLI::App* schema = app.add_subcommand("schema", "print the input document's JSON Schema");
   schema->footer("Example: flightpath schema > flightpath.schema.json");
 
+  // The command itself, checked first so that a typo gets a "did you mean" (CLI11 would say
+  // "A subcommand is required").
+  if (args.empty()) return usage_error(err, "missing command; expected one of " + command_list());
+  if (args[0].empty() || args[0][0] != '-') {
+    if (const std::optional<std::string> wrong = unknown_command(args[0]))
+      return usage_error(err, *wrong);
+  }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
+  } catch (const CLI::CallForHelp& e) {
+    app.exit(e, out, err);
+    return finish_stdout(out, err);
+  } catch (const CLI::CallForAllHelp& e) {
+    app.exit(e, out, err);
+    return finish_stdout(out, err);
+  } catch (const CLI::CallForVersion& e) {
+    app.exit(e, out, err);
+    return finish_stdout(out, err);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? kExitOk : kExitUsage;
+    return usage_error(err, parse_error_text(e));
+  }
+  // Sampling flags choose one mode each: two of them would silently override one another.
+  if (plan->parsed()) {
+    const std::pair<const char*, bool> modes[] = {
+        {"--per-segment", plan_opts.per_segment.has_value()},
+        {"--samples", plan_opts.samples.has_value()},
+        {"--spacing", plan_opts.spacing.has_value()},
+        {"--fps", plan_opts.fps.has_value()}};
+    const char* first = nullptr;
+    for (const auto& [flag, given] : modes) {
+      if (!given) continue;
+      if (first)
+        return usage_error(err, std::string(first) + " and " + flag +
+                                    " both choose the sampling; give one of --per-segment, "
+                                    "--samples, --spacing, --fps");
+      first = flag;
+    }
   }
   if (plan->parsed()) return run_plan(plan_opts, in, out, err);
   if (surface->parsed()) return run_surface(surface_opts, in, out, err);
@@ -536,9 +843,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   if (closest->parsed()) return run_closest(closest_opts, in, out, err);
   if (schema->parsed()) {
     out << input_schema();
-    return kExitOk;
+    return finish_stdout(out, err);
   }
-  return kExitUsage;
+  return usage_error(err, "missing command; expected one of " + command_list());
 }
 
 }  // namespace

@@ -1,0 +1,63 @@
+// The ranges a document's numbers must lie in and the work a request may ask for (build half),
+// checked before anything is built, so that every accepted document gives finite output within
+// a bounded time. The reader checks types and shapes; these checks add magnitudes and cost.
+#pragma once
+
+#include "flightpath/build/document_spec.hpp"
+#include "flightpath/build/plan.hpp"
+#include "flightpath/runtime/error.hpp"
+
+namespace flightpath {
+
+/// Largest |coordinate| of a position, tangent, control point, surface point or up vector, in
+/// world units. Within it every derived quantity (lengths, speeds, glTF's float32 values) is far
+/// from overflow: a path of 10^7 degree-255 segments is at most about 10^25 long.
+inline constexpr double kMaxCoordinate = 1e15;
+/// Largest |time| of a keyframe, seconds.
+inline constexpr double kMaxTime = 1e15;
+/// Largest |roll| of a keyframe, degrees.
+inline constexpr double kMaxRollDegrees = 1e6;
+/// The range of every positive timing and frame quantity (speed, duration, ease_time, max_speed,
+/// max_accel, gravity): a duration of 1e-300 would ask for a speed of 1e300 and an acceleration
+/// beyond the double range.
+inline constexpr double kMinPositive = 1e-9;
+inline constexpr double kMaxPositive = 1e15;
+
+/// The default of WorkLimits::max_work: about three seconds of one core.
+inline constexpr long long kDefaultMaxWork = 4'000'000'000LL;
+
+/// The cost model, in work units of about 1.5 ns (one control point of one Bernstein sum):
+/// - mapping arc length on a segment of degree d > 3 costs kMapWorkPerDegree2·(d+1)²;
+/// - a sample on a path whose highest degree is d > 3 costs kSampleWork·(d+1) with arc-length or
+///   time sampling, kParameterSampleWork·(d+1) with parameter sampling (its s is integrated);
+/// - tessellating an R×C control grid at RI×RJ vertices costs RJ·(2·R·C + 3·R·RI).
+/// Cubic paths (d ≤ 3) are bounded by their sample limit alone.
+inline constexpr long long kMapWorkPerDegree2 = 8192;
+inline constexpr long long kSampleWork = 8;
+inline constexpr long long kParameterSampleWork = 2048;
+
+struct WorkLimits {
+  long long max_samples = 10'000'000;    ///< Largest sample count.
+  long long max_work = kDefaultMaxWork;  ///< Largest total work (units above).
+};
+
+/// Checks every number of `document` against the ranges above. Errors: kInvalidInput with the
+/// location of the first number out of range (key i's position, option timing.duration, ...).
+Result<bool> check_extents(const Document& document);
+
+/// The number of samples `sampling` gives on `plan` (for spacing and fps, an upper bound by at
+/// most one). Saturates at the largest long long.
+long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexcept;
+
+/// Checks the sample count against limits.max_samples and the work of mapping (when `map` is
+/// set: arc-length or time sampling, frames, baked output, closest points) and sampling `plan`
+/// against limits.max_work. Errors: kLimitExceeded at the sampling option that sets the count
+/// (sampling.count, .spacing, .per_segment, .fps) or at the segment of highest degree.
+Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling, bool map,
+                             const WorkLimits& limits);
+
+/// Checks the tessellation of `surface` against limits.max_work. Errors: kLimitExceeded at option
+/// surface.resolution.
+Result<bool> check_surface_work(const SurfaceSpec& surface, const WorkLimits& limits);
+
+}  // namespace flightpath

@@ -1,0 +1,194 @@
+// Ranges of a document's numbers and the cost model of a request (limits.hpp).
+#include "flightpath/build/limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "detail/number_format.hpp"
+
+namespace flightpath {
+namespace {
+
+constexpr long long kSaturated = std::numeric_limits<long long>::max();
+
+// a·b saturated at kSaturated, for a, b ≥ 0.
+long long times(long long a, long long b) noexcept {
+  if (a == 0 || b == 0) return 0;
+  return a > kSaturated / b ? kSaturated : a * b;
+}
+long long plus(long long a, long long b) noexcept {
+  return a > kSaturated - b ? kSaturated : a + b;
+}
+
+// A count from a double, saturated (NaN counts as unbounded).
+long long saturate(double count) noexcept {
+  if (!(count < 9e18)) return kSaturated;
+  return static_cast<long long>(std::max(count, 0.0));
+}
+
+// Work counts, in messages: whole numbers up to 10^6, then three significant digits.
+std::string amount(long long v) {
+  if (v < 1'000'000) return std::to_string(v);
+  if (v == kSaturated) return "more than 9.2e18";
+  std::string s;
+  append_number(s, static_cast<double>(v), 3);
+  return s;
+}
+
+Error out_of_range(Location where, const std::string& what, double value) {
+  return Error::at(ErrorCode::kInvalidInput, std::move(where),
+                   "expected " + what + ", got " + format_number(value));
+}
+
+const std::string kCoordinateRange =
+    "coordinates within ±" + format_number(kMaxCoordinate) + " (the documented limit)";
+
+// The first coordinate of p beyond kMaxCoordinate, or -1.
+int beyond(const Vec3& p) noexcept {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(p[k]) <= kMaxCoordinate)) return k;
+  return -1;
+}
+
+Result<bool> check_point(const Vec3& p, Location where) {
+  const int k = beyond(p);
+  if (k < 0) return true;
+  return out_of_range(std::move(where), kCoordinateRange, p[k]);
+}
+
+Result<bool> check_positive(const std::optional<double>& v, const char* option) {
+  if (!v || (*v >= kMinPositive && *v <= kMaxPositive)) return true;
+  return out_of_range(Location::option(option),
+                      "a number from " + format_number(kMinPositive) + " to " +
+                          format_number(kMaxPositive) + " (the documented limit)",
+                      *v);
+}
+
+}  // namespace
+
+Result<bool> check_extents(const Document& doc) {
+  for (size_t i = 0; i < doc.keyframes.size(); ++i) {
+    const Keyframe& key = doc.keyframes[i];
+    const int at = static_cast<int>(i);
+    if (Result<bool> r = check_point(key.position, Location::key(at, "position")); !r) return r;
+    for (const auto& [tangent, name] :
+         {std::pair{&key.tangent, "tangent"}, std::pair{&key.tangent_in, "tangent_in"},
+          std::pair{&key.tangent_out, "tangent_out"}})
+      if (*tangent)
+        if (Result<bool> r = check_point(**tangent, Location::key(at, name)); !r) return r;
+    if (key.time && !(std::abs(*key.time) <= kMaxTime))
+      return out_of_range(Location::key(at, "time"),
+                          "a time within ±" + format_number(kMaxTime) + " s (the documented limit)",
+                          *key.time);
+    if (!(std::abs(key.roll) <= kMaxRollDegrees))
+      return out_of_range(
+          Location::key(at, "roll"),
+          "a roll within ±" + format_number(kMaxRollDegrees) + " degrees (the documented limit)",
+          key.roll);
+  }
+  // Control points are named by their own pointer, /segments/i/k (dots become slashes).
+  for (size_t i = 0; i < doc.segments.size(); ++i)
+    for (size_t k = 0; k < doc.segments[i].size(); ++k)
+      if (Result<bool> r = check_point(
+              doc.segments[i][k],
+              Location::option("segments." + std::to_string(i) + "." + std::to_string(k)));
+          !r)
+        return r;
+  const SurfaceSpec& surface = doc.surface;
+  for (size_t k = 0; k < surface.points.size(); ++k) {
+    const size_t columns = static_cast<size_t>(std::max(surface.columns, 1));
+    if (Result<bool> r = check_point(
+            surface.points[k], Location::option("surface.points." + std::to_string(k / columns) +
+                                                "." + std::to_string(k % columns)));
+        !r)
+      return r;
+  }
+  if (doc.kind == DocumentKind::kSurface) return true;
+  const TimingOptions& t = doc.timing;
+  for (const auto& [value, option] :
+       {std::pair{&t.speed, "timing.speed"}, std::pair{&t.duration, "timing.duration"},
+        std::pair{&t.ease_time, "timing.ease_time"}, std::pair{&t.max_speed, "timing.max_speed"},
+        std::pair{&t.max_accel, "timing.max_accel"}})
+    if (Result<bool> r = check_positive(*value, option); !r) return r;
+  if (Result<bool> r = check_point(doc.frames.up, Location::option("frames.up")); !r) return r;
+  if (Result<bool> r = check_positive(doc.frames.gravity, "frames.gravity"); !r) return r;
+  const SamplingOptions& s = doc.sampling;
+  if (s.spacing && !(std::isfinite(*s.spacing) && *s.spacing > 0.0))
+    return out_of_range(Location::option("sampling.spacing"), "a finite number > 0", *s.spacing);
+  if (s.fps && !(std::isfinite(*s.fps) && *s.fps > 0.0))
+    return out_of_range(Location::option("sampling.fps"), "a finite number > 0", *s.fps);
+  return true;
+}
+
+long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexcept {
+  switch (sampling.mode) {
+    case SamplingOptions::Mode::kParameter:
+      return plus(times(plan.path->segment_count(), std::max(1, sampling.per_segment)), 1);
+    case SamplingOptions::Mode::kArcLength:
+      if (sampling.spacing) return plus(saturate(std::floor(plan.length / *sampling.spacing)), 2);
+      return std::max(1LL, sampling.count.value_or(100));
+    case SamplingOptions::Mode::kTime:
+      if (!plan.timeline) return 0;  // An error of its own (time sampling of an untimed path).
+      return plus(saturate(std::floor(plan.timeline->duration() * sampling.fps.value_or(30.0))), 2);
+  }
+  return 0;
+}
+
+Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling, bool map,
+                             const WorkLimits& limits) {
+  const char* option = "sampling.count";
+  switch (sampling.mode) {
+    case SamplingOptions::Mode::kParameter:
+      option = "sampling.per_segment";
+      break;
+    case SamplingOptions::Mode::kArcLength:
+      option = sampling.spacing ? "sampling.spacing" : "sampling.count";
+      break;
+    case SamplingOptions::Mode::kTime:
+      option = "sampling.fps";
+      break;
+  }
+  const long long count = sample_count(plan, sampling);
+  if (count > limits.max_samples)
+    return Error::at(ErrorCode::kLimitExceeded, Location::option(option),
+                     "the request for " + amount(count) + " samples is above the limit of " +
+                         std::to_string(limits.max_samples));
+  const Path& path = *plan.path;
+  int highest = 0, highest_segment = 0;
+  long long map_work = 0;
+  for (int i = 0; i < path.segment_count(); ++i) {
+    const int d = path.segment(i).degree();
+    if (d > highest) highest = d, highest_segment = i;
+    if (d > 3) map_work = plus(map_work, times(kMapWorkPerDegree2, times(d + 1, d + 1)));
+  }
+  if (highest <= 3) return true;
+  const long long per_sample =
+      sampling.mode == SamplingOptions::Mode::kParameter ? kParameterSampleWork : kSampleWork;
+  const long long sample_work = times(count, times(per_sample, highest + 1));
+  const long long work = plus(map ? map_work : 0, sample_work);
+  if (work <= limits.max_work) return true;
+  const std::string what = "segments of degree up to " + std::to_string(highest) + " cost " +
+                           amount(work) + " units of work (" + amount(count) + " samples" +
+                           (map ? " and the arc-length map" : "") + "), above the limit of " +
+                           amount(limits.max_work);
+  // Name what to lower: the samples when they dominate, else the segments themselves.
+  if (sample_work >= work / 2)
+    return Error::at(ErrorCode::kLimitExceeded, Location::option(option), what);
+  return Error::at(ErrorCode::kLimitExceeded, Location::segment(highest_segment), what);
+}
+
+Result<bool> check_surface_work(const SurfaceSpec& surface, const WorkLimits& limits) {
+  const long long rows = surface.rows, cols = surface.columns;
+  const long long ri = std::max(surface.resolution_i, 2), rj = std::max(surface.resolution_j, 2);
+  const long long work = times(rj, plus(times(2, times(rows, cols)), times(3, times(rows, ri))));
+  if (work <= limits.max_work) return true;
+  return Error::at(ErrorCode::kLimitExceeded, Location::option("surface.resolution"),
+                   "a " + std::to_string(rows) + "×" + std::to_string(cols) + " control grid at " +
+                       std::to_string(ri) + "×" + std::to_string(rj) + " vertices costs " +
+                       amount(work) + " units of work, above the limit of " +
+                       amount(limits.max_work));
+}
+
+}  // namespace flightpath
