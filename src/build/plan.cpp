@@ -221,8 +221,14 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
   }
   if (timed) {
     const Timeline& tl = *plan.timeline;
+    // A zero-length path still takes its duration: with no distance to time them by, the samples
+    // spread evenly over it.
+    const bool still = length == 0.0 && count_ > 1;
     for (size_t k = at; k < at + n; ++k) {
-      if (mode_ != SamplingOptions::Mode::kTime) out->time[k] = tl.time_at_distance(out->s[k]);
+      if (mode_ != SamplingOptions::Mode::kTime)
+        out->time[k] = still ? tl.duration() * static_cast<double>(first + (k - at)) /
+                                   static_cast<double>(count_ - 1)
+                             : tl.time_at_distance(out->s[k]);
       out->speed[k] = tl.speed_at(out->time[k]);
       out->acceleration[k] = tl.acceleration_at(out->time[k]);
     }

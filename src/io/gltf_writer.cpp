@@ -1,5 +1,7 @@
 // glTF 2.0 and GLB output: the JSON part is built with nlohmann_json (it is small); the samples
-// go into one binary buffer (base64 in a data URI for .gltf, the BIN chunk for .glb).
+// go into one binary buffer (base64 in a data URI for .gltf, streamed in chunks; the BIN chunk for
+// .glb). Peak memory beyond the samples is the buffer itself, 44 bytes a sample.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -20,9 +22,10 @@ Eigen::Quaterniond to_y_up(const Eigen::Quaterniond& q) {
 
 class BufferBuilder {
  public:
-  // Appends float data as one buffer view and accessor; returns the accessor index.
-  int add(json& gltf, const std::vector<float>& data, int components, const char* type,
-          bool with_bounds, int target = 0) {
+  // Appends float data as one buffer view and accessor, releasing `data`; returns the accessor
+  // index.
+  int add(json& gltf, std::vector<float>&& data, int components, const char* type, bool with_bounds,
+          int target = 0) {
     while (bytes_.size() % 4) bytes_.push_back(0);
     const size_t offset = bytes_.size();
     bytes_.resize(offset + data.size() * sizeof(float));
@@ -48,6 +51,7 @@ class BufferBuilder {
       acc["max"] = hi;
     }
     gltf["accessors"].push_back(acc);
+    std::vector<float>().swap(data);
     return static_cast<int>(gltf["accessors"].size() - 1);
   }
   std::vector<std::uint8_t>& bytes() { return bytes_; }
@@ -56,20 +60,18 @@ class BufferBuilder {
   std::vector<std::uint8_t> bytes_;
 };
 
-std::string base64(const std::vector<std::uint8_t>& in) {
+// Standard base64 (RFC 4648) of bytes[first, last), first a multiple of 3 unless it is the end.
+void base64(const std::vector<std::uint8_t>& in, size_t first, size_t last, std::string* out) {
   static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  for (size_t i = 0; i < in.size(); i += 3) {
+  for (size_t i = first; i < last; i += 3) {
     const std::uint32_t b = static_cast<std::uint32_t>(in[i]) << 16 |
-                            (i + 1 < in.size() ? static_cast<std::uint32_t>(in[i + 1]) << 8 : 0) |
-                            (i + 2 < in.size() ? static_cast<std::uint32_t>(in[i + 2]) : 0);
-    out += kTable[(b >> 18) & 63];
-    out += kTable[(b >> 12) & 63];
-    out += i + 1 < in.size() ? kTable[(b >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? kTable[b & 63] : '=';
+                            (i + 1 < last ? static_cast<std::uint32_t>(in[i + 1]) << 8 : 0) |
+                            (i + 2 < last ? static_cast<std::uint32_t>(in[i + 2]) : 0);
+    *out += kTable[(b >> 18) & 63];
+    *out += kTable[(b >> 12) & 63];
+    *out += i + 1 < last ? kTable[(b >> 6) & 63] : '=';
+    *out += i + 2 < last ? kTable[b & 63] : '=';
   }
-  return out;
 }
 
 void put_u32(std::ostream& out, std::uint32_t v) {
@@ -116,8 +118,8 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
                 {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
   }
   constexpr int kArrayBuffer = 34962;
-  const int line_acc = buf.add(gltf, line, 3, "VEC3", true, kArrayBuffer);
-  const int key_acc = buf.add(gltf, keys, 3, "VEC3", true, kArrayBuffer);
+  const int line_acc = buf.add(gltf, std::move(line), 3, "VEC3", true, kArrayBuffer);
+  const int key_acc = buf.add(gltf, std::move(keys), 3, "VEC3", true, kArrayBuffer);
   json nodes = json::array();
   json meshes = json::array();
   meshes.push_back({{"name", "path"},
@@ -130,18 +132,21 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
   gltf["cameras"] = {{{"type", "perspective"},
                       {"perspective", {{"yfov", 0.8}, {"znear", 0.01}, {"zfar", 10000.0}}}}};
   if (times.size() >= 2) {
-    const int time_acc = buf.add(gltf, times, 1, "SCALAR", true);
-    const int tr_acc = buf.add(gltf, translations, 3, "VEC3", false);
+    const int time_acc = buf.add(gltf, std::move(times), 1, "SCALAR", true);
+    const int tr_acc = buf.add(gltf, std::move(translations), 3, "VEC3", false);
     json samplers = {{{"input", time_acc}, {"output", tr_acc}, {"interpolation", "LINEAR"}}};
     json channels = {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}};
     if (!rotations.empty()) {
-      const int rot_acc = buf.add(gltf, rotations, 4, "VEC4", false);
+      const int rot_acc = buf.add(gltf, std::move(rotations), 4, "VEC4", false);
       samplers.push_back({{"input", time_acc}, {"output", rot_acc}, {"interpolation", "LINEAR"}});
       channels.push_back({{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}});
     }
     gltf["animations"] = {{{"name", "flight"}, {"samplers", samplers}, {"channels", channels}}};
   } else if (!translations.empty()) {
+    // A static camera (a zero-length path, or one sample time): placed and turned once.
     nodes[0]["translation"] = {translations[0], translations[1], translations[2]};
+    if (!rotations.empty())
+      nodes[0]["rotation"] = {rotations[0], rotations[1], rotations[2], rotations[3]};
   }
   gltf["nodes"] = nodes;
   gltf["meshes"] = meshes;
@@ -149,9 +154,21 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
   std::vector<std::uint8_t>& bytes = buf.bytes();
   while (bytes.size() % 4) bytes.push_back(0);
   if (!binary) {
-    gltf["buffers"] = {{{"byteLength", bytes.size()},
-                        {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
-    out << gltf.dump() << '\n';
+    // The data URI is streamed into the place of a marker, in chunks, rather than built whole.
+    const std::string marker = "flightpath-buffer";
+    gltf["buffers"] = {{{"byteLength", bytes.size()}, {"uri", marker}}};
+    const std::string text = gltf.dump();
+    const size_t at = text.find(marker);
+    out.write(text.data(), static_cast<std::streamsize>(at));
+    out << "data:application/octet-stream;base64,";
+    std::string chunk;
+    constexpr size_t kChunk = 3 << 16;
+    for (size_t first = 0; first < bytes.size(); first += kChunk) {
+      chunk.clear();
+      base64(bytes, first, std::min(bytes.size(), first + kChunk), &chunk);
+      out << chunk;
+    }
+    out << text.substr(at + marker.size()) << '\n';
     return;
   }
   gltf["buffers"] = {{{"byteLength", bytes.size()}}};

@@ -52,15 +52,24 @@ void write_surface_oogl(const BezierSurface& surface, const SurfaceMesh& mesh, s
 void write_surface_obj(const SurfaceMesh& mesh, const WriteOptions& options, std::ostream& out) {
   std::string s = "# flightpath Bezier surface, " + std::to_string(mesh.ri) + "x" +
                   std::to_string(mesh.rj) + " vertices\n";
+  // Written in blocks of about 64 KiB: memory stays flat however large the mesh.
+  const auto flush = [&] {
+    if (s.size() > (1 << 16)) {
+      out << s;
+      s.clear();
+    }
+  };
   for (const Vec3& p : mesh.positions) {
     s += "v ";
     append_xyz(s, p, options.precision);
     s += '\n';
+    flush();
   }
   for (const Vec3& n : mesh.normals) {
     s += "vn ";
     append_xyz(s, n, options.precision);
     s += '\n';
+    flush();
   }
   // OBJ indices are 1-based; vertex (i, j) is number i*RJ + j + 1, with its normal alongside.
   for (int i = 0; i + 1 < mesh.ri; ++i) {
@@ -72,10 +81,7 @@ void write_surface_obj(const SurfaceMesh& mesh, const WriteOptions& options, std
       }
       s += '\n';
     }
-    if (s.size() > (1 << 16)) {
-      out << s;
-      s.clear();
-    }
+    flush();
   }
   out << s;
 }

@@ -1,4 +1,6 @@
-// The SVG preview: three projections and two plots along s, self-contained.
+// The SVG preview: three projections and two plots along s, self-contained. Its size is bounded
+// whatever the path: at most about 65 536 curve points, 4096 segments' handles and 2048 keys
+// are drawn (evenly strided beyond), and every pixel coordinate is finite.
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -9,7 +11,10 @@
 namespace flightpath {
 namespace {
 
+// Pixel coordinates, kept within ±1e7 (a NaN, which a finite path never gives, is drawn at the
+// lower bound rather than written).
 std::string fmt(double v) {
+  if (!(std::abs(v) < 1e7)) v = v > 0 ? 1e7 : -1e7;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", v);
   return buf;
@@ -55,10 +60,12 @@ void polyline(std::string& s, const Panel& p, const std::vector<std::pair<double
   s += "\"/>\n";
 }
 
-// A square data range around [lo, hi] in both axes (equal scale in the projections).
+// A square data range around [lo, hi] in both axes (equal scale in the projections). The span is
+// at least 1e-9 and many ulps of the centre, so that hi - lo stays positive far from the origin.
 void square_range(double lo_a, double hi_a, double lo_b, double hi_b, Panel* p) {
-  const double span = std::max({hi_a - lo_a, hi_b - lo_b, 1e-9}) * 1.1;
   const double ca = 0.5 * (lo_a + hi_a), cb = 0.5 * (lo_b + hi_b);
+  const double floor = std::max(1e-9, 1e-13 * std::max(std::abs(ca), std::abs(cb)));
+  const double span = std::max({hi_a - lo_a, hi_b - lo_b, floor}) * 1.1;
   p->lo_a = ca - span / 2;
   p->hi_a = ca + span / 2;
   p->lo_b = cb - span / 2;
@@ -69,14 +76,21 @@ void square_range(double lo_a, double hi_a, double lo_b, double hi_b, Panel* p) 
 
 void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out) {
   const Path& path = *plan.path;
-  std::vector<Vec3> dense;  // The curve itself, 64 points per segment.
-  for (int i = 0; i < path.segment_count(); ++i)
-    for (int k = 0; k < 64; ++k) dense.push_back(path.position(i + k / 64.0));
+  const int n = path.segment_count();
+  // The curve itself: `per` points in every `stride`-th segment, about 65 536 in all.
+  constexpr int kCurvePoints = 1 << 16;
+  const int per = std::clamp(kCurvePoints / n, 1, 64);
+  const int stride = std::max(1, n / kCurvePoints);
+  std::vector<Vec3> dense;
+  for (int i = 0; i < n; i += stride)
+    for (int k = 0; k < per; ++k) dense.push_back(path.position(i + k / static_cast<double>(per)));
   dense.push_back(path.position(path.u_max()));
   Box3 box;
   for (const Vec3& p : dense) box.extend(p);
-  for (int i = 0; i < path.segment_count(); ++i)
+  for (int i = 0; i < n; ++i)
     for (const Vec3& c : path.segment(i).control_points()) box.extend(c);
+  const bool handles = n <= 4096;
+  const size_t key_stride = std::max<size_t>(1, plan.keyframe_u.size() / 2048);
   std::string s =
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1100\" height=\"760\" viewBox=\"0 0 1100 "
       "760\" font-family=\"sans-serif\" font-size=\"12\">\n"
@@ -96,7 +110,7 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     Panel p{60.0 + v * 350.0, 60.0, 300.0, 300.0, 0, 1, 0, 1};
     square_range(box.min[a], box.max[a], box.min[b], box.max[b], &p);
     frame(s, p, names[v], axis_names[a], axis_names[b]);
-    for (int i = 0; i < path.segment_count(); ++i) {  // Handles: p0-p1 and p(n-1)-p(n).
+    for (int i = 0; handles && i < n; ++i) {  // Handles: p0-p1 and p(n-1)-p(n).
       const auto& c = path.segment(i).control_points();
       if (c.size() < 3) continue;
       for (const auto& [from, to] :
@@ -111,8 +125,8 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     for (size_t k = 0; k < samples.size(); k += stride)
       s += "<circle cx=\"" + fmt(p.px(samples.position[k][a])) + "\" cy=\"" +
            fmt(p.py(samples.position[k][b])) + "\" r=\"1.5\" fill=\"#d62728\"/>\n";
-    for (double u : plan.keyframe_u) {
-      const Vec3 q = path.position(u);
+    for (size_t k = 0; k < plan.keyframe_u.size(); k += key_stride) {
+      const Vec3 q = path.position(plan.keyframe_u[k]);
       s += "<circle cx=\"" + fmt(p.px(q[a])) + "\" cy=\"" + fmt(p.py(q[b])) +
            "\" r=\"4\" fill=\"#2ca02c\" stroke=\"black\"/>\n";
     }
@@ -123,20 +137,22 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     const bool speed = plot == 0;
     std::vector<std::pair<double, double>> pts;
     if (speed && !samples.time.empty()) {
-      for (size_t k = 0; k < samples.size(); ++k) pts.emplace_back(samples.s[k], samples.speed[k]);
+      const size_t step = std::max<size_t>(1, samples.size() / kCurvePoints);
+      for (size_t k = 0; k < samples.size(); k += step)
+        pts.emplace_back(samples.s[k], samples.speed[k]);
     } else if (!speed) {
-      for (int i = 0; i < path.segment_count(); ++i)
-        for (int k = 0; k <= 64; ++k) {
-          const double u = i + k / 64.0;
-          pts.emplace_back(plan.segment_start[static_cast<size_t>(i)] +
-                               segment_arc_length(path, i, 0.0, k / 64.0),
-                           path.curvature(u));
+      for (int i = 0; i < n; i += stride)
+        for (int k = 0; k <= per; ++k) {
+          const double t = k / static_cast<double>(per);
+          pts.emplace_back(
+              plan.segment_start[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t),
+              path.curvature(i + t));
         }
     }
     Panel p{60.0 + plot * 520.0, 460.0, 460.0, 220.0, 0.0, L, 0.0, 1.0};
     double hi = 0.0;
     for (const auto& [x, y] : pts) hi = std::max(hi, y);
-    p.hi_b = hi > 0 ? hi * 1.05 : 1.0;
+    p.hi_b = hi > 0 ? std::min(hi * 1.05, 1e300) : 1.0;
     frame(s, p, speed ? "speed along the path" : "curvature along the path", "s (arc length)",
           speed ? "speed (units/s)" : "curvature (1/units)");
     if (pts.empty()) {
