@@ -80,11 +80,11 @@ add_test(NAME gltf_validates
 
 # The fuzz targets as ordinary tests (no libFuzzer): every example, every bad document and every
 # kept finding (tests/fuzz/regressions/) goes through the same checks as under the fuzzer.
-foreach(target read_document_fuzz plan_fuzz)
+foreach(target read_document_fuzz plan_fuzz baked_path_fuzz)
   add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE flightpath::flightpath)
   flightpath_set_warnings(${target}_replay)
   add_test(NAME ${target}_replay
     COMMAND ${target}_replay ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/data/bad
-            ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions)
+            ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions ${PROJECT_SOURCE_DIR}/tests/fuzz/baked)
 endforeach()

@@ -1,10 +1,12 @@
 // Baked paths: save by hand-written streaming of the tables, load with nlohmann_json.
 #include "flightpath/io/baked_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "detail/number_format.hpp"
+#include "flightpath/build/limits.hpp"
 
 namespace flightpath {
 
@@ -55,26 +57,67 @@ bool finite_number(const json& v, double* out) {
   return std::isfinite(*out);
 }
 
-}  // namespace
+// The deepest nesting of arrays and objects in `text`, by one linear scan (strings skipped), so
+// that a hostile file cannot nest deep enough to exhaust the stack when its tree is destroyed.
+size_t nesting_depth(std::string_view text) {
+  size_t depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
 
-Result<ArcLengthMap> load_baked_path(std::string_view text, std::string_view source_name) {
-  json root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (root.is_discarded())
-    return Error{ErrorCode::kSyntax, std::string(source_name), "not a JSON document"};
-  const auto bad = [](const std::string& where, const std::string& what) {
-    return Error{ErrorCode::kInvalidInput, where, what};
-  };
-  if (!root.is_object() || root.value("flightpath_baked", 0) != 1)
+// t(x) of an interval at x ∈ [-1, 1] (Horner, lowest degree first).
+double interval_t(const ArcLengthMap::Interval& iv, double x) {
+  double r = 0.0;
+  for (size_t k = iv.coefficients.size(); k-- > 0;) r = r * x + iv.coefficients[k];
+  return r;
+}
+
+Error bad(const std::string& where, const std::string& what) {
+  return Error{ErrorCode::kInvalidInput, where, what};
+}
+
+// A member of an object, or null when it is absent (json::value() would throw on a wrong type).
+const json& member(const json& object, const char* name) {
+  static const json kNull;
+  const auto it = object.find(name);
+  return it == object.end() ? kNull : *it;
+}
+
+Result<ArcLengthMap> parse_baked(const json& root) {
+  if (!root.is_object() || member(root, "flightpath_baked") != 1)
     return bad("/flightpath_baked", "expected 1 (a baked flightpath document)");
-  if (root.value("degree", -1) != ArcLengthMap::kDegree)
+  if (member(root, "degree") != ArcLengthMap::kDegree)
     return bad("/degree", "expected " + std::to_string(ArcLengthMap::kDegree) +
                               " (the map's polynomial degree in this version)");
   double length = 0.0;
-  if (!root.contains("length") || !finite_number(root["length"], &length) || length < 0.0)
+  if (!finite_number(member(root, "length"), &length) || length < 0.0)
     return bad("/length", "expected a finite number ≥ 0");
-  const json& segs = root.value("segments", json());
+  const json& closed_value = member(root, "closed");
+  if (!closed_value.is_null() && !closed_value.is_boolean())
+    return bad("/closed", "expected true or false");
+  const bool closed = closed_value.is_boolean() && closed_value.get<bool>();
+  const json& segs = member(root, "segments");
   if (!segs.is_array() || segs.empty()) return bad("/segments", "expected a non-empty array");
   std::vector<BezierCurve> curves;
+  curves.reserve(segs.size());
   for (size_t i = 0; i < segs.size(); ++i) {
     const std::string at = "/segments/" + std::to_string(i);
     if (!segs[i].is_array() || segs[i].empty() || segs[i].size() > kMaxBezierDegree + 1)
@@ -84,18 +127,33 @@ Result<ArcLengthMap> load_baked_path(std::string_view text, std::string_view sou
       const json& p = segs[i][k];
       Vec3 x;
       if (!p.is_array() || p.size() != 3 || !finite_number(p[0], &x[0]) ||
-          !finite_number(p[1], &x[1]) || !finite_number(p[2], &x[2]))
-        return bad(at + "/" + std::to_string(k), "expected 3 finite numbers");
+          !finite_number(p[1], &x[1]) || !finite_number(p[2], &x[2]) ||
+          !(x.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+        return bad(at + "/" + std::to_string(k),
+                   "expected 3 finite numbers within ±" + format_number(kMaxCoordinate));
       pts.push_back(x);
+    }
+    if (i > 0) {  // Consecutive segments share end points, as the reader requires.
+      const Vec3& end = curves.back().control_points().back();
+      const double scale = std::max(1.0, end.cwiseAbs().maxCoeff());
+      if ((pts.front() - end).cwiseAbs().maxCoeff() > 1e-12 * scale)
+        return bad(at + "/0", "expected the previous segment's end point " + format_vec(end));
     }
     curves.emplace_back(std::move(pts));
   }
-  const bool closed = root.value("closed", false);
+  const int segment_count = static_cast<int>(curves.size());
   auto path = std::make_shared<const Path>(std::move(curves), closed);
-  const json& ivs = root.value("intervals", json());
+  const json& ivs = member(root, "intervals");
   if (!ivs.is_array()) return bad("/intervals", "expected an array");
+  if (length > 0.0 && ivs.empty())
+    return bad("/intervals", "expected intervals covering [0, length]");
+  if (length == 0.0 && !ivs.empty()) return bad("/intervals", "expected none on a zero length");
   std::vector<ArcLengthMap::Interval> intervals(ivs.size());
-  double previous = -1.0;
+  // The map's invariants: the intervals tile [0, L] in order (each starts where the previous
+  // ends), walk the segments in order, and within a segment t(x) runs from 0 at its first
+  // interval's start through matching values at every join to 1 at its last interval's end.
+  const double gap = 1e-9 * std::max(length, 1e-300);
+  constexpr double kJoin = 1e-6;
   for (size_t j = 0; j < ivs.size(); ++j) {
     const std::string at = "/intervals/" + std::to_string(j);
     const json& v = ivs[j];
@@ -109,15 +167,64 @@ Result<ArcLengthMap> load_baked_path(std::string_view text, std::string_view sou
     for (int k = 0; k <= ArcLengthMap::kDegree; ++k)
       if (!finite_number(v[static_cast<size_t>(3 + k)], &iv.coefficients[static_cast<size_t>(k)]))
         return bad(at + "/" + std::to_string(3 + k), "expected a finite number");
-    if (seg != std::floor(seg) || seg < 0 || seg >= path->segment_count())
-      return bad(at + "/2",
-                 "expected a segment index below " + std::to_string(path->segment_count()));
-    if (!(iv.inv_half_width > 0.0) || iv.s_start < previous || iv.s_start > length)
-      return bad(at, "expected intervals sorted by distance with positive width");
-    previous = iv.s_start;
+    if (seg != std::floor(seg) || seg < 0 || seg >= segment_count)
+      return bad(at + "/2", "expected a segment index below " + std::to_string(segment_count));
     iv.segment = static_cast<std::int32_t>(seg);
+    if (!(iv.inv_half_width > 0.0) || !std::isfinite(2.0 / iv.inv_half_width))
+      return bad(at + "/1", "expected a positive finite inverse half width");
+    const double start_t = interval_t(iv, -1.0), end_t = interval_t(iv, 1.0);
+    if (j == 0) {
+      if (iv.s_start != 0.0) return bad(at + "/0", "expected the first interval to start at 0");
+    } else {
+      const ArcLengthMap::Interval& prev = intervals[j - 1];
+      const double prev_end = prev.s_start + 2.0 / prev.inv_half_width;
+      if (!(iv.s_start > prev.s_start) || std::abs(iv.s_start - prev_end) > gap)
+        return bad(at + "/0", "expected the start " + format_number(prev_end) +
+                                  " (where the previous interval ends)");
+      if (iv.segment < prev.segment)
+        return bad(at + "/2",
+                   "expected segments in order (at least " + std::to_string(prev.segment) + ")");
+      if (iv.segment == prev.segment && std::abs(start_t - interval_t(prev, 1.0)) > kJoin)
+        return bad(at, "expected t to continue from the previous interval of its segment");
+      if (iv.segment != prev.segment && std::abs(interval_t(prev, 1.0) - 1.0) > kJoin)
+        return bad("/intervals/" + std::to_string(j - 1),
+                   "expected t to reach 1 at the end of its segment");
+    }
+    if ((j == 0 || iv.segment != intervals[j - 1].segment) && std::abs(start_t) > kJoin)
+      return bad(at, "expected t to start at 0 on its segment's first interval");
+    if (!(end_t >= start_t)) return bad(at, "expected t to increase along the interval");
+  }
+  if (!intervals.empty()) {
+    const ArcLengthMap::Interval& last = intervals.back();
+    const std::string at = "/intervals/" + std::to_string(intervals.size() - 1);
+    if (std::abs(last.s_start + 2.0 / last.inv_half_width - length) > gap)
+      return bad(at, "expected the last interval to end at the length " + format_number(length));
+    if (std::abs(interval_t(last, 1.0) - 1.0) > kJoin)
+      return bad(at, "expected t to reach 1 at the end of its segment");
   }
   return ArcLengthMap(std::move(path), length, std::move(intervals));
+}
+
+}  // namespace
+
+Result<ArcLengthMap> load_baked_path(std::string_view text, std::string_view source_name) {
+  constexpr size_t kMaxDepth = 8;  // A baked document nests 4 deep.
+  if (nesting_depth(text) > kMaxDepth)
+    return Error{ErrorCode::kInvalidInput, "/",
+                 "nesting deeper than " + std::to_string(kMaxDepth) + " levels"};
+  try {
+    json root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+    if (root.is_discarded())
+      return Error{ErrorCode::kSyntax, std::string(source_name), "not a JSON document"};
+    return parse_baked(root);
+  } catch (const std::bad_alloc&) {
+    throw;  // Out of memory is the caller's to handle, not a property of the document.
+  } catch (const std::exception& e) {
+    // No path above throws on any shape of document; nlohmann may still (an unexpected type at a
+    // place we did not foresee), and must not take the caller down with it.
+    return Error{ErrorCode::kInvalidInput, std::string(source_name),
+                 std::string("unreadable baked document: ") + e.what()};
+  }
 }
 
 }  // namespace flightpath

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cstring>
+#include <filesystem>
 
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/tangents.hpp"
@@ -11,6 +13,12 @@
 
 namespace flightpath {
 namespace {
+
+// Shortest round-trip form, as the baked writer prints numbers.
+std::string format_number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -49,6 +57,118 @@ TEST(BakedPath, BadDocumentsNameTheirPlace) {
       R"({"flightpath_baked":1,"degree":7,"closed":false,"length":1,"segments":[[[0,0,0],[1,0,0]]],
           "intervals":[[0,2,5,0,1,0,0,0,0,0,0]]})";
   EXPECT_EQ(load_baked_path(bad_interval, "x").error().where, "/intervals/0/2");
+}
+
+// A baked document of a two-segment path with its map, as text, to break in the tests below.
+std::string baked_two_segments() {
+  std::vector<Keyframe> keys(3);
+  keys[1].position = Vec3(1, 0, 0);
+  keys[2].position = Vec3(1, 1, 0);
+  auto path = std::make_shared<const Path>(build_path(keys, false, {}).value());
+  return save_baked_path(build_arc_length_map(path).value());
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(BakedPath, WrongTypesAtEveryLevelAreErrorsNotExceptions) {
+  // Each of these threw nlohmann::type_error through the API (json::value() on a wrong type).
+  const std::string good = baked_two_segments();
+  ASSERT_TRUE(load_baked_path(good, "x").ok());
+  const std::pair<std::string, std::string> cases[] = {
+      {"\"flightpath_baked\":1", "\"flightpath_baked\":\"1\""},
+      {"\"flightpath_baked\":1", "\"flightpath_baked\":[1]"},
+      {"\"degree\":7", "\"degree\":\"seven\""},
+      {"\"degree\":7", "\"degree\":null"},
+      {"\"closed\":false", "\"closed\":\"no\""},
+      {"\"closed\":false", "\"closed\":0"},
+      {"\"length\":", "\"length\":{},\"x\":"},
+      {"\"segments\":[", "\"segments\":[\"a\","},
+      {"\"segments\":[\n[", "\"segments\":[\n[[1,\"b\",3],"},
+      {"\"intervals\":[", "\"intervals\":[{},"},
+      {"\"intervals\":[\n[", "\"intervals\":[\n[true,"},
+  };
+  for (const auto& [from, to] : cases) {
+    const Result<ArcLengthMap> r = load_baked_path(replaced(good, from, to), "x");
+    ASSERT_FALSE(r.ok()) << to;
+    EXPECT_EQ(r.error().code, ErrorCode::kInvalidInput) << to;
+    EXPECT_FALSE(r.error().where.empty()) << to;
+  }
+  for (const char* text : {"", "null", "[]", "\"baked\"", "{\"flightpath_baked\":true}",
+                           "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]"})
+    EXPECT_FALSE(load_baked_path(text, "x").ok()) << text;
+  // Nesting a million deep is refused before parsing (its tree would overflow the stack when
+  // destroyed).
+  EXPECT_EQ(load_baked_path(std::string(1000000, '['), "x").error().where, "/");
+}
+
+TEST(BakedPath, TheMapsInvariantsAreChecked) {
+  const std::string good = baked_two_segments();
+  const auto loaded = load_baked_path(good, "x");
+  ASSERT_TRUE(loaded.ok());
+  const auto& iv = loaded.value().intervals();
+  ASSERT_GE(iv.size(), 2u);
+  // No intervals on a positive length: every distance would answer u = 0.
+  const size_t open = good.find("\"intervals\":[");
+  const std::string none = good.substr(0, open) + "\"intervals\":[]}\n";
+  EXPECT_EQ(load_baked_path(none, "x").error().where, "/intervals");
+  // The second interval moved away from where the first ends (a gap: disjoint intervals).
+  std::string second = format_number(iv[1].s_start);
+  std::string moved =
+      replaced(good, "\n[" + second + ",", "\n[" + format_number(iv[1].s_start * 1.5) + ",");
+  EXPECT_EQ(load_baked_path(moved, "x").error().where, "/intervals/1/0");
+  // The first interval not at 0.
+  EXPECT_EQ(load_baked_path(replaced(good, "\n[0,", "\n[0.125,"), "x").error().where,
+            "/intervals/0/0");
+  // The segments walked out of order: the first interval claims segment 1.
+  const std::string first_prefix = "\n[0," + format_number(iv[0].inv_half_width) + ",0,";
+  EXPECT_FALSE(
+      load_baked_path(
+          replaced(good, first_prefix, "\n[0," + format_number(iv[0].inv_half_width) + ",1,"), "x")
+          .ok());
+  // A length the intervals do not reach.
+  const std::string length = "\"length\":" + format_number(loaded.value().length());
+  EXPECT_EQ(load_baked_path(replaced(good, length, "\"length\":1e6"), "x").error().where,
+            "/intervals/" + std::to_string(iv.size() - 1));
+  // Segments that do not share end points.
+  EXPECT_EQ(load_baked_path(replaced(good, "\n[[1, 0, 0],", "\n[[1, 0, 0.5],"), "x").error().where,
+            "/segments/1/0");
+}
+
+TEST(BakedPath, MapsOfEveryShapeLoadBack) {
+  // The checks accept every map the builder makes: closed loops, repeated keys (zero-length
+  // segments have no intervals), high degrees, a point.
+  std::mt19937_64 rng(72);
+  std::vector<std::vector<BezierCurve>> shapes;
+  for (int degree : {1, 3, 5, 12}) {
+    std::vector<BezierCurve> curves;
+    Vec3 start = Vec3::Zero();
+    for (int i = 0; i < 4; ++i) {
+      auto pts = test::random_points(rng, degree + 1, 3.0);
+      pts.front() = start;
+      if (i == 2) pts.assign(static_cast<size_t>(degree + 1), start);  // Zero length.
+      start = pts.back();
+      curves.emplace_back(pts);
+    }
+    shapes.push_back(curves);
+  }
+  shapes.push_back({BezierCurve({Vec3(1, 2, 3)})});
+  for (const auto& curves : shapes) {
+    auto path = std::make_shared<const Path>(curves, false);
+    const std::string text = save_baked_path(build_arc_length_map(path).value());
+    const Result<ArcLengthMap> r = load_baked_path(text, "x");
+    ASSERT_TRUE(r.ok()) << r.error().to_string();
+    EXPECT_EQ(save_baked_path(r.value()), text);
+  }
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test::source_path("tests/fuzz/baked"))) {
+    const Result<ArcLengthMap> r = load_baked_path(test::read_file(entry.path().string()), "x");
+    EXPECT_TRUE(r.ok()) << entry.path() << ": " << r.error().to_string();
+  }
 }
 
 }  // namespace
