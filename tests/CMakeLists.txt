@@ -33,6 +33,7 @@ flightpath_test(io block_writer_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(tool cli_test)
 flightpath_test(tool bad_input_test)
+flightpath_test(tool hostile_input_test)
 
 # Each public header compiles on its own, against its own layer only: runtime headers see Eigen
 # and nothing else, build headers runtime, io headers build.
@@ -77,6 +78,8 @@ add_test(NAME progress_on_terminal
           $<TARGET_FILE:flightpath_tool>)
 add_test(NAME gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
+# Both need tests/node/node_modules (npm ci); without it they report themselves skipped.
+set_tests_properties(schema_agrees_with_reader gltf_validates PROPERTIES SKIP_RETURN_CODE 77)
 
 # The fuzz targets as ordinary tests (no libFuzzer): every example, every bad document and every
 # kept finding (tests/fuzz/regressions/) goes through the same checks as under the fuzzer.

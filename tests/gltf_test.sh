@@ -16,4 +16,10 @@ done
 echo '[[1, 2, 3]]' | "$tool" plan - --format gltf -o "$tmp/point.gltf"
 echo '[[0, 0, 0], [1, 0, 0]]' | "$tool" plan - --format glb --samples 5 -o "$tmp/line.glb"
 files+=("$tmp/point.gltf" "$tmp/line.glb")
+# The validator is an npm package (tests/node, installed by `npm ci` there); without it the test
+# is reported as skipped (ctest SKIP_RETURN_CODE 77), the files above having been written.
+if [ ! -d "$src/tests/node/node_modules/gltf-validator" ]; then
+  echo "SKIPPED: tests/node/node_modules is missing (run 'npm ci' in tests/node to validate glTF)"
+  exit 77
+fi
 node "$src/tests/node/gltf_check.mjs" "${files[@]}"

@@ -9,15 +9,18 @@ tool = sys.argv[1]
 CLEAR = b"\r\x1b[K"
 
 
-def run(args, on_terminal):
+def run(args, on_terminal, shared=False):
+    """Runs the tool with standard error on a pseudo-terminal (and standard output too when
+    shared, as in an interactive shell); returns the exit code and what the terminal got."""
     if not on_terminal:
         p = subprocess.run([tool] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         return p.returncode, p.stderr
     master, slave = pty.openpty()
-    p = subprocess.run([tool] + args, stdout=subprocess.DEVNULL, stderr=slave)
+    p = subprocess.Popen([tool] + args, stdout=slave if shared else subprocess.DEVNULL,
+                         stderr=slave)
     os.close(slave)
     data = b""
-    while True:
+    while True:  # Read while it runs: a shared terminal's output would fill the pty's buffer.
         try:
             chunk = os.read(master, 65536)
         except OSError:  # EIO once the child's end is closed and drained
@@ -26,7 +29,7 @@ def run(args, on_terminal):
             break
         data += chunk
     os.close(master)
-    return p.returncode, data
+    return p.wait(), data
 
 
 def check(condition, what, data):
@@ -56,6 +59,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check(error.startswith(b"flightpath: error: /sampling/mode: ") and error.count(b"\n") == 1,
           "the error on a cleared line of its own", data)
     check(not os.path.exists(out + ".2"), "nothing written", data)
+
+    # Standard output on the same terminal: the CSV starts on a cleared line, after the last
+    # stage, and nothing clears any of it afterwards.
+    code, data = run(["plan", keys, "--samples", "1000", "--format", "csv"], True, shared=True)
+    check(code == 0, "exit 0 on a shared terminal", data)
+    header = data.find(b"u,s,x,y,z")
+    check(header > 0 and data[:header].endswith(CLEAR), "the CSV starts on a cleared line", data)
+    csv = data[header:]
+    check(CLEAR not in csv and b"flightpath:" not in csv, "no progress inside the CSV", data)
+    check(csv.count(b"\n") == 1001 and csv.endswith(b"\n"), "every CSV line intact", data)
 
     code, data = run(["plan", keys, "--samples", "300000", "-o", out], False)
     check(code == 0 and data == b"", "no progress when standard error is not a terminal", data)

@@ -10,7 +10,6 @@ trap 'rm -rf "$tmp"' EXIT
 "$tool" schema > "$tmp/schema.json"
 examples=$(ls "$src"/examples/*.json)
 bad=$(ls "$src"/tests/data/bad/*.json)
-node "$src/tests/node/schema_check.mjs" "$tmp/schema.json" --valid $examples --invalid $bad
 for f in $examples; do "$tool" validate "$f" >/dev/null; done
 for f in $bad; do
   set +e
@@ -20,4 +19,12 @@ for f in $bad; do
   if [ "$code" != 3 ]; then echo "reader accepts (or crashes on) $f: exit $code" >&2; exit 1; fi
   if [ "$(wc -l < "$tmp/err")" != 1 ]; then echo "not one line of error for $f" >&2; exit 1; fi
 done
+# The schema half needs ajv (tests/node, installed by `npm ci` there); without it the test is
+# reported as skipped (ctest SKIP_RETURN_CODE 77), the reader half above having passed.
+if [ ! -d "$src/tests/node/node_modules/ajv" ]; then
+  echo "SKIPPED: the reader rejects every bad document, but tests/node/node_modules is missing" \
+    "(run 'npm ci' in tests/node to check the schema with ajv)"
+  exit 77
+fi
+node "$src/tests/node/schema_check.mjs" "$tmp/schema.json" --valid $examples --invalid $bad
 echo "schema and reader agree on $(echo $examples | wc -w) good and $(echo $bad | wc -w) bad documents"
