@@ -308,7 +308,7 @@ Result<bool> check_request(const Plan& plan, const Document& doc, const Common& 
 // a cubic, kClosestWorkPerDegree·(d+1) on a segment of degree d > 3 (its Lipschitz bound prunes
 // less than a convex hull).
 constexpr long long kClosestCubicWork = 64;
-constexpr long long kClosestWorkPerDegree = 1 << 16;
+constexpr long long kClosestWorkPerDegree = 8192;
 
 Result<bool> check_closest_work(const Plan& plan, size_t queries, long long max_work) {
   const Path& path = *plan.path;
