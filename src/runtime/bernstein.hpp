@@ -2,30 +2,38 @@
 // de Casteljau costs n(n+1)/2 steps, 32 640 at degree 255; this form costs n.
 #pragma once
 
-#include <vector>
+#include <array>
+#include <cstddef>
 
 #include "flightpath/runtime/bezier_curve.hpp"
 
 namespace flightpath {
 namespace detail {
 
-/// Row n of Pascal's triangle, C(n, 0..n), 0 ≤ n ≤ kMaxBezierDegree, each the double nearest the
-/// exact binomial (built in long double, whose 64-bit mantissa keeps the sums exact to well below
-/// a double's rounding). Thread-safe (built once).
-inline const double* binomial_row(int n) noexcept {
-  static const std::vector<double> table = [] {
-    std::vector<double> t;
-    t.reserve(static_cast<size_t>(kMaxBezierDegree + 1) * (kMaxBezierDegree + 2) / 2);
-    std::vector<long double> row(1, 1.0L), next;
-    for (int m = 0; m <= kMaxBezierDegree; ++m) {
-      for (long double v : row) t.push_back(static_cast<double>(v));
-      next.assign(row.size() + 1, 1.0L);
-      for (size_t k = 1; k < row.size(); ++k) next[k] = row[k - 1] + row[k];
-      row.swap(next);
+/// Every C(n, k), 0 ≤ k ≤ n ≤ kMaxBezierDegree, row after row, each the double nearest the exact
+/// binomial: built in long double by C(n,k) = C(n,k-1)·(n-k+1)/k, whose 64-bit mantissa keeps the
+/// rounding of 255 steps far below a double's half ulp. Held in static storage (no allocation).
+struct BinomialTable {
+  static constexpr size_t kSize =
+      static_cast<size_t>(kMaxBezierDegree + 1) * (kMaxBezierDegree + 2) / 2;
+  std::array<double, kSize> values{};
+  BinomialTable() {
+    size_t at = 0;
+    for (int n = 0; n <= kMaxBezierDegree; ++n) {
+      long double c = 1.0L;
+      for (int k = 0; k <= n; ++k) {
+        if (k > 0) c = c * (n - k + 1) / k;
+        values[at++] = static_cast<double>(c);
+      }
     }
-    return t;
-  }();
-  return table.data() + static_cast<size_t>(n) * static_cast<size_t>(n + 1) / 2;
+  }
+};
+
+/// Row n of Pascal's triangle, C(n, 0..n), 0 ≤ n ≤ kMaxBezierDegree. Thread-safe (built once).
+/// Does not allocate.
+inline const double* binomial_row(int n) noexcept {
+  static const BinomialTable table;
+  return table.values.data() + static_cast<size_t>(n) * static_cast<size_t>(n + 1) / 2;
 }
 
 /// Σ_k C(n,k) u^k (1-u)^(n-k) q(k), k = 0..n, for u ∈ [0, 1]: the Horner-like scheme of Schumaker

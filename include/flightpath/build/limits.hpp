@@ -24,7 +24,7 @@ inline constexpr double kMinPositive = 1e-9;
 inline constexpr double kMaxPositive = 1e15;
 
 /// The default of WorkLimits::max_work: about three seconds of one core.
-inline constexpr long long kDefaultMaxWork = 4'000'000'000LL;
+inline constexpr long long kDefaultMaxWork = 2'000'000'000LL;
 
 /// The cost model, in work units of about 1.5 ns (one control point of one Bernstein sum):
 /// - mapping arc length on a segment of degree d > 3 costs kMapWorkPerDegree2·(d+1)²;
