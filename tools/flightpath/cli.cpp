@@ -538,13 +538,23 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
     return report(err, w.error(), doc.value());
   Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
   if (!map) return report(err, map.error(), doc.value());
+  // Every answer first, checked finite, so that a failure writes nothing.
+  std::vector<ClosestPoint> found;
+  std::vector<double> distance_along;
+  for (const Vec3& q : queries) {
+    found.push_back(closest_point(*plan.value().path, q));
+    distance_along.push_back(map.value().distance_at(found.back().u));
+    if (!std::isfinite(found.back().u) || !std::isfinite(found.back().distance) ||
+        !found.back().position.allFinite() || !std::isfinite(distance_along.back()))
+      return report(err, Error{ErrorCode::kInternal, "--point " + format_vec3(q),
+                               "the nearest point is not finite (a bug)"});
+  }
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     os << "{\"points\":[";
     for (size_t k = 0; k < queries.size(); ++k) {
-      const ClosestPoint cp = closest_point(*plan.value().path, queries[k]);
+      const ClosestPoint& cp = found[k];
       os << (k ? ",\n" : "\n") << "{\"query\":" << format_vec3(queries[k])
-         << ",\"u\":" << format_double(cp.u)
-         << ",\"s\":" << format_double(map.value().distance_at(cp.u))
+         << ",\"u\":" << format_double(cp.u) << ",\"s\":" << format_double(distance_along[k])
          << ",\"distance\":" << format_double(cp.distance)
          << ",\"position\":" << format_vec3(cp.position) << "}";
     }
@@ -567,6 +577,10 @@ int run_surface(const Common& c, std::istream& in, std::ostream& out, std::ostre
   mesh.ri = spec.resolution_i;
   mesh.rj = spec.resolution_j;
   surface.tessellate(mesh.ri, mesh.rj, &mesh.positions, &mesh.normals);
+  for (size_t k = 0; k < mesh.positions.size(); ++k)
+    if (!mesh.positions[k].allFinite() || !mesh.normals[k].allFinite())
+      return report(err, Error{ErrorCode::kInternal, "/surface",
+                               "vertex " + std::to_string(k) + " is not finite (a bug)"});
   const WriteOptions options{c.precision};
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     if (c.format == "oogl")
@@ -606,6 +620,11 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
     Result<Path> path = build_path(d.keyframes, d.closed, options);
     if (!path) return report(err, path.error(), doc.value());
     rows.push_back({s, measure_quality(path.value(), keys, per_segment)});
+    const PathQuality& q = rows.back().q;
+    for (double v : {q.length, q.max_curvature, q.bending_energy, q.max_deviation, q.overshoot})
+      if (!std::isfinite(v))
+        return report(err, Error{ErrorCode::kInternal, std::string(strategy_name(s)),
+                                 "a quality measure is not finite (a bug)"});
   }
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     if (c.format == "json") {
