@@ -1,4 +1,5 @@
-// The build pipeline: document → path → samples.
+// The build pipeline: document → path → arc-length map → timeline → frame track = Trajectory,
+// and the samples the document asks for, made from the trajectory by range.
 #include "flightpath/build/plan.hpp"
 
 #include <algorithm>
@@ -9,12 +10,45 @@
 #include "flightpath/runtime/arc_length.hpp"
 
 namespace flightpath {
+namespace {
+
+// Fills the plan's views of its trajectory.
+void describe(Plan* plan) {
+  const Trajectory& tr = *plan->trajectory;
+  const ArcLengthMap& map = tr.map();
+  plan->path = map.shared_path();
+  plan->length = map.length();
+  const int n = plan->path->segment_count();
+  plan->segment_start.assign(static_cast<size_t>(n), 0.0);
+  plan->segment_length.assign(static_cast<size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    plan->segment_start[static_cast<size_t>(i)] = map.distance_at(i);
+    const double end = i + 1 == n ? map.length() : map.distance_at(i + 1);
+    plan->segment_length[static_cast<size_t>(i)] =
+        end - plan->segment_start[static_cast<size_t>(i)];
+  }
+  plan->keyframe_u.clear();
+  plan->keyframe_s.clear();
+  plan->keyframe_time.clear();
+  for (const Trajectory::Key& k : tr.keys()) {
+    plan->keyframe_u.push_back(k.u);
+    plan->keyframe_s.push_back(k.s);
+    if (tr.timed()) plan->keyframe_time.push_back(k.time);
+  }
+  if (tr.timed())
+    plan->timeline = tr.timeline();
+  else
+    plan->timeline.reset();
+}
+
+}  // namespace
 
 Result<Plan> build_plan(const Document& doc) {
   Plan plan;
   if (doc.kind == DocumentKind::kSurface)
     return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
                      "a surface is tessellated, not planned");
+  std::shared_ptr<const Path> path;
   if (doc.kind == DocumentKind::kSegments) {
     std::vector<BezierCurve> curves;
     curves.reserve(doc.segments.size());
@@ -22,63 +56,94 @@ Result<Plan> build_plan(const Document& doc) {
     if (doc.closed && doc.segments.front().front() != doc.segments.back().back())
       return Error::at(ErrorCode::kInvalidInput, Location::option("closed"),
                        "a closed segments document must end where it starts");
-    plan.path = std::make_shared<const Path>(std::move(curves), doc.closed);
+    path = std::make_shared<const Path>(std::move(curves), doc.closed);
   } else {
-    Result<Path> path = build_path(doc.keyframes, doc.closed, doc.tangents);
-    if (!path) return path.error();
-    plan.path = std::make_shared<const Path>(std::move(path).value());
+    Result<Path> built = build_path(doc.keyframes, doc.closed, doc.tangents);
+    if (!built) return built.error();
+    path = std::make_shared<const Path>(std::move(built).value());
     plan.strategy = std::string(strategy_name(doc.tangents.strategy));
   }
-  const int n = plan.path->segment_count();
-  plan.segment_length.resize(static_cast<size_t>(n));
-  plan.segment_start.resize(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    plan.segment_start[i] = plan.length;
-    plan.segment_length[i] = segment_arc_length(*plan.path, i);
-    plan.length += plan.segment_length[i];
-  }
+  Result<ArcLengthMap> built_map = build_arc_length_map(path, {}, &plan.arc_length);
+  if (!built_map) return built_map.error();
+  auto map = std::make_shared<const ArcLengthMap>(std::move(built_map).value());
+  const double L = map->length();
+  const int n = path->segment_count();
+
+  // The keys: every segment join, and the end. A closed path passes its first key again at
+  // the end (u = n, s = L), which is where the loop's time closes.
   const bool point_path = doc.kind == DocumentKind::kKeyframes && doc.keyframes.size() == 1;
-  const int keys = point_path ? 1 : (plan.path->closed() ? n : n + 1);
+  const int keys = point_path ? 1 : n + 1;
+  std::vector<double> key_u, key_s;
   for (int k = 0; k < keys; ++k) {
-    plan.keyframe_u.push_back(k);
-    plan.keyframe_s.push_back(k < n ? plan.segment_start[static_cast<size_t>(k)] : plan.length);
+    key_u.push_back(k);
+    key_s.push_back(k < n ? map->distance_at(k) : L);
   }
-  plan.frames = doc.frames;
   bool any_roll = false;
   for (const Keyframe& k : doc.keyframes) any_roll = any_roll || k.roll != 0.0;
   if (any_roll && doc.kind == DocumentKind::kKeyframes)
-    for (size_t k = 0; k < plan.keyframe_u.size(); ++k)
-      plan.keyframe_roll.push_back(doc.keyframes[k % doc.keyframes.size()].roll);
+    for (int k = 0; k < keys; ++k)
+      plan.keyframe_roll.push_back(
+          doc.keyframes[static_cast<size_t>(k) % doc.keyframes.size()].roll);
 
+  Timeline timeline;
+  std::vector<double> key_time;
   const bool key_times = !doc.keyframes.empty() && doc.keyframes.front().time.has_value();
   if (key_times) {
-    // A closed path passes its first key again at the end: the last key must repeat the first
-    // and give that time.
-    if (plan.path->closed() && doc.keyframes.size() == plan.keyframe_u.size())
-      return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
-                       "a closed path with keyframe times needs a last keyframe that repeats the "
-                       "first, with the time the loop closes");
     if (doc.keyframes.size() < 2)
       return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
                        "keyframe times need at least 2 keyframes");
-    std::vector<double> times, dist;
-    for (size_t k = 0; k < doc.keyframes.size(); ++k) {
-      times.push_back(*doc.keyframes[k].time);
-      dist.push_back(k < plan.keyframe_s.size() ? plan.keyframe_s[k] : plan.length);
-    }
-    Result<Timeline> tl = build_timeline(plan.length, dist, times, doc.timing);
+    // A closed path passes its first key again at the end: the last key must repeat the first
+    // and give that time.
+    if (path->closed() && doc.keyframes.size() != static_cast<size_t>(keys))
+      return Error::at(ErrorCode::kInvalidInput, Location::option("keyframes"),
+                       "a closed path with keyframe times needs a last keyframe that repeats the "
+                       "first, with the time the loop closes");
+    for (const Keyframe& k : doc.keyframes) key_time.push_back(*k.time);
+    Result<Timeline> tl = build_timeline(L, key_s, key_time, doc.timing);
     if (!tl) return tl.error();
-    plan.timeline = std::move(tl).value();
-    for (double t : times) plan.keyframe_time.push_back(t - times.front());
-    if (plan.keyframe_roll.size() > plan.keyframe_time.size())
-      plan.keyframe_roll.resize(plan.keyframe_time.size());
+    timeline = std::move(tl).value();
   } else if (doc.timed) {
-    Result<Timeline> tl = build_timeline(plan.length, {}, {}, doc.timing);
+    Result<Timeline> tl = build_timeline(L, {}, {}, doc.timing);
     if (!tl) return tl.error();
-    plan.timeline = std::move(tl).value();
-    for (double s : plan.keyframe_s)
-      plan.keyframe_time.push_back(plan.timeline->time_at_distance(s));
+    timeline = std::move(tl).value();
+    for (double s : key_s) key_time.push_back(timeline.time_at_distance(s));
   }
+
+  plan.frames = doc.frames;
+  Result<FrameTrack> frames =
+      build_frame_track(*map, timeline, key_s, plan.keyframe_roll, doc.frames);
+  if (!frames) return frames.error();
+
+  std::vector<Trajectory::Key> trajectory_keys(static_cast<size_t>(keys));
+  for (size_t k = 0; k < trajectory_keys.size(); ++k)
+    trajectory_keys[k] = {key_u[k], key_s[k], k < key_time.size() ? key_time[k] : 0.0};
+  plan.trajectory = std::make_shared<const Trajectory>(
+      std::move(map), std::move(timeline), std::move(frames).value(), std::move(trajectory_keys));
+  describe(&plan);
+  return plan;
+}
+
+Plan plan_from_trajectory(std::shared_ptr<const Trajectory> trajectory, std::string strategy) {
+  Plan plan;
+  plan.trajectory = trajectory ? std::move(trajectory) : std::make_shared<const Trajectory>();
+  plan.strategy = std::move(strategy);
+  switch (plan.trajectory->frames().mode()) {
+    case FrameTrack::Mode::kFrenet:
+      plan.frames.mode = FrameOptions::Mode::kFrenet;
+      break;
+    case FrameTrack::Mode::kRmf:
+      plan.frames.mode = FrameOptions::Mode::kRmf;
+      break;
+    case FrameTrack::Mode::kUp:
+      plan.frames.mode = FrameOptions::Mode::kUp;
+      break;
+    case FrameTrack::Mode::kBank:
+      plan.frames.mode = FrameOptions::Mode::kBank;
+      break;
+    case FrameTrack::Mode::kNone:
+      break;
+  }
+  describe(&plan);
   return plan;
 }
 
@@ -87,23 +152,18 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
   PlanSampler out;
   out.plan_ = &plan;
   out.mode_ = sampling.mode;
+  if (report) *report = plan.arc_length;
   const auto too_many = [&](const char* option, const std::string& what) {
     return Error::at(
         ErrorCode::kLimitExceeded, Location::option(option),
         what + " gives more than the limit of " + std::to_string(max_samples) + " samples");
   };
+  const Trajectory& tr = *plan.trajectory;
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
       out.per_segment_ = std::max(1, sampling.per_segment);
-      // Where each segment starts in s: the plan's, or measured here for a hand-made plan.
-      out.segment_start_ = plan.segment_start;
-      if (out.segment_start_.size() != static_cast<size_t>(plan.path->segment_count())) {
-        out.segment_start_.assign(static_cast<size_t>(plan.path->segment_count()), 0.0);
-        for (int i = 1; i < plan.path->segment_count(); ++i)
-          out.segment_start_[i] = out.segment_start_[i - 1] + segment_arc_length(*plan.path, i - 1);
-      }
       const long long count =
-          static_cast<long long>(plan.path->segment_count()) * out.per_segment_ + 1;
+          static_cast<long long>(tr.path().segment_count()) * out.per_segment_ + 1;
       if (count > max_samples)
         return too_many("sampling.per_segment",
                         "the request for " + std::to_string(count) + " samples");
@@ -114,14 +174,14 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       // s_k = k·L/(N-1) with `count`; s_k = k·d for k·d ≤ L and then L with `spacing`.
       if (sampling.spacing) {
         const double d = *sampling.spacing;
-        const double steps = std::floor(plan.length / d);
-        if (steps + 2 > static_cast<double>(max_samples))
+        const double steps = std::floor(tr.length() / d);
+        if (!(steps + 2 <= static_cast<double>(max_samples)))
           return too_many(
               "sampling.spacing",
-              "spacing " + std::to_string(d) + " over a length of " + std::to_string(plan.length));
+              "spacing " + std::to_string(d) + " over a length of " + std::to_string(tr.length()));
         out.spacing_ = d;
         out.count_ = static_cast<size_t>(steps) + 1;
-        if (static_cast<double>(out.count_ - 1) * d < plan.length) ++out.count_;
+        if (static_cast<double>(out.count_ - 1) * d < tr.length()) ++out.count_;
       } else {
         const long long count = sampling.count.value_or(100);
         if (count > max_samples)
@@ -132,15 +192,15 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       }
       break;
     case SamplingOptions::Mode::kTime: {
-      if (!plan.timeline)
+      if (!tr.timed())
         return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
                          "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
       out.fps_ = sampling.fps.value_or(30.0);
-      const double duration = plan.timeline->duration();
+      const double duration = tr.duration();
       const double frames = std::floor(duration * out.fps_ + 1e-9);
-      if (frames + 2 > static_cast<double>(max_samples))
+      if (!(frames + 2 <= static_cast<double>(max_samples)))
         return too_many("sampling.fps", "the request");
-      // t_k = k/fps up to the duration, the end included.
+      // t_k = start + k/fps up to the end, the end included.
       out.count_ = static_cast<size_t>(frames) + 1;
       if (std::min(static_cast<double>(out.count_ - 1) / out.fps_, duration) < duration)
         ++out.count_;
@@ -150,88 +210,65 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
       return Error::at(ErrorCode::kInternal, Location::option("sampling.mode"),
                        "unknown sampling mode");
   }
-  if (sampling.mode != SamplingOptions::Mode::kParameter ||
-      plan.frames.mode != FrameOptions::Mode::kNone) {
-    Result<ArcLengthMap> m = build_arc_length_map(plan.path, {}, report);
-    if (!m) return m.error();
-    out.map_ = std::make_shared<const ArcLengthMap>(std::move(m).value());
-  }
   return out;
 }
 
 void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const {
-  const Plan& plan = *plan_;
-  const Path& path = *plan.path;
-  const size_t n = last - first;
-  const double length = plan.length;
-  const bool timed = plan.timeline.has_value();
-  // The driving value of each sample: u (parameter sampling), s, or time.
-  switch (mode_) {
-    case SamplingOptions::Mode::kParameter:
-      for (size_t k = 0; k < n; ++k) {
-        const size_t g = first + k;
+  const Trajectory& tr = *plan_->trajectory;
+  const Path& path = tr.path();
+  const double length = tr.length();
+  const bool timed = tr.timed(), framed = tr.has_frames();
+  Trajectory::Cursor cursor;
+  TrajectoryState state;
+  for (size_t k = 0; k < last - first; ++k) {
+    const size_t g = first + k;
+    switch (mode_) {
+      case SamplingOptions::Mode::kParameter: {
         const size_t seg = g / static_cast<size_t>(per_segment_);
-        out->u[at + k] =
+        const double u =
             seg >= static_cast<size_t>(path.segment_count())
                 ? path.u_max()
                 : static_cast<double>(seg) +
                       static_cast<double>(g % static_cast<size_t>(per_segment_)) / per_segment_;
+        tr.fill_state_at_parameter(u, &cursor, &state);
+        break;
       }
-      break;
-    case SamplingOptions::Mode::kArcLength:
-      for (size_t k = 0; k < n; ++k) {
-        const size_t g = first + k;
+      case SamplingOptions::Mode::kArcLength: {
         double s;
         if (spacing_)
           s = std::min(static_cast<double>(g) * *spacing_, length);
         else
           s = count_ > 1 ? length * static_cast<double>(g) / static_cast<double>(count_ - 1)
                          : length;
-        out->s[at + k] = g + 1 == count_ ? length : s;
+        tr.fill_state(g + 1 == count_ ? length : s, 0.0, false, &cursor, &state);
+        break;
       }
-      break;
-    case SamplingOptions::Mode::kTime: {
-      const double duration = plan.timeline->duration();
-      for (size_t k = 0; k < n; ++k) {
-        const size_t g = first + k;
-        const double t =
-            g + 1 == count_ ? duration : std::min(static_cast<double>(g) / fps_, duration);
-        out->time[at + k] = t;
-        out->s[at + k] = plan.timeline->distance_at(t);
+      case SamplingOptions::Mode::kTime: {
+        const double t = g + 1 == count_ ? tr.end_time()
+                                         : tr.start_time() + std::min(static_cast<double>(g) / fps_,
+                                                                      tr.duration());
+        tr.fill_state(tr.distance_at_time(t), t, true, &cursor, &state);
+        break;
       }
-      break;
     }
-  }
-  if (mode_ == SamplingOptions::Mode::kParameter) {
-    for (size_t k = at; k < at + n; ++k) {
-      const double u = out->u[k];
-      int i;
-      double t;
-      path.locate(u, &i, &t);
-      out->s[k] = segment_start_[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t);
-      out->position[k] = path.position(u);
-      out->tangent[k] = path.tangent(u);
-      out->curvature[k] = path.curvature(u);
+    const size_t i = at + k;
+    out->u[i] = state.u;
+    out->s[i] = state.s;
+    out->position[i] = state.position;
+    out->tangent[i] = state.tangent;
+    out->curvature[i] = state.curvature;
+    if (timed) {
+      out->time[i] = state.time;
+      out->speed[i] = state.speed;
+      out->acceleration[i] = state.acceleration;
     }
-  } else {
-    samples_at_distances(
-        *map_, Span<const double>(out->s.data() + at, n), Span<double>(out->u.data() + at, n),
-        Span<Vec3>(out->position.data() + at, n), Span<Vec3>(out->tangent.data() + at, n),
-        Span<double>(out->curvature.data() + at, n));
-  }
-  if (timed) {
-    const Timeline& tl = *plan.timeline;
-    for (size_t k = at; k < at + n; ++k) {
-      if (mode_ != SamplingOptions::Mode::kTime) out->time[k] = tl.time_at_distance(out->s[k]);
-      out->speed[k] = tl.speed_at(out->time[k]);
-      out->acceleration[k] = tl.acceleration_at(out->time[k]);
-    }
+    if (framed) out->orientation[i] = state.orientation;
   }
 }
 
 namespace {
 
-void resize_samples(Samples* out, size_t n, bool timed) {
+void resize_samples(Samples* out, size_t n, bool timed, bool framed) {
   out->u.resize(n);
   out->s.resize(n);
   out->position.resize(n);
@@ -240,7 +277,7 @@ void resize_samples(Samples* out, size_t n, bool timed) {
   out->time.resize(timed ? n : 0);
   out->speed.resize(timed ? n : 0);
   out->acceleration.resize(timed ? n : 0);
-  out->orientation.clear();
+  out->orientation.resize(framed ? n : 0);
 }
 
 }  // namespace
@@ -248,7 +285,7 @@ void resize_samples(Samples* out, size_t n, bool timed) {
 void PlanSampler::sample(size_t first, size_t last, Samples* out) const {
   last = std::min(last, count_);
   first = std::min(first, last);
-  resize_samples(out, last - first, plan_->timeline.has_value());
+  resize_samples(out, last - first, timed(), framed());
   fill(first, last, out, 0);
 }
 
@@ -259,16 +296,10 @@ Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
   const PlanSampler& sampler = made.value();
   const size_t n = sampler.size();
   Samples out;
-  resize_samples(&out, n, plan.timeline.has_value());
+  resize_samples(&out, n, sampler.timed(), sampler.framed());
   // Each sample is independent: large counts are split over worker threads.
   detail::for_each_range(n, n < (1u << 16) ? 1 : detail::worker_count(),
                          [&](unsigned, size_t lo, size_t hi) { sampler.fill(lo, hi, &out, lo); });
-  if (plan.frames.mode != FrameOptions::Mode::kNone) {
-    Result<std::vector<Eigen::Quaterniond>> q = compute_orientations(
-        *sampler.map_, out.s, out.speed, plan.keyframe_s, plan.keyframe_roll, plan.frames);
-    if (!q) return q.error();
-    out.orientation = std::move(q).value();
-  }
   return out;
 }
 

@@ -81,7 +81,7 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
     for (size_t i = 0; i + 1 < n; ++i) {
       const double dt = h[i], ds = S[i + 1] - S[i];
       const double m0 = m[i] * dt, m1 = m[i + 1] * dt;
-      Piece p{T[i] - T[0], dt, {S[i], m0, 3 * ds - 2 * m0 - m1, m0 + m1 - 2 * ds, 0}};
+      Piece p{T[i], dt, {S[i], m0, 3 * ds - 2 * m0 - m1, m0 + m1 - 2 * ds, 0}};
       double vmax, amax;
       cubic_extremes(p, &vmax, &amax);
       const Location at = Location::key(static_cast<int>(i + 1), "time");

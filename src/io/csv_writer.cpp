@@ -64,7 +64,7 @@ void write_plan_csv(const Samples& samples, const WriteOptions& options, std::os
 
 Result<bool> write_plan_csv(const PlanSampler& sampler, const WriteOptions& options,
                             std::ostream& out) {
-  out << csv_header(sampler.timed(), false);
+  out << csv_header(sampler.timed(), sampler.framed());
   return detail::write_sampled_rows(out, sampler, kRowsPerBlock,
                                     [&](const Samples& block, size_t, std::string& s) {
                                       format_rows(block, 0, block.size(), options.precision, s);

@@ -108,7 +108,11 @@ void write_header(const Plan& plan, const WriteOptions& options, std::ostream& o
   if (!plan.strategy.empty()) w.raw(",\"strategy\":\"").raw(plan.strategy).raw("\"");
   w.raw(plan.path->closed() ? ",\"closed\":true" : ",\"closed\":false");
   w.raw(",\"length\":").num(plan.length);
-  if (plan.timeline) w.raw(",\"duration\":").num(plan.timeline->duration());
+  if (plan.timeline)
+    w.raw(",\"start_time\":")
+        .num(plan.timeline->start_time())
+        .raw(",\"duration\":")
+        .num(plan.timeline->duration());
   w.raw(",\n\"keyframes\":[");
   for (size_t k = 0; k < plan.keyframe_u.size(); ++k) {
     const double u = plan.keyframe_u[k];

@@ -80,6 +80,20 @@ double ArcLengthMap::parameter_at(double s) const noexcept {
   return intervals_[j].segment + local_parameter(j, s);
 }
 
+double ArcLengthMap::parameter_at(double s, std::size_t* hint) const noexcept {
+  if (intervals_.empty() || !(s > 0.0)) return 0.0;
+  if (s >= length_) return path_->u_max();
+  std::size_t j = *hint < intervals_.size() ? *hint : 0;
+  if (starts_[j] <= s) {
+    for (int steps = 0; steps < 4 && j + 1 < starts_.size() && starts_[j + 1] <= s; ++steps) ++j;
+    if (j + 1 < starts_.size() && starts_[j + 1] <= s) j = interval_index(s);
+  } else {
+    j = interval_index(s);
+  }
+  *hint = j;
+  return intervals_[j].segment + local_parameter(j, s);
+}
+
 double ArcLengthMap::distance_at(double u) const noexcept {
   if (intervals_.empty() || !(u > 0.0)) return 0.0;
   if (u >= path_->u_max()) return length_;

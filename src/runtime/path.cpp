@@ -48,6 +48,10 @@ Vec3 Path::position(double u) const noexcept {
   int i;
   double t;
   locate(u, &i, &t);
+  return position_on(i, t);
+}
+
+Vec3 Path::position_on(int i, double t) const noexcept {
   return is_cubic(i) ? cubic_[i].position(t) : segments_[i].position(t);
 }
 
@@ -55,6 +59,10 @@ Vec3 Path::derivative(double u, int order) const noexcept {
   int i;
   double t;
   locate(u, &i, &t);
+  return derivative_on(i, t, order);
+}
+
+Vec3 Path::derivative_on(int i, double t, int order) const noexcept {
   if (!is_cubic(i)) return segments_[i].derivative(t, order);
   const CubicSegment& c = cubic_[i];
   switch (order) {
@@ -75,10 +83,14 @@ Vec3 Path::tangent(double u) const noexcept {
   int i;
   double t;
   locate(u, &i, &t);
+  return tangent_on(i, t);
+}
+
+Vec3 Path::tangent_on(int i, double t) const noexcept {
   // At a vanishing speed the direction of travel is that of the first non-zero derivative
   // (l'Hôpital); a zero-length segment borrows its neighbours' direction.
   for (int order = 1; order <= 3; ++order) {
-    const Vec3 d = derivative(u, order);
+    const Vec3 d = derivative_on(i, t, order);
     const double n = d.norm();
     if (n > 0.0 && std::isfinite(n)) {
       // Near t = 1 the limit of the second derivative points backwards along travel.

@@ -79,9 +79,15 @@ TEST(PlanSampler, ParameterSamplingMatchesTheRuntimeSampler) {
   doc.sampling.per_segment = 7;
   const Plan plan = build_plan(doc).value();
   const PlanSampler sampler = make_plan_sampler(plan, doc.sampling, 1'000'000).value();
-  EXPECT_EQ(sampler.map(), nullptr);  // Parameter sampling without frames needs no map.
-  const Samples reference = sample_by_parameter(*plan.path, 7);
-  expect_same(in_ranges(sampler), reference);
+  Samples reference = sample_by_parameter(*plan.path, 7);
+  // The trajectory takes s from the arc-length map (to 1e-12 of L), the runtime sampler from
+  // quadrature; everything else is the same evaluation.
+  Samples streamed = in_ranges(sampler);
+  for (size_t k = 0; k < reference.size(); ++k) {
+    ASSERT_NEAR(streamed.s[k], reference.s[k], 1e-12 * plan.length) << k;
+    reference.s[k] = streamed.s[k];
+  }
+  expect_same(streamed, reference);
   expect_same(sample_plan(plan, doc.sampling, 1'000'000).value(), reference);
 }
 
@@ -179,10 +185,17 @@ TEST(PlanSampler, StreamedWritersGiveTheBytesOfTheMaterializedOnes) {
 TEST(PlanSampler, ANonFiniteSampleStopsTheStreamWithAnInternalError) {
   // Only a hand-made plan can hold a non-finite point: the reader refuses them.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  Plan plan;
-  plan.path = std::make_shared<const Path>(
+  const auto path = std::make_shared<const Path>(
       std::vector<BezierCurve>{BezierCurve({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, nan, 0)})},
       false);
+  ArcLengthMap::Interval interval;
+  interval.inv_half_width = 1.0;
+  interval.coefficients = {0.5, 0.5};
+  const Plan plan = plan_from_trajectory(
+      std::make_shared<const Trajectory>(
+          std::make_shared<const ArcLengthMap>(path, 2.0, std::vector{interval}), Timeline(),
+          FrameTrack(), std::vector<Trajectory::Key>{}),
+      "");
   SamplingOptions by_parameter;
   by_parameter.per_segment = 50'000;
   const PlanSampler sampler = make_plan_sampler(plan, by_parameter, 1'000'000).value();

@@ -135,8 +135,14 @@ TEST_P(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
       ASSERT_TRUE(std::isfinite(s.acceleration[k]));
       if (!s.orientation.empty()) {
         EXPECT_NEAR(s.orientation[k].norm(), 1.0, 1e-9);
-        if (k > 0) {
-          EXPECT_GE(s.orientation[k].coeffs().dot(s.orientation[k - 1].coeffs()), 0.0);
+        // No sign jumps: the orientation is a continuous function of s, so a query just
+        // before each sample gives nearly the same quaternion, in the same hemisphere.
+        if (s.s[k] > 0) {
+          const double before = std::max(0.0, s.s[k] - 1e-7 * plan.value().length);
+          const Eigen::Quaterniond q = plan.value().trajectory->orientation_at_distance(before);
+          if (q.angularDistance(s.orientation[k]) < 1e-3) {  // Not a hairpin's reversal.
+            EXPECT_GT(q.coeffs().dot(s.orientation[k].coeffs()), 0.0) << k;
+          }
         }
       }
     }

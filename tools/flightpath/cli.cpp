@@ -246,29 +246,25 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   };
   const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
                          static_cast<std::size_t>(kLargeSegments);
+  // glTF animates a node's rotation too: without frames, keep it level to the world up.
+  if ((c.format == "gltf" || c.format == "glb") &&
+      doc.value().frames.mode == FrameOptions::Mode::kNone)
+    doc.value().frames.mode = FrameOptions::Mode::kUp;
   progress.stage("building the path", many_keys);
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return fail(plan.error());
   const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
   if (c.format == "baked") {
-    progress.stage("building the arc-length map", large_path);
-    ArcLengthReport rep;
-    Result<ArcLengthMap> map = build_arc_length_map(plan.value().path, {}, &rep);
     progress.clear();
-    if (c.report) print_report(err, rep);
-    if (!map) return fail(map.error());
-    Result<bool> written =
-        write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
+    if (c.report) print_report(err, plan.value().arc_length);
+    Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+      os << save_baked_path(plan.value().trajectory->map());
+    });
     return written ? kExitOk : fail(written.error());
   }
-  // glTF animates a node's rotation too: without frames, keep it level to the world up.
-  if ((c.format == "gltf" || c.format == "glb") &&
-      doc.value().frames.mode == FrameOptions::Mode::kNone)
-    plan.value().frames.mode = FrameOptions::Mode::kUp;
   const WriteOptions options{c.precision};
-  // JSON and CSV of paths without frames stream: samples are made and written block by block.
-  if ((c.format == "json" || c.format == "csv") &&
-      plan.value().frames.mode == FrameOptions::Mode::kNone) {
+  // JSON and CSV stream: samples are made and written block by block.
+  if (c.format == "json" || c.format == "csv") {
     ArcLengthReport rep;
     progress.stage("building the arc-length map", large_path);
     Result<PlanSampler> sampler =
@@ -348,15 +344,13 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return report(err, plan.error(), doc.value());
-  Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
-  if (!map) return report(err, map.error(), doc.value());
+  const ArcLengthMap& map = plan.value().trajectory->map();
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
     os << "{\"points\":[";
     for (size_t k = 0; k < queries.size(); ++k) {
       const ClosestPoint cp = closest_point(*plan.value().path, queries[k]);
       os << (k ? ",\n" : "\n") << "{\"query\":" << format_vec3(queries[k])
-         << ",\"u\":" << format_double(cp.u)
-         << ",\"s\":" << format_double(map.value().distance_at(cp.u))
+         << ",\"u\":" << format_double(cp.u) << ",\"s\":" << format_double(map.distance_at(cp.u))
          << ",\"distance\":" << format_double(cp.distance)
          << ",\"position\":" << format_vec3(cp.position) << "}";
     }

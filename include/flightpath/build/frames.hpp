@@ -1,13 +1,15 @@
-// Orientation along a path (build half computes, evaluate half stores): rotation-minimizing
-// frames by double reflection (Wang, Jüttler, Zheng & Liu 2008), Frenet frames without flips,
-// frames kept level to a world up vector, coordinated-turn banking, and per-key roll.
+// Building the frame track (build half): rotation-minimizing frames by double reflection (Wang,
+// Jüttler, Zheng & Liu 2008) on a grid of nodes, and the twist θ(s) of each mode: frames kept
+// level to a world up, coordinated-turn banking with a limited roll rate, Frenet frames without
+// flips, per-key roll, and the seam correction that closes closed paths.
 #pragma once
 
-#include <Eigen/Geometry>
 #include <vector>
 
 #include "flightpath/runtime/arc_length.hpp"
 #include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/frame_track.hpp"
+#include "flightpath/runtime/timeline.hpp"
 #include "flightpath/runtime/vec3.hpp"
 
 namespace flightpath {
@@ -21,17 +23,30 @@ struct FrameOptions {
   /// Bank: the fastest the roll may change, degrees per second (a coordinated turn's roll
   /// follows the curvature, which jumps at G1 keys; the roll is rate-limited instead).
   double max_roll_rate_degrees = 60.0;
+  /// Grid steps per segment (uniform in s inside each segment).
+  int steps_per_segment = 32;
 };
 
-/// One orientation per query distance. The quaternion turns local axes into world axes: local
-/// −Z along the direction of travel, local +Y the frame's up (DESIGN.md's axis convention).
-/// `s` must be non-decreasing; `speed` (world units per second, same size as s) is needed by
-/// kBank only; `key_s` / `key_roll_degrees` give per-key roll, interpolated along s by a
-/// monotone C1 Hermite curve (no overshoot between keys). Consecutive quaternions keep the same
-/// hemisphere (no sign jumps). Errors: kInvalidInput (bank without speeds).
-Result<std::vector<Eigen::Quaterniond>> compute_orientations(
-    const ArcLengthMap& map, const std::vector<double>& s, const std::vector<double>& speed,
-    const std::vector<double>& key_s, const std::vector<double>& key_roll_degrees,
-    const FrameOptions& options);
+/// Builds the frame track of the path of `map`. `timeline` (may be empty) gives the speeds that
+/// kBank needs; `key_s` / `key_roll_degrees` (equal sizes, or empty) give per-key roll,
+/// interpolated along s by Steffen's monotone C1 Hermite (periodic across the seam of a closed
+/// path, whose last key is the first one again at s = L). On a closed path every mode closes:
+/// whatever twist is left at the seam, wrapped to (−π, π], is undone linearly along s (for
+/// kRmf that is the frame's holonomy). Errors: kInvalidInput at option frames.mode (bank on an
+/// untimed path).
+Result<FrameTrack> build_frame_track(const ArcLengthMap& map, const Timeline& timeline,
+                                     const std::vector<double>& key_s,
+                                     const std::vector<double>& key_roll_degrees,
+                                     const FrameOptions& options);
+
+/// What the seam correction of the last build_frame_track() call on a closed path undid, for
+/// tests and reports: the twist angle added at s = L (radians, |angle| ≤ π).
+struct FrameTrackReport {
+  double seam_twist = 0.0;
+};
+Result<FrameTrack> build_frame_track(const ArcLengthMap& map, const Timeline& timeline,
+                                     const std::vector<double>& key_s,
+                                     const std::vector<double>& key_roll_degrees,
+                                     const FrameOptions& options, FrameTrackReport* report);
 
 }  // namespace flightpath

@@ -49,6 +49,7 @@ class ArcLengthMap {
 
   /// The path the map belongs to.
   const Path& path() const noexcept { return *path_; }
+  const std::shared_ptr<const Path>& shared_path() const noexcept { return path_; }
   /// Total arc length L in world units.
   double length() const noexcept { return length_; }
   /// The intervals (for saving and for reports).
@@ -56,6 +57,9 @@ class ArcLengthMap {
 
   /// The global parameter u at distance s (world units, clamped to [0, L]). O(log intervals).
   double parameter_at(double s) const noexcept;
+  /// The same, starting the search from interval `*hint` and leaving the interval used there:
+  /// sorted queries walk forward in O(1) a step.
+  double parameter_at(double s, std::size_t* hint) const noexcept;
   /// The distance from the start at global parameter u (clamped to [0, segment_count()]).
   /// O(log intervals).
   double distance_at(double u) const noexcept;

@@ -53,6 +53,12 @@ class Path {
   /// Curvature in 1/world units (0 where the speed vanishes).
   double curvature(double u) const noexcept;
 
+  /// The same queries on segment i at its local t ∈ [0, 1]: at t = 1 this is the end of
+  /// segment i (the left side of a join), where the global-u forms give the next segment's start.
+  Vec3 position_on(int segment, double t) const noexcept;
+  Vec3 derivative_on(int segment, double t, int order = 1) const noexcept;
+  Vec3 tangent_on(int segment, double t) const noexcept;
+
   /// Positions at each u[k] into out[k]; sizes must match (the shorter is used).
   /// Caller owns both spans. Does not allocate.
   void positions(Span<const double> u, Span<Vec3> out) const noexcept;

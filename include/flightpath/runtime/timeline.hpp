@@ -1,7 +1,8 @@
 // Timing (runtime): distance along the path as a function of time, evaluated from polynomial
-// pieces built by build_timeline() (build/timeline_build.hpp) or loaded from an asset.
-// A Timeline is a chain of polynomial pieces s(t) of degree ≤ 4, continuous in s and in speed,
-// never decreasing in s.
+// pieces built by build_timeline() (build/timeline_build.hpp) or loaded from an asset. A
+// Timeline is a chain of polynomial pieces s(t) of degree ≤ 4, continuous in s and in speed,
+// never decreasing in s. Times are absolute seconds: a path whose first key is at 2 s starts at
+// start_time() = 2.
 #pragma once
 
 #include <array>
@@ -9,8 +10,8 @@
 
 namespace flightpath {
 
-/// s(t) for t in [0, duration()]: queries clamp t, are const noexcept, allocation-free and
-/// thread-safe.
+/// s(time) for time in [start_time(), end_time()]: queries clamp time, are const noexcept,
+/// allocation-free and thread-safe.
 class Timeline {
  public:
   /// One piece: s(t) = Σ c_k τ^k with τ = (t - t_start)/dt ∈ [0, 1].
@@ -19,11 +20,17 @@ class Timeline {
     std::array<double, 5> c{};
   };
 
+  /// A path that is not timed: no pieces, zero duration.
   Timeline() = default;
-  /// Pieces in time order, each starting where the previous ends.
+  /// Pieces in time order, each starting where the previous ends (dt > 0).
   explicit Timeline(std::vector<Piece> pieces);
 
+  bool empty() const noexcept { return pieces_.empty(); }
+  /// Seconds at which the motion starts and ends (absolute, as the keys gave them).
+  double start_time() const noexcept { return start_; }
+  double end_time() const noexcept { return start_ + duration_; }
   double duration() const noexcept { return duration_; }
+  /// The distance reached at the end, world units.
   double length() const noexcept { return length_; }
   /// Distance along the path at time t (seconds), world units.
   double distance_at(double t) const noexcept;
@@ -31,14 +38,20 @@ class Timeline {
   double speed_at(double t) const noexcept;
   /// d²s/dt², world units per second².
   double acceleration_at(double t) const noexcept;
-  /// The earliest time at which the distance reaches s (inverse of distance_at), seconds.
+  /// d³s/dt³, world units per second³.
+  double jerk_at(double t) const noexcept;
+  /// The earliest time at which the distance reaches s (the inverse of distance_at), seconds:
+  /// a binary search over the pieces, then Newton inside a bracket. O(log pieces).
   double time_at_distance(double s) const noexcept;
+  /// The index of the piece holding time t (clamped).
+  std::size_t piece_index(double t) const noexcept;
   const std::vector<Piece>& pieces() const noexcept { return pieces_; }
 
  private:
   const Piece& piece_at(double t, double* tau) const noexcept;
   std::vector<Piece> pieces_;
-  double duration_ = 0.0, length_ = 0.0;
+  std::vector<double> end_distance_;  // Distance at the end of each piece (non-decreasing).
+  double start_ = 0.0, duration_ = 0.0, length_ = 0.0;
 };
 
 }  // namespace flightpath

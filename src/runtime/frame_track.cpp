@@ -1,0 +1,94 @@
+// Frame track queries: find the node, carry its RMF normal by one double reflection, turn it by
+// the interpolated twist.
+#include "flightpath/runtime/frame_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/numerics.hpp"
+#include "runtime/rotation_minimizing.hpp"
+
+namespace flightpath {
+
+FrameTrack::FrameTrack(Mode mode, std::vector<Node> nodes)
+    : mode_(nodes.empty() ? Mode::kNone : mode), nodes_(std::move(nodes)) {
+  s_.reserve(nodes_.size());
+  for (const Node& n : nodes_) s_.push_back(n.s);
+}
+
+std::size_t FrameTrack::node_index(double s, std::size_t hint) const noexcept {
+  const std::size_t n = s_.size();
+  if (n == 0 || !(s > s_[0])) {
+    // At s_0 itself a duplicate node (a zero-length first join) is skipped like any other.
+    std::size_t j = 0;
+    while (j + 1 < n && s_[j + 1] <= s) ++j;
+    return j;
+  }
+  std::size_t j = hint < n ? hint : 0;
+  if (s_[j] <= s) {
+    // Sorted queries move forward a node or two at a time; anything else searches.
+    for (int steps = 0; steps < 4 && j + 1 < n && s_[j + 1] <= s; ++steps) ++j;
+    if (j + 1 >= n || s_[j + 1] > s) return j;
+  }
+  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+  return static_cast<std::size_t>(it - s_.begin()) - 1;
+}
+
+double FrameTrack::twist_at(double s) const noexcept {
+  if (nodes_.empty()) return 0.0;
+  const std::size_t j = node_index(s);
+  const Node& a = nodes_[j];
+  if (j + 1 >= nodes_.size()) return a.twist;
+  const Node& b = nodes_[j + 1];
+  const double h = b.s - a.s;
+  if (!(h > 0.0)) return a.twist;
+  const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
+  return detail::hermite(a.twist, b.twist, a.twist_slope, b.twist_slope, h, f);
+}
+
+Vec3 FrameTrack::up_at(std::size_t j, double s, const Vec3& x, const Vec3& t) const noexcept {
+  const Node& a = nodes_[j];
+  const Vec3 r = detail::double_reflection(a.position, a.tangent, a.normal, x, t);
+  double theta = a.twist;
+  if (j + 1 < nodes_.size()) {
+    const Node& b = nodes_[j + 1];
+    const double h = b.s - a.s;
+    if (h > 0.0) {
+      const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
+      theta = detail::hermite(a.twist, b.twist, a.twist_slope, b.twist_slope, h, f);
+    }
+  }
+  // r is perpendicular to the unit t: turning it about t by θ keeps it unit.
+  return std::cos(theta) * r + std::sin(theta) * t.cross(r);
+}
+
+Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,
+                                                const Eigen::Quaterniond& reference) noexcept {
+  // Columns: local X = right, local Y = up, local Z = back (−tangent).
+  const Vec3 right = t.cross(up).normalized();
+  Eigen::Matrix3d m;
+  m.col(0) = right;
+  m.col(1) = (-t).cross(right);
+  m.col(2) = -t;
+  Eigen::Quaterniond q(m);
+  q.normalize();
+  if (q.coeffs().dot(reference.coeffs()) < 0.0) q.coeffs() = -q.coeffs();
+  return q;
+}
+
+Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& t,
+                                           std::size_t* hint) const noexcept {
+  if (nodes_.empty()) return Eigen::Quaterniond::Identity();
+  // A point path (one node) has one frame: its tangent anywhere else would be rounding noise.
+  if (nodes_.size() == 1) return nodes_[0].orientation;
+  const std::size_t j = node_index(s, hint ? *hint : 0);
+  if (hint) *hint = j;
+  return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
+}
+
+Vec3 FrameTrack::up(double s, const Vec3& x, const Vec3& t) const noexcept {
+  if (nodes_.empty()) return Vec3::UnitZ();
+  return up_at(node_index(s), s, x, t);
+}
+
+}  // namespace flightpath
