@@ -136,47 +136,78 @@ long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexce
   return 0;
 }
 
-Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling, bool map,
-                             const WorkLimits& limits) {
-  const char* option = "sampling.count";
+namespace {
+
+const char* count_option(const SamplingOptions& sampling) {
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter:
-      option = "sampling.per_segment";
-      break;
+      return "sampling.per_segment";
     case SamplingOptions::Mode::kArcLength:
-      option = sampling.spacing ? "sampling.spacing" : "sampling.count";
-      break;
+      return sampling.spacing ? "sampling.spacing" : "sampling.count";
     case SamplingOptions::Mode::kTime:
-      option = "sampling.fps";
-      break;
+      return "sampling.fps";
   }
-  const long long count = sample_count(plan, sampling);
+  return "sampling";
+}
+
+// The limit error for `count` samples (and `build` units of building) at highest degree `d`.
+Result<bool> check_counts(long long count, long long build, int highest, int highest_segment,
+                          const SamplingOptions& sampling, const WorkLimits& limits) {
   if (count > limits.max_samples)
-    return Error::at(ErrorCode::kLimitExceeded, Location::option(option),
+    return Error::at(ErrorCode::kLimitExceeded, Location::option(count_option(sampling)),
                      "the request for " + amount(count) + " samples is above the limit of " +
                          std::to_string(limits.max_samples));
-  const Path& path = *plan.path;
-  int highest = 0, highest_segment = 0;
-  long long map_work = 0;
-  for (int i = 0; i < path.segment_count(); ++i) {
-    const int d = path.segment(i).degree();
-    if (d > highest) highest = d, highest_segment = i;
-    if (d > 3) map_work = plus(map_work, times(kMapWorkPerDegree2, times(d + 1, d + 1)));
-  }
   if (highest <= 3) return true;
-  const long long per_sample =
-      sampling.mode == SamplingOptions::Mode::kParameter ? kParameterSampleWork : kSampleWork;
-  const long long sample_work = times(count, times(per_sample, highest + 1));
-  const long long work = plus(map ? map_work : 0, sample_work);
+  const long long sample_work = times(count, times(kSampleWork, highest + 1));
+  const long long work = plus(build, sample_work);
   if (work <= limits.max_work) return true;
   const std::string what = "segments of degree up to " + std::to_string(highest) + " cost " +
-                           amount(work) + " units of work (" + amount(count) + " samples" +
-                           (map ? " and the arc-length map" : "") + "), above the limit of " +
-                           amount(limits.max_work);
+                           amount(work) + " units of work (" +
+                           (build > 0 ? "building them and " : "") + amount(count) +
+                           " samples), above the limit of " + amount(limits.max_work);
   // Name what to lower: the samples when they dominate, else the segments themselves.
   if (sample_work >= work / 2)
-    return Error::at(ErrorCode::kLimitExceeded, Location::option(option), what);
+    return Error::at(ErrorCode::kLimitExceeded, Location::option(count_option(sampling)), what);
   return Error::at(ErrorCode::kLimitExceeded, Location::segment(highest_segment), what);
+}
+
+}  // namespace
+
+Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) {
+  if (doc.kind == DocumentKind::kSurface) return true;
+  // Keyframes make cubic segments, one per consecutive pair (and a closing one).
+  int highest = 3, highest_segment = 0;
+  long long segments = 0, build = 0;
+  if (doc.kind == DocumentKind::kKeyframes) {
+    const auto& keys = doc.keyframes;
+    const bool closing =
+        doc.closed && keys.size() > 1 && keys.back().position != keys.front().position;
+    segments = std::max<long long>(1, static_cast<long long>(keys.size()) - (closing ? 0 : 1));
+  } else {
+    segments = static_cast<long long>(doc.segments.size());
+    highest = 0;
+    for (size_t i = 0; i < doc.segments.size(); ++i) {
+      const int d = static_cast<int>(doc.segments[i].size()) - 1;
+      if (d > highest) highest = d, highest_segment = static_cast<int>(i);
+      if (d > 3) build = plus(build, times(kBuildWorkPerDegree2, times(d + 1, d + 1)));
+    }
+  }
+  const SamplingOptions& s = doc.sampling;
+  long long count = 0;  // Unknown before the length is: checked after building.
+  if (s.mode == SamplingOptions::Mode::kParameter)
+    count = plus(times(segments, std::max(1, s.per_segment)), 1);
+  else if (s.mode == SamplingOptions::Mode::kArcLength && !s.spacing)
+    count = std::max(1LL, s.count.value_or(100));
+  return check_counts(count, build, highest, highest_segment, s, limits);
+}
+
+Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling,
+                             const WorkLimits& limits) {
+  const Path& path = *plan.path;
+  int highest = 0, highest_segment = 0;
+  for (int i = 0; i < path.segment_count(); ++i)
+    if (path.segment(i).degree() > highest) highest = path.segment(i).degree(), highest_segment = i;
+  return check_counts(sample_count(plan, sampling), 0, highest, highest_segment, sampling, limits);
 }
 
 Result<bool> check_surface_work(const SurfaceSpec& surface, const WorkLimits& limits) {

@@ -300,7 +300,7 @@ std::string degree_255_segment(const char* sampling) {
 
 TEST(BoundedWork, HighDegreeRequestsBeyondTheCostModelNameTheFieldAndTheFlag) {
   const std::string per_segment =
-      degree_255_segment(R"(, "sampling": {"mode": "parameter", "per_segment": 20000})");
+      degree_255_segment(R"(, "sampling": {"mode": "parameter", "per_segment": 1000000})");
   for (const char* command : {"plan", "validate"}) {
     const CliRun r = run({command, "-"}, per_segment);
     expect_one_line_error(r, 3, "/sampling/per_segment: ");

@@ -290,16 +290,21 @@ Error with_work_hint(Error e) {
   return e;
 }
 
+// What plan and validate both check before building: the cost of the segments and of the
+// samples whose count the document fixes.
+Result<bool> check_before_building(const Document& doc, const Common& c) {
+  Result<bool> work = check_document_work(doc, work_limits(c));
+  if (!work) return with_work_hint(work.error());
+  return true;
+}
+
 // What plan and validate both check after building: the sampling request and its cost, and the
-// requests only a timed path can answer. `map` when an arc-length map will be built.
-Result<bool> check_request(const Plan& plan, const Document& doc, const Common& c, bool map) {
+// request only a timed path can answer.
+Result<bool> check_request(const Plan& plan, const Document& doc, const Common& c) {
   if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timeline)
     return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
                      "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
-  if (plan.frames.mode == FrameOptions::Mode::kBank && !plan.timeline)
-    return Error::at(ErrorCode::kInvalidInput, Location::option("frames.mode"),
-                     "\"bank\" needs a timed path (\"timing\" or keyframe times) for its speeds");
-  Result<bool> work = check_plan_work(plan, doc.sampling, map, work_limits(c));
+  Result<bool> work = check_plan_work(plan, doc.sampling, work_limits(c));
   if (!work) return with_work_hint(work.error());
   return true;
 }
@@ -326,11 +331,6 @@ Result<bool> check_closest_work(const Plan& plan, size_t queries, long long max_
                std::to_string(queries) + " query points on " +
                    std::to_string(path.segment_count()) + " segments cost " + amount +
                    " (raise the limit with --max-work)"};
-}
-
-bool needs_map(const Plan& plan, const SamplingOptions& sampling) {
-  return sampling.mode != SamplingOptions::Mode::kParameter ||
-         plan.frames.mode != FrameOptions::Mode::kNone;
 }
 
 // Every number the non-streaming writers would write is finite (a NaN would be a bug: exit 1,
@@ -407,9 +407,15 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   };
   const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
                          static_cast<std::size_t>(kLargeSegments);
+  // glTF animates a node's rotation too: without frames, keep it level to the world up.
+  if ((c.format == "gltf" || c.format == "glb") &&
+      doc.value().frames.mode == FrameOptions::Mode::kNone)
+    doc.value().frames.mode = FrameOptions::Mode::kUp;
+  if (Result<bool> w = check_before_building(doc.value(), c); !w) return fail(w.error());
   progress.stage("building the path", many_keys);
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return fail(plan.error());
+  if (Result<bool> r = check_request(plan.value(), doc.value(), c); !r) return fail(r.error());
   const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
   const bool to_stdout = c.output.empty() || c.output == "-";
   const bool shared = to_stdout && progress.shares_terminal(out);
@@ -422,30 +428,17 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       progress.stage(what, large);
   };
   if (c.format == "baked") {
-    Result<bool> request = check_request(plan.value(), doc.value(), c, true);
-    if (!request) return fail(request.error());
-    progress.stage("building the arc-length map", large_path);
-    ArcLengthReport rep;
-    Result<ArcLengthMap> map = build_arc_length_map(plan.value().path, {}, &rep);
     progress.clear();
-    if (c.report) print_report(err, rep);
-    if (!map) return fail(map.error());
+    if (c.report) print_report(err, plan.value().arc_length);
     writing("writing", false);
-    Result<bool> written =
-        write_output(c.output, out, [&](std::ostream& os) { os << save_baked_path(map.value()); });
+    Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
+      os << save_baked_path(plan.value().trajectory->map());
+    });
     return written ? kExitOk : fail(written.error());
   }
-  // glTF animates a node's rotation too: without frames, keep it level to the world up.
-  if ((c.format == "gltf" || c.format == "glb") &&
-      doc.value().frames.mode == FrameOptions::Mode::kNone)
-    plan.value().frames.mode = FrameOptions::Mode::kUp;
-  Result<bool> request =
-      check_request(plan.value(), doc.value(), c, needs_map(plan.value(), doc.value().sampling));
-  if (!request) return fail(request.error());
   const WriteOptions options{c.precision};
-  // JSON and CSV of paths without frames stream: samples are made and written block by block.
-  if ((c.format == "json" || c.format == "csv") &&
-      plan.value().frames.mode == FrameOptions::Mode::kNone) {
+  // JSON and CSV stream: samples are made and written block by block.
+  if (c.format == "json" || c.format == "csv") {
     ArcLengthReport rep;
     progress.stage("building the arc-length map", large_path);
     Result<PlanSampler> sampler =
@@ -527,23 +520,22 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   if (doc.value().kind == DocumentKind::kSurface)
     return report(err, Error{ErrorCode::kInvalidInput, "/surface",
                              "closest points are found on paths, not on surfaces"});
+  // The build, then each query (a search that visits every segment); no samples are made.
+  doc.value().sampling = SamplingOptions{};
+  doc.value().sampling.per_segment = 1;
+  if (Result<bool> w = check_before_building(doc.value(), c); !w)
+    return report(err, w.error(), doc.value());
   Result<Plan> plan = build_plan(doc.value());
   if (!plan) return report(err, plan.error(), doc.value());
-  // The map, then each query: a search that visits every segment.
-  SamplingOptions none;
-  none.per_segment = 1;
-  if (Result<bool> w = check_plan_work(plan.value(), none, true, work_limits(c)); !w)
-    return report(err, with_work_hint(w.error()), doc.value());
   if (Result<bool> w = check_closest_work(plan.value(), queries.size(), c.max_work); !w)
     return report(err, w.error(), doc.value());
-  Result<ArcLengthMap> map = build_arc_length_map(plan.value().path);
-  if (!map) return report(err, map.error(), doc.value());
+  const ArcLengthMap& map = plan.value().trajectory->map();
   // Every answer first, checked finite, so that a failure writes nothing.
   std::vector<ClosestPoint> found;
   std::vector<double> distance_along;
   for (const Vec3& q : queries) {
     found.push_back(closest_point(*plan.value().path, q));
-    distance_along.push_back(map.value().distance_at(found.back().u));
+    distance_along.push_back(map.distance_at(found.back().u));
     if (!std::isfinite(found.back().u) || !std::isfinite(found.back().distance) ||
         !found.back().position.allFinite() || !std::isfinite(distance_along.back()))
       return report(err, Error{ErrorCode::kInternal, "--point " + format_vec3(q),
@@ -668,10 +660,11 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
     if (Result<bool> w = check_surface_work(doc.value().surface, work_limits(c)); !w)
       return report(err, with_work_hint(w.error()), doc.value());
   } else {
+    if (Result<bool> w = check_before_building(doc.value(), c); !w)
+      return report(err, w.error(), doc.value());
     Result<Plan> plan = build_plan(doc.value());
     if (!plan) return report(err, plan.error(), doc.value());
-    Result<bool> request =
-        check_request(plan.value(), doc.value(), c, needs_map(plan.value(), doc.value().sampling));
+    Result<bool> request = check_request(plan.value(), doc.value(), c);
     if (!request) return report(err, request.error(), doc.value());
   }
   out << source_name(c.input) << ": valid\n";

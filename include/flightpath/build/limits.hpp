@@ -26,15 +26,14 @@ inline constexpr double kMaxPositive = 1e15;
 /// The default of WorkLimits::max_work: about three seconds of one core.
 inline constexpr long long kDefaultMaxWork = 2'000'000'000LL;
 
-/// The cost model, in work units of about 1.5 ns (one control point of one Bernstein sum):
-/// - mapping arc length on a segment of degree d > 3 costs kMapWorkPerDegree2·(d+1)²;
-/// - a sample on a path whose highest degree is d > 3 costs kSampleWork·(d+1) with arc-length or
-///   time sampling, kParameterSampleWork·(d+1) with parameter sampling (its s is integrated);
+/// The cost model, in work units of 1.5 to 2.5 ns (one control point of one Bernstein sum):
+/// - building a segment of degree d > 3 (its arc-length map and frame grid) costs
+///   kBuildWorkPerDegree2·(d+1)²;
+/// - a sample on a path whose highest degree is d > 3 costs kSampleWork·(d+1);
 /// - tessellating an R×C control grid at RI×RJ vertices costs RJ·(2·R·C + 3·R·RI).
 /// Cubic paths (d ≤ 3) are bounded by their sample limit alone.
-inline constexpr long long kMapWorkPerDegree2 = 8192;
+inline constexpr long long kBuildWorkPerDegree2 = 8192;
 inline constexpr long long kSampleWork = 8;
-inline constexpr long long kParameterSampleWork = 2048;
 
 struct WorkLimits {
   long long max_samples = 10'000'000;    ///< Largest sample count.
@@ -49,11 +48,16 @@ Result<bool> check_extents(const Document& document);
 /// most one). Saturates at the largest long long.
 long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexcept;
 
-/// Checks the sample count against limits.max_samples and the work of mapping (when `map` is
-/// set: arc-length or time sampling, frames, baked output, closest points) and sampling `plan`
-/// against limits.max_work. Errors: kLimitExceeded at the sampling option that sets the count
-/// (sampling.count, .spacing, .per_segment, .fps) or at the segment of highest degree.
-Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling, bool map,
+/// Before building: checks the work of building `document`'s segments and of the samples whose
+/// count is known without the path's length (parameter sampling, arc-length sampling by count)
+/// against limits. Errors: kLimitExceeded at the sampling option that sets the count
+/// (sampling.count, sampling.per_segment) or at the segment of highest degree.
+Result<bool> check_document_work(const Document& document, const WorkLimits& limits);
+
+/// After building: checks the sample count `sampling` gives on `plan` against limits.max_samples
+/// and the samples' work against limits.max_work. Errors: kLimitExceeded at the sampling option
+/// that sets the count (sampling.count, .spacing, .per_segment, .fps).
+Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling,
                              const WorkLimits& limits);
 
 /// Checks the tessellation of `surface` against limits.max_work. Errors: kLimitExceeded at option
