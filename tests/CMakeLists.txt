@@ -21,6 +21,7 @@ flightpath_test(runtime path_test)
 flightpath_test(runtime arc_length_test)
 flightpath_test(runtime closest_point_test)
 flightpath_test(runtime runtime_alloc_test)
+flightpath_test(runtime trajectory_test)
 flightpath_test(build tangents_test)
 flightpath_test(build quality_test)
 flightpath_test(build timeline_test)
@@ -29,6 +30,7 @@ flightpath_test(build plan_test)
 flightpath_test(build property_test)
 flightpath_test(io document_test)
 flightpath_test(io baked_path_test)
+flightpath_test(io trajectory_asset_test)
 flightpath_test(io block_writer_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(tool cli_test)
@@ -75,6 +77,14 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME progress_on_terminal
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py
           $<TARGET_FILE:flightpath_tool>)
+# examples/engine_playback, built here against flightpath::runtime alone (CI also builds it
+# against the installed package), plays the tool's binary asset bit-exactly.
+add_executable(engine_playback ${PROJECT_SOURCE_DIR}/examples/engine_playback/main.cpp)
+target_link_libraries(engine_playback PRIVATE flightpath_runtime)
+flightpath_set_warnings(engine_playback)
+add_test(NAME engine_playback_matches_the_tool
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tool/engine_playback_test.py
+          $<TARGET_FILE:flightpath_tool> $<TARGET_FILE:engine_playback> ${PROJECT_SOURCE_DIR})
 add_test(NAME gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
 
@@ -88,3 +98,10 @@ foreach(target read_document_fuzz plan_fuzz)
     COMMAND ${target}_replay ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/data/bad
             ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions)
 endforeach()
+add_executable(asset_fuzz_replay fuzz/asset_fuzz.cpp fuzz/replay_main.cpp)
+target_link_libraries(asset_fuzz_replay PRIVATE flightpath::runtime)
+target_include_directories(asset_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/src)
+flightpath_set_warnings(asset_fuzz_replay)
+add_test(NAME asset_fuzz_replay
+  COMMAND asset_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/asset_corpus
+          ${PROJECT_SOURCE_DIR}/examples)

@@ -7,8 +7,10 @@
 #include <new>
 
 #include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/plan.hpp"
 #include "flightpath/build/tangents.hpp"
 #include "flightpath/runtime/closest_point.hpp"
+#include "flightpath/runtime/trajectory.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -64,6 +66,45 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   path->positions(u, positions);
   const long after = g_allocations.load();
   EXPECT_EQ(after - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+  // Every Trajectory query and its batch job, on a timed, framed, rolled trajectory.
+  Document doc;
+  doc.keyframes = keys;
+  doc.keyframes[3].roll = 30;
+  doc.timed = true;
+  doc.timing.speed = 3;
+  doc.frames.mode = FrameOptions::Mode::kBank;
+  const Plan plan = build_plan(doc).value();
+  const Trajectory& tr = *plan.trajectory;
+  std::vector<double> times(1000);
+  for (size_t k = 0; k < times.size(); ++k) times[k] = tr.start_time() + tr.duration() * k / 999.0;
+  std::vector<Eigen::Quaterniond> orientations(1000);
+  std::vector<double> speeds(1000);
+  std::vector<TrajectoryState> states(1000);
+  TrajectorySamplingJob by_time;
+  by_time.trajectory = &tr;
+  by_time.times = times;
+  by_time.positions = positions;
+  by_time.orientations = orientations;
+  by_time.speeds = speeds;
+  by_time.states = states;
+  TrajectorySamplingJob by_distance = by_time;
+  by_distance.times = {};
+  by_distance.distances = s;
+  const long trajectory_before = g_allocations.load();
+  for (int k = 0; k <= 100; ++k) {
+    const double t = tr.start_time() + tr.duration() * k / 100.0, ss = tr.length() * k / 100.0;
+    const TrajectoryState a = tr.state_at_time(t), b = tr.state_at_distance(ss);
+    sink += a.position.x() + a.orientation.w() + a.speed + b.curvature + b.key_interval;
+    sink += tr.position_at_time(t).y() + tr.orientation_at_time(t).x() +
+            tr.orientation_at_distance(ss).y() + tr.distance_at_time(t) +
+            tr.key_interval_at_distance(ss);
+    sink += tr.timeline().time_at_distance(ss) + tr.timeline().jerk_at(t) +
+            tr.frames().twist_at(ss) + tr.frames().up(ss, a.position, a.tangent).z();
+  }
+  EXPECT_TRUE(by_time.validate() && by_time.run());
+  EXPECT_TRUE(by_distance.validate() && by_distance.run());
+  EXPECT_EQ(g_allocations.load() - trajectory_before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   // The counter works: building does allocate.
   const long build_before = g_allocations.load();

@@ -22,8 +22,10 @@
 #include "flightpath/build/quality.hpp"
 #include "flightpath/io/baked_path.hpp"
 #include "flightpath/io/document.hpp"
+#include "flightpath/io/trajectory_asset_writer.hpp"
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/closest_point.hpp"
+#include "flightpath/runtime/trajectory_asset.hpp"
 
 namespace flightpath {
 namespace {
@@ -233,26 +235,79 @@ class Progress {
 constexpr int kLargeSegments = 2000;
 constexpr std::size_t kLargeSamples = 200'000;
 
+// A loaded binary asset as a plan: nothing is built; the asset's sampling is the document's.
+Result<Plan> plan_from_asset(const std::string& bytes, const Common& c, Document* doc) {
+  Result<TrajectoryAsset> asset = load_trajectory_asset(Span<const unsigned char>(
+      reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
+  if (!asset) {
+    Error e = asset.error();
+    e.where = source_name(c.input) + ": " + e.where;
+    return e;
+  }
+  if (!c.strategy.empty() || c.closed)
+    return Error{ErrorCode::kInvalidInput, source_name(c.input),
+                 "an asset is already built: --strategy and --closed cannot change it"};
+  const TrajectoryAsset::Sampling& s = asset.value().sampling;
+  doc->kind = DocumentKind::kSegments;
+  doc->sampling.mode = static_cast<SamplingOptions::Mode>(s.mode);
+  doc->sampling.per_segment = static_cast<int>(s.per_segment);
+  if (s.count) doc->sampling.count = *s.count;
+  doc->sampling.spacing = s.spacing;
+  doc->sampling.fps = s.fps;
+  return plan_from_trajectory(asset.value().trajectory, asset.value().strategy);
+}
+
+TrajectoryAsset::Sampling asset_sampling(const SamplingOptions& o) {
+  TrajectoryAsset::Sampling s;
+  s.mode = static_cast<std::uint32_t>(o.mode);
+  s.per_segment = static_cast<std::uint32_t>(std::max(1, o.per_segment));
+  if (o.count) s.count = *o.count;
+  s.spacing = o.spacing;
+  s.fps = o.fps;
+  return s;
+}
+
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
   limits.max_samples = c.max_samples;
-  Result<Document> doc = load(c.input, in, limits);
+  Result<std::string> text = read_input(c.input, in);
+  if (!text) return report(err, text.error());
+  const bool asset = is_trajectory_asset(Span<const unsigned char>(
+      reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
+  Result<Document> doc = asset ? Result<Document>(Document{})
+                               : read_document(text.value(), source_name(c.input), limits);
   if (!doc) return report(err, doc.error());
-  if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
   Progress progress(err);
   const auto fail = [&](const Error& e) {  // The error line must not share the progress line.
     progress.clear();
     return report(err, e, doc.value());
   };
-  const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
-                         static_cast<std::size_t>(kLargeSegments);
-  // glTF animates a node's rotation too: without frames, keep it level to the world up.
-  if ((c.format == "gltf" || c.format == "glb") &&
-      doc.value().frames.mode == FrameOptions::Mode::kNone)
-    doc.value().frames.mode = FrameOptions::Mode::kUp;
-  progress.stage("building the path", many_keys);
-  Result<Plan> plan = build_plan(doc.value());
-  if (!plan) return fail(plan.error());
+  Result<Plan> plan = Plan{};
+  if (asset) {
+    plan = plan_from_asset(text.value(), c, &doc.value());
+    if (!plan) return fail(plan.error());
+    if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+  } else {
+    if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+    const bool many_keys = doc.value().keyframes.size() + doc.value().segments.size() >=
+                           static_cast<std::size_t>(kLargeSegments);
+    // glTF animates a node's rotation too: without frames, keep it level to the world up.
+    if ((c.format == "gltf" || c.format == "glb") &&
+        doc.value().frames.mode == FrameOptions::Mode::kNone)
+      doc.value().frames.mode = FrameOptions::Mode::kUp;
+    progress.stage("building the path", many_keys);
+    plan = build_plan(doc.value());
+    if (!plan) return fail(plan.error());
+  }
+  if (c.format == "fpb") {
+    progress.clear();
+    if (c.report) print_report(err, plan.value().arc_length);
+    const TrajectoryAsset saved{plan.value().trajectory, plan.value().strategy,
+                                asset_sampling(doc.value().sampling)};
+    Result<bool> written =
+        write_output(c.output, out, [&](std::ostream& os) { os << save_trajectory_asset(saved); });
+    return written ? kExitOk : fail(written.error());
+  }
   const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
   if (c.format == "baked") {
     progress.clear();
@@ -472,9 +527,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                    "parameter sampling with N samples per segment")
       ->check(CLI::Range(1, 100000000));
   plan->add_option("--format", plan_opts.format,
-                   "output format: json, csv, gltf, glb, svg (preview), oogl (Geomview), or baked "
-                   "(segments plus arc-length map, for engines)")
-      ->check(CLI::IsMember({"json", "csv", "gltf", "glb", "svg", "oogl", "baked"}));
+                   "output format: json, csv, gltf, glb, svg (preview), oogl (Geomview), fpb "
+                   "(binary trajectory asset for engines) or baked (segments and arc-length map "
+                   "as JSON)")
+      ->check(CLI::IsMember({"json", "csv", "gltf", "glb", "svg", "oogl", "fpb", "baked"}));
   plan->add_option("--samples", plan_opts.samples,
                    "arc-length sampling with N samples, both ends included")
       ->check(CLI::Range(2LL, 1'000'000'000'000LL));

@@ -1,0 +1,43 @@
+// Binary trajectory assets (runtime): what an engine loads with flightpath::runtime alone. The
+// `fpb` format (written by io's save_trajectory_asset()) holds the segments, the arc-length
+// map, the timeline, the frame track and the keys; a load gives back a Trajectory that answers
+// every query with the same bits as the one that was saved.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/span.hpp"
+#include "flightpath/runtime/trajectory.hpp"
+
+namespace flightpath {
+
+/// A trajectory with what its document asked for beyond it.
+struct TrajectoryAsset {
+  std::shared_ptr<const Trajectory> trajectory = std::make_shared<const Trajectory>();
+  std::string strategy;  ///< The tangent strategy's name; empty for explicit segments.
+  /// The document's sampling: mode 0 parameter (per_segment), 1 arc length (count or
+  /// spacing), 2 time (fps).
+  struct Sampling {
+    std::uint32_t mode = 0;
+    std::uint32_t per_segment = 20;
+    std::optional<std::int64_t> count;
+    std::optional<double> spacing, fps;
+  } sampling;
+};
+
+/// True when `bytes` start with the asset's magic number ("FLIGHTPB").
+bool is_trajectory_asset(Span<const unsigned char> bytes) noexcept;
+
+/// Loads an asset from bytes the caller owns (not kept). Every count, offset and size is
+/// checked against the bytes before it is used, the checksum must match, and the tables must
+/// keep their invariants (finite numbers; intervals in order covering [0, L], each inside its
+/// segment; contiguous timeline pieces; sorted frame nodes with unit vectors; sorted keys).
+/// Errors: kInvalidInput with `where` naming the section (a truncated, corrupted or foreign
+/// file), never a crash or a read out of bounds.
+Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes);
+
+}  // namespace flightpath

@@ -1,0 +1,126 @@
+// Trajectory: its state at a time is its parts' (timeline, arc-length map, path, frame track)
+// composed; batch jobs equal single queries bit for bit and refuse unequal spans; the timeline's
+// inverse against an independent bisection; key intervals.
+#include "flightpath/runtime/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flightpath/build/plan.hpp"
+#include "flightpath/io/document.hpp"
+
+namespace flightpath {
+namespace {
+
+Plan timed_plan() {
+  Document doc = read_document(R"({"keyframes": [
+      {"position": [0,0,0], "time": 2}, {"position": [10,0,2], "time": 4, "roll": 20},
+      {"position": [12,5,6], "time": 7}, {"position": [0,9,3], "time": 9}],
+      "frames": {"mode": "up"}})",
+                               "t")
+                     .value();
+  return build_plan(doc).value();
+}
+
+TEST(Trajectory, StateAtATimeIsItsPartsComposed) {
+  const Plan plan = timed_plan();
+  const Trajectory& tr = *plan.trajectory;
+  EXPECT_EQ(tr.start_time(), 2.0);  // Key times are kept absolute.
+  EXPECT_EQ(tr.end_time(), 9.0);
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 2.0 + 7.0 * k / 200;
+    const TrajectoryState st = tr.state_at_time(t);
+    const double s = tr.timeline().distance_at(t);
+    EXPECT_EQ(st.s, s);
+    EXPECT_EQ(st.time, t);
+    EXPECT_EQ(st.u, tr.map().parameter_at(s));
+    EXPECT_EQ(st.position, tr.path().position(st.u));
+    EXPECT_EQ(st.speed, tr.timeline().speed_at(t));
+    EXPECT_NEAR(st.lateral_accel, st.speed * st.speed * st.curvature,
+                1e-12 * (1 + st.lateral_accel));
+    EXPECT_GT((st.orientation * -Vec3::UnitZ()).dot(st.tangent), 1 - 1e-12);
+    EXPECT_EQ(tr.position_at_time(t), st.position);
+  }
+  // Each key is passed at its time.
+  const double key_time[] = {2, 4, 7, 9};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(tr.state_at_time(key_time[i]).s, tr.keys()[i].s, 1e-9 * tr.length());
+}
+
+TEST(Trajectory, TimeAtDistanceInvertsTheTimelineLikeABisection) {
+  const Plan plan = timed_plan();
+  const Timeline& tl = plan.trajectory->timeline();
+  for (int k = 0; k <= 500; ++k) {
+    const double s = tl.length() * k / 500;
+    double a = tl.start_time(), b = tl.end_time();
+    for (int it = 0; it < 200; ++it) {  // The earliest time with distance ≥ s.
+      const double m = 0.5 * (a + b);
+      (tl.distance_at(m) < s ? a : b) = m;
+    }
+    EXPECT_NEAR(tl.time_at_distance(s), b, 1e-9) << s;
+  }
+}
+
+TEST(Trajectory, KeyIntervals) {
+  const Plan plan = timed_plan();
+  const Trajectory& tr = *plan.trajectory;
+  ASSERT_EQ(tr.keys().size(), 4u);
+  EXPECT_EQ(tr.key_interval_at_distance(0.0), 0);
+  EXPECT_EQ(tr.key_interval_at_distance(tr.keys()[1].s), 1);
+  EXPECT_EQ(tr.key_interval_at_distance(0.5 * (tr.keys()[1].s + tr.keys()[2].s)), 1);
+  EXPECT_EQ(tr.key_interval_at_distance(tr.length()), 2);  // The last interval at the end.
+  EXPECT_EQ(tr.state_at_distance(tr.keys()[2].s + 1e-6).key_interval, 2);
+}
+
+TEST(TrajectorySamplingJob, EqualsSingleQueriesAndValidatesItsSpans) {
+  const Plan plan = timed_plan();
+  const Trajectory& tr = *plan.trajectory;
+  std::vector<double> times(301);
+  for (size_t k = 0; k < times.size(); ++k) times[k] = 2.0 + 7.0 * k / 300;
+  std::vector<Vec3> positions(times.size());
+  std::vector<Eigen::Quaterniond> orientations(times.size());
+  std::vector<double> speeds(times.size());
+  std::vector<TrajectoryState> states(times.size());
+  TrajectorySamplingJob job;
+  EXPECT_FALSE(job.validate());  // No trajectory.
+  job.trajectory = &tr;
+  EXPECT_FALSE(job.validate());  // No input.
+  job.times = times;
+  job.positions = positions;
+  job.orientations = orientations;
+  job.speeds = speeds;
+  job.states = states;
+  ASSERT_TRUE(job.validate());
+  ASSERT_TRUE(job.run());
+  for (size_t k = 0; k < times.size(); ++k) {
+    const TrajectoryState one = tr.state_at_time(times[k]);
+    EXPECT_EQ(positions[k], one.position);
+    EXPECT_EQ(orientations[k].coeffs(), one.orientation.coeffs());
+    EXPECT_EQ(speeds[k], one.speed);
+    EXPECT_EQ(states[k].s, one.s);
+  }
+  // Unequal spans are a validation error, not a silent cut; nothing is written.
+  TrajectorySamplingJob shorter = job;
+  shorter.speeds = Span<double>(speeds.data(), speeds.size() - 1);
+  EXPECT_FALSE(shorter.validate());
+  positions.assign(positions.size(), Vec3::Zero());
+  EXPECT_FALSE(shorter.run());
+  EXPECT_EQ(positions[10], Vec3::Zero());
+  TrajectorySamplingJob both = job;  // Times and distances at once: ambiguous.
+  both.distances = times;
+  EXPECT_FALSE(both.validate());
+  // Unsorted input gives the same as single queries too.
+  std::vector<double> shuffled = {8.0, 2.5, 6.0, 2.0, 9.0, 3.3};
+  std::vector<TrajectoryState> out(shuffled.size());
+  TrajectorySamplingJob any;
+  any.trajectory = &tr;
+  any.times = shuffled;
+  any.states = out;
+  ASSERT_TRUE(any.run());
+  for (size_t k = 0; k < shuffled.size(); ++k)
+    EXPECT_EQ(out[k].position, tr.state_at_time(shuffled[k]).position);
+}
+
+}  // namespace
+}  // namespace flightpath
