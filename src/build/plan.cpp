@@ -247,7 +247,7 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
         const double t = g + 1 == count_ ? tr.end_time()
                                          : tr.start_time() + std::min(static_cast<double>(g) / fps_,
                                                                       tr.duration());
-        tr.fill_state(tr.distance_at_time(t), t, true, &cursor, &state);
+        tr.fill_state_at_time(t, &cursor, &state);
         break;
       }
     }

@@ -13,8 +13,31 @@ namespace flightpath {
 FrameTrack::FrameTrack(Mode mode, std::vector<Node> nodes)
     : mode_(nodes.empty() ? Mode::kNone : mode), nodes_(std::move(nodes)) {
   s_.reserve(nodes_.size());
-  for (const Node& n : nodes_) s_.push_back(n.s);
+  up_.reserve(nodes_.size());
+  for (const Node& n : nodes_) {
+    s_.push_back(n.s);
+    up_.push_back(std::cos(n.twist) * n.normal + std::sin(n.twist) * n.tangent.cross(n.normal));
+  }
 }
+
+namespace {
+
+// cos and sin of a small angle by their Taylor series (error below 1e-16 for |a| ≤ 0.25,
+// where the grid keeps the twist gained since a node), else by the library.
+void cos_sin(double a, double* c, double* s) noexcept {
+  if (std::abs(a) > 0.25) {
+    *c = std::cos(a);
+    *s = std::sin(a);
+    return;
+  }
+  const double a2 = a * a;
+  *c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
+  *s =
+      a * (1 - a2 / 6 *
+                   (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72 * (1 - a2 / 110 * (1 - a2 / 156))))));
+}
+
+}  // namespace
 
 std::size_t FrameTrack::node_index(double s, std::size_t hint) const noexcept {
   const std::size_t n = s_.size();
@@ -48,18 +71,23 @@ double FrameTrack::twist_at(double s) const noexcept {
 
 Vec3 FrameTrack::up_at(std::size_t j, double s, const Vec3& x, const Vec3& t) const noexcept {
   const Node& a = nodes_[j];
-  const Vec3 r = detail::double_reflection(a.position, a.tangent, a.normal, x, t);
-  double theta = a.twist;
+  // Double reflection is a rotation: carrying the node's up equals carrying its RMF normal and
+  // turning by the node's twist. What is left is the twist gained between the node and s.
+  const Vec3 r = detail::double_reflection(a.position, a.tangent, up_[j], x, t);
+  double delta = 0.0;
   if (j + 1 < nodes_.size()) {
     const Node& b = nodes_[j + 1];
     const double h = b.s - a.s;
     if (h > 0.0) {
       const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
-      theta = detail::hermite(a.twist, b.twist, a.twist_slope, b.twist_slope, h, f);
+      delta = detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
     }
   }
-  // r is perpendicular to the unit t: turning it about t by θ keeps it unit.
-  return std::cos(theta) * r + std::sin(theta) * t.cross(r);
+  if (delta == 0.0) return r;
+  double c, sn;
+  cos_sin(delta, &c, &sn);
+  // r is perpendicular to the unit t: turning it about t keeps it unit.
+  return c * r + sn * t.cross(r);
 }
 
 Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,

@@ -22,6 +22,13 @@ inline Vec3 perpendicular_part(const Vec3& v, const Vec3& t, const Vec3& fallbac
   return n > 1e-9 * std::max(v.norm(), 1e-300) ? Vec3(p / n) : fallback;
 }
 
+/// The same with any perpendicular as the fallback, computed only when needed.
+inline Vec3 perpendicular_part(const Vec3& v, const Vec3& t) noexcept {
+  const Vec3 p = v - v.dot(t) * t;
+  const double n = p.norm();
+  return n > 1e-9 * std::max(v.norm(), 1e-300) ? Vec3(p / n) : any_perpendicular(t);
+}
+
 /// Double reflection (Wang, Jüttler, Zheng & Liu 2008, algorithm 1): carries the unit normal r0
 /// at (x0, t0) to (x1, t1), fourth-order accurate for the rotation-minimizing frame. With
 /// x1 = x0 (a corner) it is the least rotation taking t0 to t1. A reflection whose vector is at
@@ -39,7 +46,7 @@ inline Vec3 double_reflection(const Vec3& x0, const Vec3& t0, const Vec3& r0, co
   const Vec3 v2 = t1 - t_l;
   const double c2 = v2.dot(v2);
   const Vec3 r1 = c2 > 1e-20 ? Vec3(r_l - (2.0 / c2) * v2.dot(r_l) * v2) : r_l;
-  return perpendicular_part(r1, t1, any_perpendicular(t1));
+  return perpendicular_part(r1, t1);
 }
 
 /// The signed angle (radians, in (−π, π]) that turns unit a into unit b about unit axis t

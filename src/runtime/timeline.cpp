@@ -67,6 +67,29 @@ double Timeline::jerk_at(double t) const noexcept {
   return (24 * p.c[4] * x + 6 * p.c[3]) / (p.dt * p.dt * p.dt);
 }
 
+Timeline::Motion Timeline::motion_at(double t, std::size_t* hint) const noexcept {
+  Motion m;
+  if (pieces_.empty() || std::isnan(t)) return m;
+  t = std::clamp(t, start_, end_time());
+  std::size_t i = *hint < pieces_.size() ? *hint : 0;
+  if (pieces_[i].t_start <= t) {
+    while (i + 1 < pieces_.size() && pieces_[i + 1].t_start <= t) ++i;
+  } else {
+    i = piece_index(t);
+  }
+  *hint = i;
+  const Piece& p = pieces_[i];
+  const double x = std::clamp((t - p.t_start) / p.dt, 0.0, 1.0);
+  const auto& c = p.c;
+  // The same expressions as distance_at, speed_at, acceleration_at and jerk_at.
+  m.s = t >= end_time() ? length_ : std::clamp(detail::horner(c, 5, x), 0.0, length_);
+  if (!(t > start_)) m.s = 0.0;
+  m.speed = std::max(0.0, (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt);
+  m.acceleration = ((12 * c[4] * x + 6 * c[3]) * x + 2 * c[2]) / (p.dt * p.dt);
+  m.jerk = (24 * c[4] * x + 6 * c[3]) / (p.dt * p.dt * p.dt);
+  return m;
+}
+
 double Timeline::time_at_distance(double s) const noexcept {
   if (pieces_.empty() || !(s > 0.0)) return start_;
   // The first piece whose end reaches s (at s ≥ L: the first time the end is reached, before

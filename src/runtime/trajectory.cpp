@@ -50,10 +50,11 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
                                           : path.segment(segment).curvature(t);
   if (timed()) {
     if (!with_time) time = timeline_.time_at_distance(s);
+    const Timeline::Motion m = timeline_.motion_at(time, &cursor->piece);
     out->time = time;
-    out->speed = timeline_.speed_at(time);
-    out->acceleration = timeline_.acceleration_at(time);
-    out->jerk = timeline_.jerk_at(time);
+    out->speed = m.speed;
+    out->acceleration = m.acceleration;
+    out->jerk = m.jerk;
     out->lateral_accel = out->speed * out->speed * out->curvature;
   } else {
     out->time = out->speed = out->acceleration = out->jerk = out->lateral_accel = 0.0;
@@ -61,13 +62,47 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
   out->orientation = frames_.orientation(s, out->position, out->tangent, &cursor->node);
   if (keys_.size() >= 2) {
     std::size_t k = std::min(cursor->key, keys_.size() - 2);
-    if (keys_[k].s > s) k = static_cast<std::size_t>(key_interval_at_distance(s));
-    while (k + 2 < keys_.size() && keys_[k + 1].s <= s) ++k;
+    // Sorted queries walk forward a key or two; anything else searches.
+    int steps = 0;
+    while (k + 2 < keys_.size() && keys_[k + 1].s <= s && steps < 4) ++k, ++steps;
+    if (keys_[k].s > s || (k + 2 < keys_.size() && keys_[k + 1].s <= s))
+      k = static_cast<std::size_t>(key_interval_at_distance(s));
     cursor->key = k;
     out->key_interval = static_cast<int>(k);
   } else {
     out->key_interval = 0;
   }
+}
+
+void Trajectory::fill_state_at_time(double t, Cursor* cursor, TrajectoryState* out) const noexcept {
+  if (!timed()) {
+    fill_state(0.0, 0.0, false, cursor, out);
+    return;
+  }
+  const double time = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
+  fill_state(timeline_.motion_at(time, &cursor->piece).s, time, true, cursor, out);
+}
+
+void Trajectory::pose_at_time(double t, Cursor* cursor, Vec3* position,
+                              Eigen::Quaterniond* orientation, double* speed) const noexcept {
+  double s = 0.0, v = 0.0;
+  if (timed()) {
+    const double time = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
+    const Timeline::Motion m = timeline_.motion_at(time, &cursor->piece);
+    s = m.s;
+    v = m.speed;
+  }
+  s = std::clamp(s, 0.0, map_->length());
+  const double u = map_->parameter_at(s, &cursor->interval);
+  const Path& path = map_->path();
+  int segment;
+  double local;
+  path.locate(u, &segment, &local);
+  *position = path.position_on(segment, local);
+  if (orientation)
+    *orientation =
+        frames_.orientation(s, *position, path.tangent_on(segment, local), &cursor->node);
+  if (speed) *speed = v;
 }
 
 TrajectoryState Trajectory::state_at_distance(double s) const noexcept {
@@ -80,12 +115,7 @@ TrajectoryState Trajectory::state_at_distance(double s) const noexcept {
 TrajectoryState Trajectory::state_at_time(double t) const noexcept {
   TrajectoryState state;
   Cursor cursor;
-  if (!timed()) {
-    fill_state(0.0, 0.0, false, &cursor, &state);
-    return state;
-  }
-  const double time = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
-  fill_state(timeline_.distance_at(time), time, true, &cursor, &state);
+  fill_state_at_time(t, &cursor, &state);
   return state;
 }
 
@@ -121,16 +151,25 @@ bool TrajectorySamplingJob::run() const noexcept {
   const bool by_time = !times.empty();
   const std::size_t n = by_time ? times.size() : distances.size();
   Trajectory::Cursor cursor;
+  if (by_time && states.empty()) {  // The player's fast path: pose and speed only.
+    Vec3 position;
+    Eigen::Quaterniond orientation;
+    double speed;
+    for (std::size_t k = 0; k < n; ++k) {
+      tr.pose_at_time(times[k], &cursor, &position, orientations.empty() ? nullptr : &orientation,
+                      &speed);
+      if (!positions.empty()) positions[k] = position;
+      if (!orientations.empty()) orientations[k] = orientation;
+      if (!speeds.empty()) speeds[k] = speed;
+    }
+    return true;
+  }
   TrajectoryState state;
   for (std::size_t k = 0; k < n; ++k) {
-    if (by_time && tr.timed()) {
-      const double t = times[k];
-      const double time =
-          std::isnan(t) ? tr.start_time() : std::clamp(t, tr.start_time(), tr.end_time());
-      tr.fill_state(tr.timeline().distance_at(time), time, true, &cursor, &state);
-    } else {
-      tr.fill_state(by_time ? 0.0 : distances[k], 0.0, false, &cursor, &state);
-    }
+    if (by_time)
+      tr.fill_state_at_time(times[k], &cursor, &state);
+    else
+      tr.fill_state(distances[k], 0.0, false, &cursor, &state);
     if (!positions.empty()) positions[k] = state.position;
     if (!orientations.empty()) orientations[k] = state.orientation;
     if (!speeds.empty()) speeds[k] = state.speed;

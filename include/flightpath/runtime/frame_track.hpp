@@ -68,6 +68,9 @@ class FrameTrack {
   Mode mode_ = Mode::kNone;
   std::vector<Node> nodes_;
   std::vector<double> s_;  // nodes_[j].s, contiguous for the binary search.
+  // The frame's up at each node (the RMF normal turned by the node's twist): queries carry it
+  // and turn it only by the twist gained since the node, a small angle.
+  std::vector<Vec3> up_;
 };
 
 }  // namespace flightpath

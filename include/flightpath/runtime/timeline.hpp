@@ -45,6 +45,12 @@ class Timeline {
   double time_at_distance(double s) const noexcept;
   /// The index of the piece holding time t (clamped).
   std::size_t piece_index(double t) const noexcept;
+  /// Distance, speed, acceleration and jerk at time t from one piece lookup, starting the search
+  /// from piece `*hint` and leaving the piece used there (sorted times: O(1) a step).
+  struct Motion {
+    double s = 0.0, speed = 0.0, acceleration = 0.0, jerk = 0.0;
+  };
+  Motion motion_at(double t, std::size_t* hint) const noexcept;
   const std::vector<Piece>& pieces() const noexcept { return pieces_; }
 
  private:

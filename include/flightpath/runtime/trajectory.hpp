@@ -75,7 +75,7 @@ class Trajectory {
 
   /// Search positions carried between sorted queries (a cursor); start from a default one.
   struct Cursor {
-    std::size_t interval = 0, node = 0, key = 0;
+    std::size_t interval = 0, node = 0, key = 0, piece = 0;
   };
   /// state_at_distance with a cursor: O(1) a query for sorted distances. With `with_time` the
   /// caller gives the time whose distance s is (no inverse is taken).
@@ -83,6 +83,12 @@ class Trajectory {
                   TrajectoryState* out) const noexcept;
   /// The state at global parameter u (s from the map), with a cursor.
   void fill_state_at_parameter(double u, Cursor* cursor, TrajectoryState* out) const noexcept;
+  /// The state at time t (seconds, clamped), with a cursor.
+  void fill_state_at_time(double t, Cursor* cursor, TrajectoryState* out) const noexcept;
+  /// Only position, orientation and speed at time t, with a cursor: what a player needs each
+  /// frame, the same bits as fill_state_at_time gives for them.
+  void pose_at_time(double t, Cursor* cursor, Vec3* position, Eigen::Quaterniond* orientation,
+                    double* speed) const noexcept;
 
  private:
   void fill_at(double u, double s, double time, bool with_time, Cursor* cursor,
