@@ -1,12 +1,16 @@
-// The umbrella header: every public header of flightpath.
+// The umbrella header: every public header of flightpath, layer by layer.
 #pragma once
 
 #include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/document_spec.hpp"
+#include "flightpath/build/frames.hpp"
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/quality.hpp"
 #include "flightpath/build/tangents.hpp"
+#include "flightpath/build/timeline_build.hpp"
 #include "flightpath/io/baked_path.hpp"
 #include "flightpath/io/document.hpp"
+#include "flightpath/io/trajectory_asset_writer.hpp"
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/arc_length.hpp"
 #include "flightpath/runtime/bezier_curve.hpp"
@@ -14,7 +18,11 @@
 #include "flightpath/runtime/closest_point.hpp"
 #include "flightpath/runtime/cubic_segment.hpp"
 #include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/frame_track.hpp"
 #include "flightpath/runtime/path.hpp"
 #include "flightpath/runtime/sampling.hpp"
 #include "flightpath/runtime/span.hpp"
+#include "flightpath/runtime/timeline.hpp"
+#include "flightpath/runtime/trajectory.hpp"
+#include "flightpath/runtime/trajectory_asset.hpp"
 #include "flightpath/runtime/vec3.hpp"
