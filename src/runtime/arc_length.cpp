@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "detail/numerics.hpp"
 #include "runtime/quadrature.hpp"
 
 namespace flightpath {
@@ -25,19 +26,7 @@ double curve_arc_length(const BezierCurve& curve, double t0, double t1) noexcept
 namespace flightpath {
 namespace {
 
-using Coefficients = std::array<double, ArcLengthMap::kDegree + 1>;
-
-double horner(const Coefficients& c, double x) noexcept {
-  double r = c[ArcLengthMap::kDegree];
-  for (int k = ArcLengthMap::kDegree - 1; k >= 0; --k) r = r * x + c[static_cast<size_t>(k)];
-  return r;
-}
-
-double horner_derivative(const Coefficients& c, double x) noexcept {
-  double r = ArcLengthMap::kDegree * c[ArcLengthMap::kDegree];
-  for (int k = ArcLengthMap::kDegree - 1; k >= 1; --k) r = r * x + k * c[static_cast<size_t>(k)];
-  return r;
-}
+constexpr std::size_t kTerms = ArcLengthMap::kDegree + 1;
 
 }  // namespace
 
@@ -70,7 +59,7 @@ size_t ArcLengthMap::interval_index(double s) const noexcept {
 double ArcLengthMap::local_parameter(size_t j, double s) const noexcept {
   const Interval& iv = intervals_[j];
   const double x = std::clamp((s - iv.s_start) * iv.inv_half_width - 1.0, -1.0, 1.0);
-  return std::clamp(horner(iv.coefficients, x), 0.0, 1.0);
+  return std::clamp(detail::horner(iv.coefficients, kTerms, x), 0.0, 1.0);
 }
 
 double ArcLengthMap::parameter_at(double s) const noexcept {
@@ -107,7 +96,7 @@ double ArcLengthMap::distance_at(double u) const noexcept {
   size_t lo = first, hi = last;
   while (hi - lo > 1) {
     const size_t mid = (lo + hi) / 2;
-    if (horner(intervals_[mid].coefficients, -1.0) <= t)
+    if (detail::horner(intervals_[mid].coefficients, kTerms, -1.0) <= t)
       lo = mid;
     else
       hi = mid;
@@ -115,23 +104,12 @@ double ArcLengthMap::distance_at(double u) const noexcept {
   // Invert the increasing polynomial t(x) on [-1, 1]: Newton steps kept inside a bisection
   // bracket, so it converges even where the slope is steep (near a cusp).
   const Interval& iv = intervals_[lo];
-  double a = -1.0, b = 1.0, x = 0.0;
-  for (int it = 0; it < 60; ++it) {
-    const double f = horner(iv.coefficients, x) - t;
-    if (f == 0.0) break;
-    if (f < 0.0)
-      a = x;
-    else
-      b = x;
-    const double df = horner_derivative(iv.coefficients, x);
-    double next = df > 0.0 ? x - f / df : 0.5 * (a + b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - x) <= 1e-16 * (1.0 + std::abs(x)) || b - a <= 1e-16) {
-      x = next;
-      break;
-    }
-    x = next;
-  }
+  const double x = detail::bracketed_newton(
+      [&](double y, double* df) {
+        *df = detail::horner_derivative(iv.coefficients, kTerms, y);
+        return detail::horner(iv.coefficients, kTerms, y) - t;
+      },
+      -1.0, 1.0, 0.0);
   const double s = iv.s_start + (x + 1.0) / iv.inv_half_width;
   return std::clamp(s, 0.0, length_);
 }
