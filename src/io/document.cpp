@@ -1,30 +1,33 @@
-// The input document reader: nlohmann_json parses (its exceptions are caught here, at the
-// library boundary); every member is then checked with its JSON pointer, so that an error names
-// the place, the expectation and the finding.
-#include "flightpath/io/document.hpp"
-
+// The input document reader (io): strict_json parses, then the field table (fields.hpp) is
+// walked over the value, checking each member with its JSON pointer so that an error names the
+// place, the expectation and the finding, and storing it into the Document. No key, range or
+// enum name of the format is written here.
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <new>
 
 #include "detail/number_format.hpp"
+#include "flightpath/io/document.hpp"
+#include "io/document_detail.hpp"
+#include "io/fields.hpp"
+#include "io/strict_json.hpp"
 
 namespace flightpath {
+namespace io_detail {
 namespace {
 
 using nlohmann::json;
 
-// Levenshtein distance, for "did you mean" on unknown keys.
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
+// Levenshtein distance, for "did you mean"; `cap` or more when it is at least that.
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) >= cap) return cap;
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
     row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
       diag = up;
     }
@@ -32,18 +35,15 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-// JSON pointer escaping (RFC 6901): ~ becomes ~0 and / becomes ~1.
-std::string pointer_token(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
+// The closest of `names` to `text` when it is within 2 edits: a likely typo.
+std::string_view closest(std::string_view text, const std::vector<std::string_view>& names) {
+  std::string_view best;
+  std::size_t best_distance = 3;
+  for (std::string_view name : names) {
+    const std::size_t d = edit_distance(text, name, best_distance);
+    if (d < best_distance) best_distance = d, best = name;
   }
-  return out;
+  return best;
 }
 
 std::string describe(const json& v) {
@@ -52,539 +52,387 @@ std::string describe(const json& v) {
       return "null";
     case json::value_t::boolean:
       return v.get<bool>() ? "true" : "false";
-    case json::value_t::string: {
-      std::string s = v.get<std::string>();
-      if (s.size() > 40) s = s.substr(0, 40) + "...";
-      return "the string " + json(s).dump();
-    }
+    case json::value_t::string:
+      return "the string " + quote(v.get_ref<const std::string&>());
     case json::value_t::array:
+      if (v.empty()) return "an empty array";
       return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " element" : " elements");
     case json::value_t::object:
       return "an object";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: {
-      const double d = v.get<double>();
-      if (!std::isfinite(d)) return "a number out of the double range";
-      return format_number(d);
-    }
+    case json::value_t::number_float:
+      return format_number(v.get<double>());
     default:
       return "an unsupported value";
   }
 }
 
+std::string quoted_list(const std::vector<std::string>& names, const char* last_separator) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? last_separator : ", ";
+    out += '"' + names[i] + '"';
+  }
+  return out;
+}
+
+// "from -1 to 1", "> 0", "above 0 and at most 0.5".
+std::string range_text(const Node& n) {
+  const std::string lo = n.min ? format_number(*n.min) : "",
+                    hi = n.max ? format_number(*n.max) : "";
+  if (n.min && n.max) {
+    if (!n.min_exclusive && !n.max_exclusive) return "from " + lo + " to " + hi;
+    return (n.min_exclusive ? "above " : "at least ") + lo + " and " +
+           (n.max_exclusive ? "below " : "at most ") + hi;
+  }
+  if (n.min) return (n.min_exclusive ? "> " : "≥ ") + lo;
+  if (n.max) return (n.max_exclusive ? "< " : "≤ ") + hi;
+  return "";
+}
+
+bool has_json_type(const json& v, const Node& n) {
+  switch (n.type) {
+    case Type::kNumber:
+    case Type::kInteger:
+      return v.is_number();
+    case Type::kBoolean:
+      return v.is_boolean();
+    case Type::kEnum:
+      return v.is_string();
+    case Type::kVec3:
+    case Type::kArray:
+      return v.is_array();
+    case Type::kObject:
+      return v.is_object();
+    case Type::kChoice:
+      return std::any_of(n.alternatives.begin(), n.alternatives.end(),
+                         [&](const Node& a) { return has_json_type(v, a); });
+  }
+  return false;
+}
+
+std::string noun(const Node& array, std::size_t count) {
+  return count == 1 ? array.item_noun : array.items_noun;
+}
+
+// What an array must be, for type and size errors.
+std::string array_expectation(const Node& n) {
+  if (n.min_items == n.max_items)
+    return "an array of " + std::to_string(n.min_items) + " " + noun(n, n.min_items) + n.size_hint;
+  if (n.max_items != std::numeric_limits<std::size_t>::max())
+    return "an array of " + std::to_string(n.min_items) + " to " + std::to_string(n.max_items) +
+           " " + n.items_noun;
+  return n.expectation;
+}
+
 class Reader {
  public:
-  explicit Reader(const ReadLimits& limits) : limits_(limits) {}
+  Reader(const ReadLimits& limits, Document* doc) : limits_(limits), doc_(doc) {}
 
   const Error& error() const { return error_; }
+  std::size_t checked() const { return checked_; }
 
-  bool fail(const std::string& where, const std::string& message,
-            ErrorCode code = ErrorCode::kInvalidInput) {
-    error_ = Error{code, where.empty() ? "/" : where, message};
-    return false;
-  }
-
-  bool expect_object(const json& v, const std::string& where) {
-    if (v.is_object()) return true;
-    return fail(where, "expected an object, got " + describe(v));
-  }
-
-  bool check_keys(const json& obj, const std::string& where,
-                  std::initializer_list<std::string_view> allowed) {
-    for (const auto& item : obj.items()) {
-      const std::string& key = item.key();
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string message = "unknown key \"" + key + "\"";
-      std::string_view best;
-      size_t best_distance = 3;
-      for (std::string_view candidate : allowed) {
-        const size_t d = edit_distance(key, candidate);
-        if (d < best_distance) best_distance = d, best = candidate;
-      }
-      if (!best.empty())
-        message += " (did you mean \"" + std::string(best) + "\"?)";
-      else {
-        message += "; expected one of";
-        for (std::string_view candidate : allowed) message += " \"" + std::string(candidate) + "\"";
-      }
-      return fail(where + "/" + pointer_token(key), message);
+  bool read(const json& v, const Node& n, const std::string& where) {
+    ++checked_;
+    switch (n.type) {
+      case Type::kNumber:
+        return number(v, n, where);
+      case Type::kInteger:
+        return integer(v, n, where);
+      case Type::kBoolean:
+        if (!v.is_boolean()) return fail(where, "expected true or false, got " + describe(v));
+        return store(n, v.get<bool>());
+      case Type::kEnum:
+        return enumerated(v, n, where);
+      case Type::kVec3:
+        return vec3(v, n, where);
+      case Type::kObject:
+        return object(v, n, where);
+      case Type::kArray:
+        return array(v, n, where);
+      case Type::kChoice:
+        for (const Node& alternative : n.alternatives)
+          if (has_json_type(v, alternative)) return read(v, alternative, where);
+        return fail(where, "expected " + n.expectation + ", got " + describe(v));
     }
-    return true;
-  }
-
-  bool number(const json& v, const std::string& where, double* out) {
-    if (!v.is_number()) return fail(where, "expected a number, got " + describe(v));
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) return fail(where, "expected a finite number, got " + describe(v));
-    *out = d;
-    return true;
-  }
-
-  bool number_in(const json& v, const std::string& where, double lo, double hi, double* out,
-                 const char* range) {
-    if (!number(v, where, out)) return false;
-    if (*out < lo || *out > hi)
-      return fail(where, std::string("expected a number ") + range + ", got " + describe(v));
-    return true;
-  }
-
-  bool integer(const json& v, const std::string& where, long long lo, long long hi, long long* out,
-               ErrorCode over = ErrorCode::kInvalidInput) {
-    double d;
-    if (!number(v, where, &d)) return false;
-    if (d != std::floor(d)) return fail(where, "expected a whole number, got " + describe(v));
-    if (d < static_cast<double>(lo))
-      return fail(where,
-                  "expected a whole number ≥ " + std::to_string(lo) + ", got " + describe(v));
-    if (d > static_cast<double>(hi))
-      return fail(where, "expected a whole number ≤ " + std::to_string(hi) + ", got " + describe(v),
-                  over);
-    *out = static_cast<long long>(d);
-    return true;
-  }
-
-  bool boolean(const json& v, const std::string& where, bool* out) {
-    if (!v.is_boolean()) return fail(where, "expected true or false, got " + describe(v));
-    *out = v.get<bool>();
-    return true;
-  }
-
-  bool vec3(const json& v, const std::string& where, Vec3* out) {
-    if (!v.is_array() || v.size() != 3)
-      return fail(where, "expected an array of 3 numbers [x, y, z], got " + describe(v));
-    for (int k = 0; k < 3; ++k) {
-      double d;
-      if (!number(v[static_cast<size_t>(k)], where + "/" + std::to_string(k), &d)) return false;
-      (*out)[k] = d;
-    }
-    return true;
-  }
-
-  bool keyframe(const json& v, const std::string& where, Keyframe* key) {
-    if (v.is_array()) return vec3(v, where, &key->position);
-    if (!v.is_object())
-      return fail(where, "expected a keyframe object or a position [x, y, z], got " + describe(v));
-    if (!check_keys(v, where,
-                    {"position", "time", "roll", "tangent", "tangent_in", "tangent_out", "tension",
-                     "continuity", "bias"}))
-      return false;
-    if (!v.contains("position")) return fail(where, "missing required key \"position\"");
-    if (!vec3(v["position"], where + "/position", &key->position)) return false;
-    double d;
-    if (v.contains("time")) {
-      if (!number(v["time"], where + "/time", &d)) return false;
-      key->time = d;
-    }
-    if (v.contains("roll") && !number(v["roll"], where + "/roll", &key->roll)) return false;
-    for (auto [name, field] :
-         {std::pair{"tangent", &key->tangent}, std::pair{"tangent_in", &key->tangent_in},
-          std::pair{"tangent_out", &key->tangent_out}}) {
-      if (!v.contains(name)) continue;
-      Vec3 t;
-      if (!vec3(v[name], where + "/" + name, &t)) return false;
-      *field = t;
-    }
-    for (auto [name, field] :
-         {std::pair{"tension", &key->tension}, std::pair{"continuity", &key->continuity},
-          std::pair{"bias", &key->bias}}) {
-      if (v.contains(name) &&
-          !number_in(v[name], where + "/" + name, -1.0, 1.0, field, "from -1 to 1"))
-        return false;
-    }
-    return true;
-  }
-
-  bool keyframes(const json& v, const std::string& where, std::vector<Keyframe>* keys) {
-    if (!v.is_array()) return fail(where, "expected an array of keyframes, got " + describe(v));
-    if (v.empty()) return fail(where, "expected at least 1 keyframe, got an empty array");
-    if (v.size() > limits_.max_keyframes)
-      return fail(where,
-                  "expected at most " + std::to_string(limits_.max_keyframes) + " keyframes, got " +
-                      std::to_string(v.size()),
-                  ErrorCode::kLimitExceeded);
-    keys->resize(v.size());
-    for (size_t i = 0; i < v.size(); ++i)
-      if (!keyframe(v[i], where + "/" + std::to_string(i), &(*keys)[i])) return false;
-    // Keyframe times: all or none, strictly increasing.
-    const bool any_time = std::any_of(keys->begin(), keys->end(),
-                                      [](const Keyframe& k) { return k.time.has_value(); });
-    if (!any_time) return true;
-    for (size_t i = 0; i < keys->size(); ++i) {
-      const std::string at = where + "/" + std::to_string(i);
-      if (!(*keys)[i].time)
-        return fail(at, "missing \"time\": when one keyframe has a time, every keyframe must");
-      if (i > 0 && !(*(*keys)[i].time > *(*keys)[i - 1].time))
-        return fail(at + "/time",
-                    "expected a number greater than " + format_number(*(*keys)[i - 1].time) +
-                        " (the previous key's time), got " + format_number(*(*keys)[i].time));
-    }
-    return true;
-  }
-
-  bool segments(const json& v, const std::string& where, std::vector<std::vector<Vec3>>* out) {
-    if (!v.is_array() || v.empty())
-      return fail(where, "expected a non-empty array of segments, got " + describe(v));
-    if (v.size() > limits_.max_keyframes)
-      return fail(where,
-                  "expected at most " + std::to_string(limits_.max_keyframes) + " segments, got " +
-                      std::to_string(v.size()),
-                  ErrorCode::kLimitExceeded);
-    out->resize(v.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-      const std::string at = where + "/" + std::to_string(i);
-      const json& seg = v[i];
-      if (!seg.is_array() || seg.empty() || seg.size() > kMaxBezierDegree + 1)
-        return fail(at, "expected an array of 1 to " + std::to_string(kMaxBezierDegree + 1) +
-                            " control points, got " + describe(seg));
-      auto& points = (*out)[i];
-      points.resize(seg.size());
-      for (size_t k = 0; k < seg.size(); ++k)
-        if (!vec3(seg[k], at + "/" + std::to_string(k), &points[k])) return false;
-      if (i > 0) {
-        const Vec3& end = (*out)[i - 1].back();
-        const double scale = std::max({1.0, end.cwiseAbs().maxCoeff()});
-        if ((points.front() - end).cwiseAbs().maxCoeff() > 1e-12 * scale)
-          return fail(at + "/0", "expected the previous segment's end point " + format_vec(end) +
-                                     " (consecutive segments share end points), got " +
-                                     format_vec(points.front()));
-      }
-    }
-    return true;
-  }
-
-  bool tangents(const json& v, const std::string& where, TangentOptions* opt) {
-    if (v.is_string()) return strategy(v, where, opt);
-    if (!v.is_object())
-      return fail(where, "expected a strategy name or an object, got " + describe(v));
-    if (!check_keys(v, where, {"strategy", "scale", "alpha", "ends"})) return false;
-    if (v.contains("strategy") && !strategy(v["strategy"], where + "/strategy", opt)) return false;
-    if (v.contains("scale") &&
-        !number_in(v["scale"], where + "/scale", 0.0, 1e3, &opt->scale, "from 0 to 1000"))
-      return false;
-    if (v.contains("alpha") &&
-        !number_in(v["alpha"], where + "/alpha", 0.0, 1.0, &opt->alpha, "from 0 to 1"))
-      return false;
-    if (v.contains("ends")) {
-      const json& e = v["ends"];
-      if (e == "natural")
-        opt->ends = EndCondition::kNatural;
-      else if (e == "clamped")
-        opt->ends = EndCondition::kClamped;
-      else
-        return fail(where + "/ends", "expected \"natural\" or \"clamped\", got " + describe(e));
-    }
-    return true;
-  }
-
-  bool strategy(const json& v, const std::string& where, TangentOptions* opt) {
-    if (v.is_string()) {
-      if (auto s = parse_strategy(v.get<std::string>())) {
-        opt->strategy = *s;
-        return true;
-      }
-    }
-    std::string names;
-    for (TangentStrategy s : all_strategies())
-      names += (names.empty() ? "" : ", ") + std::string(strategy_name(s));
-    return fail(where, "expected one of " + names + "; got " + describe(v));
-  }
-
-  bool sampling(const json& v, const std::string& where, SamplingOptions* opt) {
-    if (!expect_object(v, where)) return false;
-    if (!check_keys(v, where, {"mode", "count", "spacing", "per_segment", "fps"})) return false;
-    if (v.contains("mode")) {
-      const json& m = v["mode"];
-      if (m == "parameter")
-        opt->mode = SamplingOptions::Mode::kParameter;
-      else if (m == "arclength")
-        opt->mode = SamplingOptions::Mode::kArcLength;
-      else if (m == "time")
-        opt->mode = SamplingOptions::Mode::kTime;
-      else
-        return fail(where + "/mode",
-                    "expected \"parameter\", \"arclength\" or \"time\", got " + describe(m));
-    }
-    long long n;
-    if (v.contains("per_segment")) {
-      if (!integer(v["per_segment"], where + "/per_segment", 1, limits_.max_samples, &n,
-                   ErrorCode::kLimitExceeded))
-        return false;
-      opt->per_segment = static_cast<int>(n);
-    }
-    if (v.contains("count")) {
-      if (!integer(v["count"], where + "/count", 2, limits_.max_samples, &n,
-                   ErrorCode::kLimitExceeded))
-        return false;
-      opt->count = n;
-    }
-    double d;
-    if (v.contains("spacing")) {
-      if (!number(v["spacing"], where + "/spacing", &d)) return false;
-      if (!(d > 0.0))
-        return fail(where + "/spacing", "expected a number > 0, got " + describe(v["spacing"]));
-      opt->spacing = d;
-    }
-    if (v.contains("fps")) {
-      if (!number(v["fps"], where + "/fps", &d)) return false;
-      if (!(d > 0.0))
-        return fail(where + "/fps", "expected a number > 0, got " + describe(v["fps"]));
-      opt->fps = d;
-    }
-    if (opt->count && opt->spacing)
-      return fail(where + "/spacing", "give either \"count\" or \"spacing\", not both");
-    return true;
-  }
-
-  bool positive(const json& v, const std::string& where, double* out) {
-    if (!number(v, where, out)) return false;
-    if (!(*out > 0.0)) return fail(where, "expected a number > 0, got " + describe(v));
-    return true;
-  }
-
-  bool timing(const json& v, const std::string& where, TimingOptions* o) {
-    if (!expect_object(v, where)) return false;
-    if (!check_keys(
-            v, where,
-            {"speed", "duration", "ease", "ease_time", "ease_fraction", "max_speed", "max_accel"}))
-      return false;
-    double d;
-    for (auto [name, field] :
-         {std::pair{"speed", &o->speed}, std::pair{"duration", &o->duration},
-          std::pair{"ease_time", &o->ease_time}, std::pair{"max_speed", &o->max_speed},
-          std::pair{"max_accel", &o->max_accel}}) {
-      if (!v.contains(name)) continue;
-      if (!positive(v[name], where + "/" + name, &d)) return false;
-      *field = d;
-    }
-    if (o->speed && o->duration)
-      return fail(where + "/duration", "give either \"speed\" or \"duration\", not both");
-    if (v.contains("ease_fraction") &&
-        !number_in(v["ease_fraction"], where + "/ease_fraction", 1e-6, 0.5, &o->ease_fraction,
-                   "above 0 and at most 0.5"))
-      return false;
-    if (v.contains("ease")) {
-      const json& e = v["ease"];
-      if (e == "none")
-        o->ease = TimingOptions::Ease::kNone;
-      else if (e == "in")
-        o->ease = TimingOptions::Ease::kIn;
-      else if (e == "out")
-        o->ease = TimingOptions::Ease::kOut;
-      else if (e == "in-out")
-        o->ease = TimingOptions::Ease::kInOut;
-      else
-        return fail(where + "/ease",
-                    "expected \"none\", \"in\", \"out\" or \"in-out\", got " + describe(e));
-    }
-    return true;
-  }
-
-  bool frames(const json& v, const std::string& where, FrameOptions* o) {
-    if (!expect_object(v, where)) return false;
-    if (!check_keys(v, where, {"mode", "up", "max_bank", "gravity"})) return false;
-    if (v.contains("mode")) {
-      const json& m = v["mode"];
-      if (m == "none")
-        o->mode = FrameOptions::Mode::kNone;
-      else if (m == "frenet")
-        o->mode = FrameOptions::Mode::kFrenet;
-      else if (m == "rmf")
-        o->mode = FrameOptions::Mode::kRmf;
-      else if (m == "up")
-        o->mode = FrameOptions::Mode::kUp;
-      else if (m == "bank")
-        o->mode = FrameOptions::Mode::kBank;
-      else
-        return fail(where + "/mode",
-                    "expected \"none\", \"frenet\", \"rmf\", \"up\" or "
-                    "\"bank\", got " +
-                        describe(m));
-    }
-    if (v.contains("up")) {
-      if (!vec3(v["up"], where + "/up", &o->up)) return false;
-      if (o->up.norm() == 0.0) return fail(where + "/up", "expected a non-zero vector");
-    }
-    if (v.contains("max_bank") && !number_in(v["max_bank"], where + "/max_bank", 0.0, 89.0,
-                                             &o->max_bank_degrees, "from 0 to 89 (degrees)"))
-      return false;
-    if (v.contains("gravity") && !positive(v["gravity"], where + "/gravity", &o->gravity))
-      return false;
-    return true;
-  }
-
-  bool surface(const json& v, const std::string& where, SurfaceSpec* out) {
-    if (!expect_object(v, where)) return false;
-    if (!check_keys(v, where, {"points", "resolution"})) return false;
-    if (!v.contains("points")) return fail(where, "missing required key \"points\"");
-    const json& rows = v["points"];
-    const std::string at = where + "/points";
-    if (!rows.is_array() || rows.empty() || rows.size() > kMaxBezierDegree + 1)
-      return fail(at, "expected an array of 1 to " + std::to_string(kMaxBezierDegree + 1) +
-                          " rows of control points, got " + describe(rows));
-    out->rows = static_cast<int>(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const std::string row_at = at + "/" + std::to_string(i);
-      const json& row = rows[i];
-      if (!row.is_array() || row.empty() || row.size() > kMaxBezierDegree + 1)
-        return fail(row_at, "expected an array of 1 to " + std::to_string(kMaxBezierDegree + 1) +
-                                " control points, got " + describe(row));
-      if (i == 0) out->columns = static_cast<int>(row.size());
-      if (row.size() != static_cast<size_t>(out->columns))
-        return fail(row_at, "expected " + std::to_string(out->columns) +
-                                " control points (the length of row 0), got " +
-                                std::to_string(row.size()));
-      for (size_t j = 0; j < row.size(); ++j) {
-        Vec3 p;
-        if (!vec3(row[j], row_at + "/" + std::to_string(j), &p)) return false;
-        out->points.push_back(p);
-      }
-    }
-    out->resolution_i = std::max(2, 10 * (out->rows - 1));
-    out->resolution_j = std::max(2, 10 * (out->columns - 1));
-    if (v.contains("resolution")) {
-      const json& r = v["resolution"];
-      const std::string rat = where + "/resolution";
-      if (!r.is_array() || r.size() != 2)
-        return fail(rat, "expected an array of 2 whole numbers [RI, RJ], got " + describe(r));
-      long long ri, rj;
-      if (!integer(r[0], rat + "/0", 2, limits_.max_surface_resolution, &ri,
-                   ErrorCode::kLimitExceeded) ||
-          !integer(r[1], rat + "/1", 2, limits_.max_surface_resolution, &rj,
-                   ErrorCode::kLimitExceeded))
-        return false;
-      out->resolution_i = static_cast<int>(ri);
-      out->resolution_j = static_cast<int>(rj);
-    }
-    return true;
-  }
-
-  bool document(const json& root, Document* doc) {
-    if (root.is_array()) {  // A bare array of positions.
-      doc->kind = DocumentKind::kKeyframes;
-      return keyframes(root, "", &doc->keyframes);
-    }
-    if (!root.is_object())
-      return fail("", "expected an object or an array of positions, got " + describe(root));
-    if (!check_keys(root, "",
-                    {"keyframes", "segments", "surface", "closed", "tangents", "timing", "frames",
-                     "sampling"}))
-      return false;
-    const int kinds = static_cast<int>(root.contains("keyframes")) +
-                      static_cast<int>(root.contains("segments")) +
-                      static_cast<int>(root.contains("surface"));
-    if (kinds == 0) return fail("", "missing \"keyframes\" (or \"segments\", or \"surface\")");
-    if (kinds > 1)
-      return fail("", "expected exactly one of \"keyframes\", \"segments\", \"surface\"");
-    if (root.contains("surface")) {
-      doc->kind = DocumentKind::kSurface;
-      for (const char* other : {"closed", "tangents", "timing", "frames", "sampling"})
-        if (root.contains(other))
-          return fail(std::string("/") + other, "not used by a surface document");
-      return surface(root["surface"], "/surface", &doc->surface);
-    }
-    if (root.contains("closed") && !boolean(root["closed"], "/closed", &doc->closed)) return false;
-    if (root.contains("tangents") && !tangents(root["tangents"], "/tangents", &doc->tangents))
-      return false;
-    if (root.contains("sampling") && !sampling(root["sampling"], "/sampling", &doc->sampling))
-      return false;
-    if (root.contains("timing")) {
-      doc->timed = true;
-      if (!timing(root["timing"], "/timing", &doc->timing)) return false;
-    }
-    if (root.contains("frames") && !frames(root["frames"], "/frames", &doc->frames)) return false;
-    if (root.contains("segments")) {
-      doc->kind = DocumentKind::kSegments;
-      if (root.contains("tangents"))
-        return fail("/tangents", "not used with explicit \"segments\" (their handles are given)");
-      return segments(root["segments"], "/segments", &doc->segments);
-    }
-    doc->kind = DocumentKind::kKeyframes;
-    return keyframes(root["keyframes"], "/keyframes", &doc->keyframes);
+    return fail(where, "unreadable value");
   }
 
  private:
-  ReadLimits limits_;
-  Error error_;
-};
-
-// 1-based line and column of the byte at `offset` (nlohmann reports the count of bytes read).
-std::pair<size_t, size_t> line_column(std::string_view text, size_t offset) {
-  size_t line = 1, column = 1;
-  offset = std::min(offset, text.size() + 1);
-  for (size_t i = 0; i + 1 < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
+  bool fail(const std::string& where, std::string message,
+            ErrorCode code = ErrorCode::kInvalidInput) {
+    error_ = Error{code, where.empty() ? "/" : where, std::move(message)};
+    return false;
   }
-  return {line, column};
-}
 
-// nlohmann's messages read "[json.exception.parse_error.101] parse error at line 1, column 2:
-// syntax error while parsing value - invalid literal; last read: 'x'"; keep the part after the
-// position, which we print in FILE:LINE:COLUMN form ourselves.
-std::string syntax_message(const std::string& what) {
-  const size_t pos = what.find("syntax error");
-  std::string message = pos == std::string::npos ? what : what.substr(pos);
-  if (message.size() > 200) message = message.substr(0, 200) + "...";
-  return message;
-}
+  bool store(const Node& n, const Value& value) {
+    if (n.store) n.store(*doc_, indices_, value);
+    return true;
+  }
+
+  bool finite(const json& v, const std::string& where, double* out) {
+    if (!v.is_number()) return fail(where, "expected a number, got " + describe(v));
+    *out = v.get<double>();
+    if (!std::isfinite(*out)) return fail(where, "expected a finite number, got " + describe(v));
+    return true;
+  }
+
+  bool number(const json& v, const Node& n, const std::string& where) {
+    double d = 0.0;
+    if (!finite(v, where, &d)) return false;
+    const bool low = n.min && (n.min_exclusive ? !(d > *n.min) : !(d >= *n.min));
+    const bool high = n.max && (n.max_exclusive ? !(d < *n.max) : !(d <= *n.max));
+    if (low || high)
+      return fail(where, "expected a number " + range_text(n) +
+                             (n.unit.empty() ? "" : " (" + n.unit + ")") + ", got " + describe(v));
+    return store(n, d);
+  }
+
+  bool integer(const json& v, const Node& n, const std::string& where) {
+    double d = 0.0;
+    if (!finite(v, where, &d)) return false;
+    if (d != std::floor(d)) return fail(where, "expected a whole number, got " + describe(v));
+    if (n.min && d < *n.min)
+      return fail(where,
+                  "expected a whole number ≥ " + format_number(*n.min) + ", got " + describe(v));
+    const double limit = static_cast<double>(limit_value(n.limit, limits_));
+    const double hi = n.max ? std::min(*n.max, limit) : limit;
+    if (d > hi)
+      return fail(where, "expected a whole number ≤ " + format_number(hi) + ", got " + describe(v),
+                  hi == limit ? ErrorCode::kLimitExceeded : ErrorCode::kInvalidInput);
+    return store(n, static_cast<long long>(d));
+  }
+
+  bool enumerated(const json& v, const Node& n, const std::string& where) {
+    if (v.is_string()) {
+      const std::string& s = v.get_ref<const std::string&>();
+      const auto it = std::find(n.names.begin(), n.names.end(), s);
+      if (it != n.names.end())
+        return store(n, EnumIndex{static_cast<std::size_t>(it - n.names.begin())});
+    }
+    std::string message = "expected " + quoted_list(n.names, " or ") + ", got " + describe(v);
+    if (v.is_string()) {
+      const std::string_view best =
+          closest(v.get_ref<const std::string&>(), {n.names.begin(), n.names.end()});
+      if (!best.empty()) message += " (did you mean \"" + std::string(best) + "\"?)";
+    }
+    return fail(where, message);
+  }
+
+  bool vec3(const json& v, const Node& n, const std::string& where) {
+    if (!v.is_array() || v.size() != 3)
+      return fail(where, "expected an array of 3 numbers [x, y, z], got " + describe(v));
+    Vec3 p;
+    for (int k = 0; k < 3; ++k)
+      if (!finite(v[static_cast<std::size_t>(k)], where + "/" + std::to_string(k), &p[k]))
+        return false;
+    if (n.nonzero && p.norm() == 0.0)
+      return fail(where, "expected a non-zero vector, got " + format_vec(p));
+    return store(n, p);
+  }
+
+  bool object(const json& v, const Node& n, const std::string& where) {
+    if (!v.is_object()) return fail(where, "expected an object, got " + describe(v));
+    const auto declared = [&](const std::string& key) {
+      return std::any_of(n.members.begin(), n.members.end(),
+                         [&](const Member& m) { return m.key == key; });
+    };
+    for (const auto& item : v.items()) {
+      const std::string& key = item.key();
+      if (!declared(key)) return unknown_key(key, n, where);
+    }
+    if (!n.exactly_one_of.empty()) {
+      std::vector<std::string> given;
+      for (const std::string& key : n.exactly_one_of)
+        if (v.contains(key)) given.push_back(key);
+      if (given.empty()) {
+        std::string message = "missing \"" + n.exactly_one_of[0] + "\"";
+        for (std::size_t i = 1; i < n.exactly_one_of.size(); ++i)
+          message += std::string(i == 1 ? " (" : ", ") + "or \"" + n.exactly_one_of[i] + "\"";
+        return fail(where, message + (n.exactly_one_of.size() > 1 ? ")" : ""));
+      }
+      if (given.size() > 1)
+        return fail(where, "expected exactly one of " + quoted_list(n.exactly_one_of, ", ") +
+                               ", got " + quoted_list(given, " and "));
+    }
+    for (const Exclusion& e : n.exclusions) {
+      if (!v.contains(e.keys[0])) continue;
+      for (std::size_t i = 1; i < e.keys.size(); ++i)
+        if (v.contains(e.keys[i])) return fail(where + "/" + e.keys[i], e.message);
+    }
+    for (const Member& m : n.members)
+      if (m.required && !v.contains(m.key))
+        return fail(where, "missing required key \"" + m.key + "\"");
+    store(n, Count{v.size()});
+    for (const Member& m : n.members) {
+      const auto it = v.find(m.key);
+      if (it != v.end() && !read(*it, *m.node, where + "/" + m.key)) return false;
+    }
+    for (const Conflict& c : n.conflicts) {
+      const std::optional<std::string> first = find(v, c.first, 0, where);
+      if (!first) continue;
+      if (const std::optional<std::string> second = find(v, c.second, 0, where))
+        return fail(*second, "conflicts with " + c.first_noun + " (" + *first + ")");
+    }
+    return check(v, n, where);
+  }
+
+  bool unknown_key(const std::string& key, const Node& n, const std::string& where) {
+    std::vector<std::string_view> names;
+    for (const Member& m : n.members) names.push_back(m.key);
+    std::string message = "unknown key " + quote(key);
+    const std::string_view best = closest(key, names);
+    if (!best.empty()) {
+      message += " (did you mean \"" + std::string(best) + "\"?)";
+    } else {
+      message += "; expected one of";
+      for (std::string_view name : names) message += " \"" + std::string(name) + "\"";
+    }
+    return fail(where + "/" + pointer_token(key), message);
+  }
+
+  // The pointer of the first value at `path` ("*" is any array element) below `v`, if any.
+  std::optional<std::string> find(const json& v, const std::vector<std::string>& path,
+                                  std::size_t k, const std::string& where) {
+    ++checked_;
+    if (k == path.size()) return where;
+    if (path[k] == "*") {
+      if (!v.is_array()) return std::nullopt;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (auto found = find(v[i], path, k + 1, where + "/" + std::to_string(i))) return found;
+      return std::nullopt;
+    }
+    if (!v.is_object()) return std::nullopt;
+    const auto it = v.find(path[k]);
+    if (it == v.end()) return std::nullopt;
+    return find(*it, path, k + 1, where + "/" + path[k]);
+  }
+
+  bool array(const json& v, const Node& n, const std::string& where) {
+    const bool fixed = n.max_items != std::numeric_limits<std::size_t>::max();
+    if (!v.is_array())
+      return fail(where, "expected " + array_expectation(n) + ", got " + describe(v));
+    if (v.size() < n.min_items || v.size() > n.max_items) {
+      if (fixed) return fail(where, "expected " + array_expectation(n) + ", got " + describe(v));
+      return fail(where, "expected at least " + std::to_string(n.min_items) + " " +
+                             noun(n, n.min_items) + ", got " + describe(v));
+    }
+    const long long limit = limit_value(n.limit, limits_);
+    if (static_cast<unsigned long long>(v.size()) > static_cast<unsigned long long>(limit))
+      return fail(where,
+                  "expected at most " + std::to_string(limit) + " " + n.items_noun + ", got " +
+                      std::to_string(v.size()),
+                  ErrorCode::kLimitExceeded);
+    store(n, Count{v.size()});
+    indices_.push_back(0);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      indices_.back() = i;
+      if (!read(v[i], *n.items, where + "/" + std::to_string(i))) return false;
+    }
+    indices_.pop_back();
+    return check(v, n, where);
+  }
+
+  bool check(const json& v, const Node& n, const std::string& where) {
+    switch (n.check) {
+      case Check::kNone:
+        return true;
+      case Check::kKeyTimes:
+        return key_times(where);
+      case Check::kSharedEndPoints:
+        return shared_end_points(where);
+      case Check::kEqualRows:
+        for (std::size_t i = 1; i < v.size(); ++i) {
+          ++checked_;
+          if (v[i].size() != v[0].size())
+            return fail(where + "/" + std::to_string(i), "expected " + std::to_string(v[0].size()) +
+                                                             " " + noun(*n.items, v[0].size()) +
+                                                             " (the length of row 0), got " +
+                                                             std::to_string(v[i].size()));
+        }
+        return true;
+      case Check::kSurfaceResolution: {
+        SurfaceSpec& s = doc_->surface;
+        if (s.resolution_i == 0) {
+          s.resolution_i = std::max(2, 10 * (s.rows - 1));
+          s.resolution_j = std::max(2, 10 * (s.columns - 1));
+        }
+        return true;
+      }
+    }
+    return true;
+  }
+
+  bool key_times(const std::string& where) {
+    const std::vector<Keyframe>& keys = doc_->keyframes;
+    const bool any_time =
+        std::any_of(keys.begin(), keys.end(), [](const Keyframe& k) { return k.time.has_value(); });
+    if (!any_time) return true;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      ++checked_;
+      const std::string at = where + "/" + std::to_string(i);
+      if (!keys[i].time)
+        return fail(at, "missing \"time\": when one keyframe has a time, every keyframe must");
+      if (i > 0 && !(*keys[i].time > *keys[i - 1].time))
+        return fail(at + "/time",
+                    "expected a number greater than " + format_number(*keys[i - 1].time) +
+                        " (the previous key's time), got " + format_number(*keys[i].time));
+    }
+    return true;
+  }
+
+  bool shared_end_points(const std::string& where) {
+    const auto& segments = doc_->segments;
+    for (std::size_t i = 1; i < segments.size(); ++i) {
+      ++checked_;
+      const Vec3& end = segments[i - 1].back();
+      const Vec3& start = segments[i].front();
+      const double scale = std::max(1.0, end.cwiseAbs().maxCoeff());
+      if ((start - end).cwiseAbs().maxCoeff() > 1e-12 * scale)
+        return fail(where + "/" + std::to_string(i) + "/0",
+                    "expected the previous segment's end point " + format_vec(end) +
+                        " (consecutive segments share end points), got " + format_vec(start));
+    }
+    return true;
+  }
+
+  ReadLimits limits_;
+  Document* doc_;
+  Indices indices_;
+  Error error_;
+  std::size_t checked_ = 0;
+};
 
 }  // namespace
 
 Result<Document> read_document(std::string_view text, std::string_view source_name,
-                               const ReadLimits& limits) {
+                               const ReadLimits& limits, ReadWork* work) {
   try {
-    // Depth guard: nlohmann's parser is iterative, but bound nesting so that a hostile
-    // document cannot make destruction or our checks deep; no valid document nests beyond 6.
-    constexpr int kMaxDepth = 64;
-    bool too_deep = false;
-    json root = json::parse(
-        text.begin(), text.end(),
-        [&](int d, json::parse_event_t event, json&) {
-          if (event == json::parse_event_t::object_start ||
-              event == json::parse_event_t::array_start) {
-            if (d >= kMaxDepth) too_deep = true;
-          }
-          return !too_deep;
-        },
-        /*allow_exceptions=*/true);
-    if (too_deep)
-      return Error{ErrorCode::kInvalidInput, "/",
-                   "nesting deeper than " + std::to_string(kMaxDepth) + " levels"};
+    json root;
+    Error error;
+    if (!parse_strict(text, source_name, &root, &error, &work->parsed)) return error;
     Document doc;
-    Reader reader(limits);
-    if (!reader.document(root, &doc)) return reader.error();
+    Reader reader(limits, &doc);
+    const bool ok = reader.read(root, document_node(), "");
+    work->checked = reader.checked();
+    if (!ok) return reader.error();
     return doc;
-  } catch (const json::parse_error& e) {
-    // At the end of input nlohmann's count stops at the last character; point just past it.
-    const bool at_end = std::string(e.what()).find("end of input") != std::string::npos;
-    const auto [line, column] = line_column(text, at_end ? text.size() + 1 : e.byte);
-    std::ostringstream where;
-    where << source_name << ':' << line << ':' << column;
-    return Error{ErrorCode::kSyntax, where.str(), syntax_message(e.what())};
-  } catch (const json::out_of_range& e) {
-    // A number beyond the double range ("number overflow parsing '1e400'"): nlohmann gives no
-    // position, so find the literal it quotes.
-    const std::string what = e.what();
-    const size_t open = what.find('\''), close = what.rfind('\'');
-    std::string where(source_name);
-    if (open != std::string::npos && close > open) {
-      const std::string literal = what.substr(open + 1, close - open - 1);
-      const size_t at = text.find(literal);
-      if (at != std::string_view::npos) {
-        const auto [line, column] = line_column(text, at + 1);
-        where += ':' + std::to_string(line) + ':' + std::to_string(column);
-      }
-      return Error{ErrorCode::kInvalidInput, where, "number out of the double range: " + literal};
-    }
-    return Error{ErrorCode::kInvalidInput, where, "number out of the double range"};
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::kLimitExceeded, std::string(source_name),
+                 "the document needs more memory than is available"};
   } catch (const std::exception& e) {
-    return Error{ErrorCode::kInvalidInput, "/", std::string("unreadable document: ") + e.what()};
+    return Error{ErrorCode::kInternal, std::string(source_name),
+                 std::string("reading the document failed: ") + e.what()};
   }
+}
+
+}  // namespace io_detail
+
+Result<Document> read_document(std::string_view text, std::string_view source_name,
+                               const ReadLimits& limits) {
+  io_detail::ReadWork work;
+  return io_detail::read_document(text, source_name, limits, &work);
 }
 
 }  // namespace flightpath

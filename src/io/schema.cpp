@@ -1,150 +1,188 @@
-// The JSON Schema (2020-12) of the input document. It mirrors the reader in document.cpp;
-// checks that need more than one value (strictly increasing keyframe times, segments sharing
-// end points, surface rows of equal length, resource limits) are the reader's alone.
+// The JSON Schema (2020-12) of the input document, printed from the field table (fields.hpp)
+// that also drives the reader. What the schema cannot say (the table's checks, the reader's
+// limits) is listed in its description.
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
 #include "flightpath/io/document.hpp"
+#include "io/fields.hpp"
 
 namespace flightpath {
+namespace io_detail {
+namespace {
 
-const char* input_schema() noexcept {
-  return R"json({
-  "$schema": "https://json-schema.org/draft/2020-12/schema",
-  "$id": "https://flightpath.dev/schema/input-1.json",
-  "title": "flightpath input document",
-  "description": "Keyframes, explicit Bezier segments, or a Bezier surface patch. Beyond this schema the reader also checks: keyframe times all present and strictly increasing (and feasible under the timing limits), consecutive segments sharing end points, surface rows of equal length, and sample counts within --max-samples.",
-  "$defs": {
-    "vec3": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
-    "unit_interval": {"type": "number", "minimum": -1, "maximum": 1},
-    "keyframe": {
-      "oneOf": [
-        {"$ref": "#/$defs/vec3"},
-        {
-          "type": "object",
-          "required": ["position"],
-          "additionalProperties": false,
-          "properties": {
-            "position": {"$ref": "#/$defs/vec3"},
-            "time": {"type": "number"},
-            "roll": {"type": "number"},
-            "tangent": {"$ref": "#/$defs/vec3"},
-            "tangent_in": {"$ref": "#/$defs/vec3"},
-            "tangent_out": {"$ref": "#/$defs/vec3"},
-            "tension": {"$ref": "#/$defs/unit_interval"},
-            "continuity": {"$ref": "#/$defs/unit_interval"},
-            "bias": {"$ref": "#/$defs/unit_interval"}
-          }
-        }
-      ]
-    },
-    "keyframes": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/keyframe"}},
-    "strategy": {
-      "enum": ["naive", "cross", "bisect", "bisect-limited", "catmull-rom", "kochanek-bartels",
-               "natural"]
-    },
-    "tangents": {
-      "oneOf": [
-        {"$ref": "#/$defs/strategy"},
-        {
-          "type": "object",
-          "additionalProperties": false,
-          "properties": {
-            "strategy": {"$ref": "#/$defs/strategy"},
-            "scale": {"type": "number", "minimum": 0, "maximum": 1000},
-            "alpha": {"type": "number", "minimum": 0, "maximum": 1},
-            "ends": {"enum": ["natural", "clamped"]}
-          }
-        }
-      ]
-    },
-    "sampling": {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {
-        "mode": {"enum": ["parameter", "arclength", "time"]},
-        "count": {"type": "integer", "minimum": 2},
-        "spacing": {"type": "number", "exclusiveMinimum": 0},
-        "per_segment": {"type": "integer", "minimum": 1},
-        "fps": {"type": "number", "exclusiveMinimum": 0}
-      },
-      "not": {"required": ["count", "spacing"]}
-    },
-    "timing": {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {
-        "speed": {"type": "number", "exclusiveMinimum": 0},
-        "duration": {"type": "number", "exclusiveMinimum": 0},
-        "ease": {"enum": ["none", "in", "out", "in-out"]},
-        "ease_time": {"type": "number", "exclusiveMinimum": 0},
-        "ease_fraction": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.5},
-        "max_speed": {"type": "number", "exclusiveMinimum": 0},
-        "max_accel": {"type": "number", "exclusiveMinimum": 0}
-      },
-      "not": {"required": ["speed", "duration"]}
-    },
-    "frames": {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {
-        "mode": {"enum": ["none", "frenet", "rmf", "up", "bank"]},
-        "up": {"$ref": "#/$defs/vec3"},
-        "max_bank": {"type": "number", "minimum": 0, "maximum": 89},
-        "gravity": {"type": "number", "exclusiveMinimum": 0}
-      }
-    },
-    "segment": {"type": "array", "minItems": 1, "maxItems": 256, "items": {"$ref": "#/$defs/vec3"}},
-    "surface": {
-      "type": "object",
-      "required": ["points"],
-      "additionalProperties": false,
-      "properties": {
-        "points": {
-          "type": "array", "minItems": 1, "maxItems": 256,
-          "items": {"type": "array", "minItems": 1, "maxItems": 256,
-                    "items": {"$ref": "#/$defs/vec3"}}
-        },
-        "resolution": {
-          "type": "array", "minItems": 2, "maxItems": 2,
-          "items": {"type": "integer", "minimum": 2, "maximum": 4096}
-        }
-      }
-    }
-  },
-  "oneOf": [
-    {"$ref": "#/$defs/keyframes"},
-    {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {
-        "keyframes": {"$ref": "#/$defs/keyframes"},
-        "closed": {"type": "boolean"},
-        "tangents": {"$ref": "#/$defs/tangents"},
-        "timing": {"$ref": "#/$defs/timing"},
-        "frames": {"$ref": "#/$defs/frames"},
-        "sampling": {"$ref": "#/$defs/sampling"}
-      },
-      "required": ["keyframes"]
-    },
-    {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {
-        "segments": {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/segment"}},
-        "closed": {"type": "boolean"},
-        "timing": {"$ref": "#/$defs/timing"},
-        "frames": {"$ref": "#/$defs/frames"},
-        "sampling": {"$ref": "#/$defs/sampling"}
-      },
-      "required": ["segments"]
-    },
-    {
-      "type": "object",
-      "additionalProperties": false,
-      "properties": {"surface": {"$ref": "#/$defs/surface"}},
-      "required": ["surface"]
-    }
-  ]
+using Schema = nlohmann::ordered_json;
+
+// Whole bounds as JSON integers ("minimum": 2, not 2.0).
+Schema bound(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 9007199254740992.0) return static_cast<long long>(v);
+  return v;
 }
-)json";
+
+// A schema that holds when the value has `path` ("*": some element of an array).
+Schema has(const std::vector<std::string>& path, std::size_t k = 0) {
+  if (path[k] == "*") return Schema{{"type", "array"}, {"contains", has(path, k + 1)}};
+  Schema s{{"type", "object"}, {"required", {path[k]}}};
+  if (k + 1 < path.size()) s["properties"] = Schema{{path[k], has(path, k + 1)}};
+  return s;
+}
+
+class Writer {
+ public:
+  Schema node(const Node& n) {
+    collect(n);
+    Schema s;
+    if (n.type == Type::kVec3) {
+      share("vec3", Schema{{"type", "array"},
+                           {"items", {{"type", "number"}}},
+                           {"minItems", 3},
+                           {"maxItems", 3}});
+      s["$ref"] = "#/$defs/vec3";
+      if (n.nonzero) s["not"] = Schema{{"type", "array"}, {"items", {{"const", 0}}}};
+    } else if (!n.def.empty()) {
+      if (!defs_.contains(n.def)) share(n.def, shape(n));
+      s["$ref"] = "#/$defs/" + n.def;
+    } else {
+      s = shape(n);
+    }
+    if (!n.doc.empty()) {
+      std::string text = n.doc;
+      if (!n.unit.empty()) {
+        if (!text.empty() && text.back() == '.') text.pop_back();
+        text += " (" + n.unit + ").";
+      }
+      s["description"] = text;
+    }
+    if (!n.default_json.empty()) s["default"] = Schema::parse(n.default_json);
+    return s;
+  }
+
+  Schema defs() const { return defs_; }
+
+  // What the reader checks beyond the schema, in the order the table names it.
+  std::string beyond() const {
+    std::string out;
+    for (const std::string& c : checks_) out += (out.empty() ? "" : "; ") + c;
+    std::string limits;
+    for (Limit l : limits_) {
+      limits += std::string(limits.empty() ? "" : ", ") + limit_name(l) + " (" +
+                std::to_string(limit_value(l, ReadLimits{})) + " by default)";
+    }
+    if (!limits.empty()) out += "; counts within the reader's limits: " + limits;
+    return out;
+  }
+
+ private:
+  void share(const std::string& name, Schema s) {
+    if (!defs_.contains(name)) defs_[name] = std::move(s);
+  }
+
+  void collect(const Node& n) {
+    if (const char* c = check_description(n.check))
+      if (std::find(checks_.begin(), checks_.end(), c) == checks_.end()) checks_.push_back(c);
+    if (n.limit != Limit::kNone &&
+        std::find(limits_.begin(), limits_.end(), n.limit) == limits_.end())
+      limits_.push_back(n.limit);
+  }
+
+  Schema shape(const Node& n) {
+    Schema s;
+    switch (n.type) {
+      case Type::kNumber:
+      case Type::kInteger:
+        s["type"] = n.type == Type::kNumber ? "number" : "integer";
+        if (n.min) s[n.min_exclusive ? "exclusiveMinimum" : "minimum"] = bound(*n.min);
+        if (n.max) s[n.max_exclusive ? "exclusiveMaximum" : "maximum"] = bound(*n.max);
+        break;
+      case Type::kBoolean:
+        s["type"] = "boolean";
+        break;
+      case Type::kEnum:
+        s["enum"] = n.names;
+        break;
+      case Type::kVec3:
+        break;  // Shared; see node().
+      case Type::kObject: {
+        s["type"] = "object";
+        s["additionalProperties"] = false;
+        Schema properties = Schema::object();
+        Schema required = Schema::array();
+        for (const Member& m : n.members) {
+          properties[m.key] = node(*m.node);
+          if (m.required) required.push_back(m.key);
+        }
+        s["properties"] = properties;
+        if (!required.empty()) s["required"] = required;
+        if (!n.exactly_one_of.empty()) {
+          Schema one = Schema::array();
+          for (const std::string& key : n.exactly_one_of) one.push_back({{"required", {key}}});
+          s["oneOf"] = one;
+        }
+        if (!n.exclusions.empty()) {
+          Schema dependent = Schema::object();
+          for (const Exclusion& e : n.exclusions) {
+            Schema any = Schema::array();
+            for (std::size_t i = 1; i < e.keys.size(); ++i)
+              any.push_back({{"required", {e.keys[i]}}});
+            dependent[e.keys[0]] = Schema{{"not", {{"anyOf", any}}}};
+          }
+          s["dependentSchemas"] = dependent;
+        }
+        if (!n.conflicts.empty()) {
+          Schema all = Schema::array();
+          for (const Conflict& c : n.conflicts)
+            all.push_back({{"not", {{"allOf", {has(c.first), has(c.second)}}}}});
+          s["allOf"] = all;
+        }
+        break;
+      }
+      case Type::kArray:
+        s["type"] = "array";
+        s["items"] = node(*n.items);
+        if (n.min_items > 0) s["minItems"] = n.min_items;
+        if (n.max_items != std::numeric_limits<std::size_t>::max()) s["maxItems"] = n.max_items;
+        break;
+      case Type::kChoice: {
+        Schema one = Schema::array();
+        for (const Node& a : n.alternatives) one.push_back(node(a));
+        s["oneOf"] = one;
+        break;
+      }
+    }
+    return s;
+  }
+
+  Schema defs_ = Schema::object();
+  std::vector<std::string> checks_;
+  std::vector<Limit> limits_;
+};
+
+std::string make_schema() {
+  Writer writer;
+  const Schema body = writer.node(document_node());
+  Schema s;
+  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  s["$id"] = "https://flightpath.dev/schema/input-1.json";
+  s["title"] = "flightpath input document";
+  s["description"] =
+      "Keyframes, explicit Bézier segments, or a Bézier surface patch. Beyond this schema the "
+      "reader also checks: " +
+      writer.beyond() +
+      ". Building then checks that keyframe times are feasible under the timing limits.";
+  s["$defs"] = writer.defs();
+  for (const auto& item : body.items()) s[item.key()] = item.value();
+  return s.dump(2) + "\n";
+}
+
+}  // namespace
+}  // namespace io_detail
+
+// Built once from the table; only allocation can fail, and then there is no schema to give.
+const char* input_schema() noexcept {
+  static const std::string schema = io_detail::make_schema();
+  return schema.c_str();
 }
 
 }  // namespace flightpath
