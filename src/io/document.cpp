@@ -126,6 +126,29 @@ std::string array_expectation(const Node& n) {
   return n.expectation;
 }
 
+// Where a value sits, as a chain of pointer tokens on the stack: the pointer text is composed
+// only for an error, so reading allocates nothing per value for it.
+struct Place {
+  const Place* parent = nullptr;
+  std::string_view key;  // An object member; empty with is_index.
+  std::size_t index = 0;
+  bool is_index = false;
+
+  Place child(std::string_view k) const { return {this, k, 0, false}; }
+  Place child(std::size_t i) const { return {this, {}, i, true}; }
+
+  // "/keyframes/3/time"; the root is "/".
+  std::string str() const {
+    std::vector<const Place*> chain;
+    for (const Place* p = this; p && p->parent; p = p->parent) chain.push_back(p);
+    if (chain.empty()) return "/";
+    std::string out;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      out += '/' + ((*it)->is_index ? std::to_string((*it)->index) : pointer_token((*it)->key));
+    return out;
+  }
+};
+
 class Reader {
  public:
   Reader(const ReadLimits& limits, Document* doc) : limits_(limits), doc_(doc) {}
@@ -133,36 +156,39 @@ class Reader {
   const Error& error() const { return error_; }
   std::size_t checked() const { return checked_; }
 
-  bool read(const json& v, const Node& n, const std::string& where) {
+  bool read(const json& v, const Node& n, const Place& at) {
     ++checked_;
     switch (n.type) {
       case Type::kNumber:
-        return number(v, n, where);
+        return number(v, n, at);
       case Type::kInteger:
-        return integer(v, n, where);
+        return integer(v, n, at);
       case Type::kBoolean:
-        if (!v.is_boolean()) return fail(where, "expected true or false, got " + describe(v));
+        if (!v.is_boolean()) return fail(at, "expected true or false, got " + describe(v));
         return store(n, v.get<bool>());
       case Type::kEnum:
-        return enumerated(v, n, where);
+        return enumerated(v, n, at);
       case Type::kVec3:
-        return vec3(v, n, where);
+        return vec3(v, n, at);
       case Type::kObject:
-        return object(v, n, where);
+        return object(v, n, at);
       case Type::kArray:
-        return array(v, n, where);
+        return array(v, n, at);
       case Type::kChoice:
         for (const Node& alternative : n.alternatives)
-          if (has_json_type(v, alternative)) return read(v, alternative, where);
-        return fail(where, "expected " + n.expectation + ", got " + describe(v));
+          if (has_json_type(v, alternative)) return read(v, alternative, at);
+        return fail(at, "expected " + n.expectation + ", got " + describe(v));
     }
-    return fail(where, "unreadable value");
+    return fail(at, "unreadable value");
   }
 
  private:
-  bool fail(const std::string& where, std::string message,
-            ErrorCode code = ErrorCode::kInvalidInput) {
-    error_ = Error{code, where.empty() ? "/" : where, std::move(message)};
+  bool fail(const Place& at, std::string message, ErrorCode code = ErrorCode::kInvalidInput) {
+    return fail(at.str(), std::move(message), code);
+  }
+
+  bool fail(std::string where, std::string message, ErrorCode code = ErrorCode::kInvalidInput) {
+    error_ = Error{code, std::move(where), std::move(message)};
     return false;
   }
 
@@ -171,40 +197,40 @@ class Reader {
     return true;
   }
 
-  bool finite(const json& v, const std::string& where, double* out) {
-    if (!v.is_number()) return fail(where, "expected a number, got " + describe(v));
+  bool finite(const json& v, const Place& at, double* out) {
+    if (!v.is_number()) return fail(at, "expected a number, got " + describe(v));
     *out = v.get<double>();
-    if (!std::isfinite(*out)) return fail(where, "expected a finite number, got " + describe(v));
+    if (!std::isfinite(*out)) return fail(at, "expected a finite number, got " + describe(v));
     return true;
   }
 
-  bool number(const json& v, const Node& n, const std::string& where) {
+  bool number(const json& v, const Node& n, const Place& at) {
     double d = 0.0;
-    if (!finite(v, where, &d)) return false;
+    if (!finite(v, at, &d)) return false;
     const bool low = n.min && (n.min_exclusive ? !(d > *n.min) : !(d >= *n.min));
     const bool high = n.max && (n.max_exclusive ? !(d < *n.max) : !(d <= *n.max));
     if (low || high)
-      return fail(where, "expected a number " + range_text(n) +
-                             (n.unit.empty() ? "" : " (" + n.unit + ")") + ", got " + describe(v));
+      return fail(at, "expected a number " + range_text(n) +
+                          (n.unit.empty() ? "" : " (" + n.unit + ")") + ", got " + describe(v));
     return store(n, d);
   }
 
-  bool integer(const json& v, const Node& n, const std::string& where) {
+  bool integer(const json& v, const Node& n, const Place& at) {
     double d = 0.0;
-    if (!finite(v, where, &d)) return false;
-    if (d != std::floor(d)) return fail(where, "expected a whole number, got " + describe(v));
+    if (!finite(v, at, &d)) return false;
+    if (d != std::floor(d)) return fail(at, "expected a whole number, got " + describe(v));
     if (n.min && d < *n.min)
-      return fail(where,
+      return fail(at,
                   "expected a whole number ≥ " + format_number(*n.min) + ", got " + describe(v));
     const double limit = static_cast<double>(limit_value(n.limit, limits_));
     const double hi = n.max ? std::min(*n.max, limit) : limit;
     if (d > hi)
-      return fail(where, "expected a whole number ≤ " + format_number(hi) + ", got " + describe(v),
+      return fail(at, "expected a whole number ≤ " + format_number(hi) + ", got " + describe(v),
                   hi == limit ? ErrorCode::kLimitExceeded : ErrorCode::kInvalidInput);
     return store(n, static_cast<long long>(d));
   }
 
-  bool enumerated(const json& v, const Node& n, const std::string& where) {
+  bool enumerated(const json& v, const Node& n, const Place& at) {
     if (v.is_string()) {
       const std::string& s = v.get_ref<const std::string&>();
       const auto it = std::find(n.names.begin(), n.names.end(), s);
@@ -217,30 +243,29 @@ class Reader {
           closest(v.get_ref<const std::string&>(), {n.names.begin(), n.names.end()});
       if (!best.empty()) message += " (did you mean \"" + std::string(best) + "\"?)";
     }
-    return fail(where, message);
+    return fail(at, message);
   }
 
-  bool vec3(const json& v, const Node& n, const std::string& where) {
+  bool vec3(const json& v, const Node& n, const Place& at) {
     if (!v.is_array() || v.size() != 3)
-      return fail(where, "expected an array of 3 numbers [x, y, z], got " + describe(v));
+      return fail(at, "expected an array of 3 numbers [x, y, z], got " + describe(v));
     Vec3 p;
-    for (int k = 0; k < 3; ++k)
-      if (!finite(v[static_cast<std::size_t>(k)], where + "/" + std::to_string(k), &p[k]))
-        return false;
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!finite(v[k], at.child(k), &p[static_cast<int>(k)])) return false;
     if (n.nonzero && p.norm() == 0.0)
-      return fail(where, "expected a non-zero vector, got " + format_vec(p));
+      return fail(at, "expected a non-zero vector, got " + format_vec(p));
     return store(n, p);
   }
 
-  bool object(const json& v, const Node& n, const std::string& where) {
-    if (!v.is_object()) return fail(where, "expected an object, got " + describe(v));
+  bool object(const json& v, const Node& n, const Place& at) {
+    if (!v.is_object()) return fail(at, "expected an object, got " + describe(v));
     const auto declared = [&](const std::string& key) {
       return std::any_of(n.members.begin(), n.members.end(),
                          [&](const Member& m) { return m.key == key; });
     };
     for (const auto& item : v.items()) {
       const std::string& key = item.key();
-      if (!declared(key)) return unknown_key(key, n, where);
+      if (!declared(key)) return unknown_key(key, n, at);
     }
     if (!n.exactly_one_of.empty()) {
       std::vector<std::string> given;
@@ -250,35 +275,40 @@ class Reader {
         std::string message = "missing \"" + n.exactly_one_of[0] + "\"";
         for (std::size_t i = 1; i < n.exactly_one_of.size(); ++i)
           message += std::string(i == 1 ? " (" : ", ") + "or \"" + n.exactly_one_of[i] + "\"";
-        return fail(where, message + (n.exactly_one_of.size() > 1 ? ")" : ""));
+        return fail(at, message + (n.exactly_one_of.size() > 1 ? ")" : ""));
       }
       if (given.size() > 1)
-        return fail(where, "expected exactly one of " + quoted_list(n.exactly_one_of, ", ") +
-                               ", got " + quoted_list(given, " and "));
+        return fail(at, "expected exactly one of " + quoted_list(n.exactly_one_of, ", ") +
+                            ", got " + quoted_list(given, " and "));
     }
     for (const Exclusion& e : n.exclusions) {
       if (!v.contains(e.keys[0])) continue;
       for (std::size_t i = 1; i < e.keys.size(); ++i)
-        if (v.contains(e.keys[i])) return fail(where + "/" + e.keys[i], e.message);
+        if (v.contains(e.keys[i])) return fail(at.child(e.keys[i]), e.message);
     }
     for (const Member& m : n.members)
       if (m.required && !v.contains(m.key))
-        return fail(where, "missing required key \"" + m.key + "\"");
+        return fail(at, "missing required key \"" + m.key + "\"");
     store(n, Count{v.size()});
     for (const Member& m : n.members) {
       const auto it = v.find(m.key);
-      if (it != v.end() && !read(*it, *m.node, where + "/" + m.key)) return false;
+      if (it != v.end() && !read(*it, *m.node, at.child(m.key))) return false;
     }
     for (const Conflict& c : n.conflicts) {
-      const std::optional<std::string> first = find(v, c.first, 0, where);
+      const std::optional<std::string> first = find(v, c.first, 0);
       if (!first) continue;
-      if (const std::optional<std::string> second = find(v, c.second, 0, where))
-        return fail(*second, "conflicts with " + c.first_noun + " (" + *first + ")");
+      if (const std::optional<std::string> second = find(v, c.second, 0))
+        return fail(pointer(at, *second),
+                    "conflicts with " + c.first_noun + " (" + pointer(at, *first) + ")");
     }
-    return check(v, n, where);
+    return check(v, n, at);
   }
 
-  bool unknown_key(const std::string& key, const Node& n, const std::string& where) {
+  static std::string pointer(const Place& at, const std::string& below) {
+    return at.parent ? at.str() + below : below;
+  }
+
+  bool unknown_key(const std::string& key, const Node& n, const Place& at) {
     std::vector<std::string_view> names;
     for (const Member& m : n.members) names.push_back(m.key);
     std::string message = "unknown key " + quote(key);
@@ -289,38 +319,38 @@ class Reader {
       message += "; expected one of";
       for (std::string_view name : names) message += " \"" + std::string(name) + "\"";
     }
-    return fail(where + "/" + pointer_token(key), message);
+    return fail(at.child(key), message);
   }
 
-  // The pointer of the first value at `path` ("*" is any array element) below `v`, if any.
+  // The pointer, relative to `v`, of the first value at `path` ("*": any array element).
   std::optional<std::string> find(const json& v, const std::vector<std::string>& path,
-                                  std::size_t k, const std::string& where) {
+                                  std::size_t k) {
     ++checked_;
-    if (k == path.size()) return where;
+    if (k == path.size()) return std::string();
     if (path[k] == "*") {
       if (!v.is_array()) return std::nullopt;
       for (std::size_t i = 0; i < v.size(); ++i)
-        if (auto found = find(v[i], path, k + 1, where + "/" + std::to_string(i))) return found;
+        if (auto below = find(v[i], path, k + 1)) return '/' + std::to_string(i) + *below;
       return std::nullopt;
     }
     if (!v.is_object()) return std::nullopt;
     const auto it = v.find(path[k]);
     if (it == v.end()) return std::nullopt;
-    return find(*it, path, k + 1, where + "/" + path[k]);
+    if (auto below = find(*it, path, k + 1)) return '/' + pointer_token(path[k]) + *below;
+    return std::nullopt;
   }
 
-  bool array(const json& v, const Node& n, const std::string& where) {
+  bool array(const json& v, const Node& n, const Place& at) {
     const bool fixed = n.max_items != std::numeric_limits<std::size_t>::max();
-    if (!v.is_array())
-      return fail(where, "expected " + array_expectation(n) + ", got " + describe(v));
+    if (!v.is_array()) return fail(at, "expected " + array_expectation(n) + ", got " + describe(v));
     if (v.size() < n.min_items || v.size() > n.max_items) {
-      if (fixed) return fail(where, "expected " + array_expectation(n) + ", got " + describe(v));
-      return fail(where, "expected at least " + std::to_string(n.min_items) + " " +
-                             noun(n, n.min_items) + ", got " + describe(v));
+      if (fixed) return fail(at, "expected " + array_expectation(n) + ", got " + describe(v));
+      return fail(at, "expected at least " + std::to_string(n.min_items) + " " +
+                          noun(n, n.min_items) + ", got " + describe(v));
     }
     const long long limit = limit_value(n.limit, limits_);
     if (static_cast<unsigned long long>(v.size()) > static_cast<unsigned long long>(limit))
-      return fail(where,
+      return fail(at,
                   "expected at most " + std::to_string(limit) + " " + n.items_noun + ", got " +
                       std::to_string(v.size()),
                   ErrorCode::kLimitExceeded);
@@ -328,28 +358,28 @@ class Reader {
     indices_.push_back(0);
     for (std::size_t i = 0; i < v.size(); ++i) {
       indices_.back() = i;
-      if (!read(v[i], *n.items, where + "/" + std::to_string(i))) return false;
+      if (!read(v[i], *n.items, at.child(i))) return false;
     }
     indices_.pop_back();
-    return check(v, n, where);
+    return check(v, n, at);
   }
 
-  bool check(const json& v, const Node& n, const std::string& where) {
+  bool check(const json& v, const Node& n, const Place& at) {
     switch (n.check) {
       case Check::kNone:
         return true;
       case Check::kKeyTimes:
-        return key_times(where);
+        return key_times(at);
       case Check::kSharedEndPoints:
-        return shared_end_points(where);
+        return shared_end_points(at);
       case Check::kEqualRows:
         for (std::size_t i = 1; i < v.size(); ++i) {
           ++checked_;
           if (v[i].size() != v[0].size())
-            return fail(where + "/" + std::to_string(i), "expected " + std::to_string(v[0].size()) +
-                                                             " " + noun(*n.items, v[0].size()) +
-                                                             " (the length of row 0), got " +
-                                                             std::to_string(v[i].size()));
+            return fail(at.child(i), "expected " + std::to_string(v[0].size()) + " " +
+                                         noun(*n.items, v[0].size()) +
+                                         " (the length of row 0), got " +
+                                         std::to_string(v[i].size()));
         }
         return true;
       case Check::kSurfaceResolution: {
@@ -364,25 +394,25 @@ class Reader {
     return true;
   }
 
-  bool key_times(const std::string& where) {
+  bool key_times(const Place& at) {
     const std::vector<Keyframe>& keys = doc_->keyframes;
     const bool any_time =
         std::any_of(keys.begin(), keys.end(), [](const Keyframe& k) { return k.time.has_value(); });
     if (!any_time) return true;
     for (std::size_t i = 0; i < keys.size(); ++i) {
       ++checked_;
-      const std::string at = where + "/" + std::to_string(i);
       if (!keys[i].time)
-        return fail(at, "missing \"time\": when one keyframe has a time, every keyframe must");
+        return fail(at.child(i),
+                    "missing \"time\": when one keyframe has a time, every keyframe must");
       if (i > 0 && !(*keys[i].time > *keys[i - 1].time))
-        return fail(at + "/time",
+        return fail(at.child(i).child("time"),
                     "expected a number greater than " + format_number(*keys[i - 1].time) +
                         " (the previous key's time), got " + format_number(*keys[i].time));
     }
     return true;
   }
 
-  bool shared_end_points(const std::string& where) {
+  bool shared_end_points(const Place& at) {
     const auto& segments = doc_->segments;
     for (std::size_t i = 1; i < segments.size(); ++i) {
       ++checked_;
@@ -390,7 +420,7 @@ class Reader {
       const Vec3& start = segments[i].front();
       const double scale = std::max(1.0, end.cwiseAbs().maxCoeff());
       if ((start - end).cwiseAbs().maxCoeff() > 1e-12 * scale)
-        return fail(where + "/" + std::to_string(i) + "/0",
+        return fail(at.child(i).child(std::size_t{0}),
                     "expected the previous segment's end point " + format_vec(end) +
                         " (consecutive segments share end points), got " + format_vec(start));
     }
@@ -414,7 +444,7 @@ Result<Document> read_document(std::string_view text, std::string_view source_na
     if (!parse_strict(text, source_name, &root, &error, &work->parsed)) return error;
     Document doc;
     Reader reader(limits, &doc);
-    const bool ok = reader.read(root, document_node(), "");
+    const bool ok = reader.read(root, document_node(), Place{});
     work->checked = reader.checked();
     if (!ok) return reader.error();
     return doc;

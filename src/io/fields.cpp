@@ -326,9 +326,9 @@ Node timing_node() {
                                        "Length of each easing ramp; by default ease_fraction of "
                                        "the duration (or, with max_accel, the shortest ramp "
                                        "within it).")),
+          // Below 1e-6 of the duration a ramp is lost to rounding against it.
           member("ease_fraction", number(ref(&TimingOptions::ease_fraction))
-                                      .above(0)
-                                      .at_most(0.5)
+                                      .between(1e-6, 0.5)
                                       .defaults_to("0.25")
                                       .describe("Length of each easing ramp, as a fraction of the "
                                                 "duration.")),

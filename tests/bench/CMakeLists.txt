@@ -5,3 +5,8 @@ flightpath_set_warnings(flightpath_bench)
 find_package(nlohmann_json REQUIRED)
 add_executable(spacing_reference spacing_reference.cpp)
 target_link_libraries(spacing_reference PRIVATE flightpath_flightpath nlohmann_json::nlohmann_json)
+# The reader on keyframe lists of growing size (linear time; io_detail's work counters).
+add_executable(read_document_bench read_document_bench.cpp)
+target_link_libraries(read_document_bench PRIVATE flightpath_flightpath benchmark::benchmark)
+target_include_directories(read_document_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+flightpath_set_warnings(read_document_bench)
