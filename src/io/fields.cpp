@@ -324,8 +324,8 @@ Node timing_node() {
                              .describe("Easing ramps at the start (in), the end (out) or both.")),
           member("ease_time", positive(number(ref(&TimingOptions::ease_time)), "seconds",
                                        "Length of each easing ramp; by default ease_fraction of "
-                                       "the duration (or, with max_accel, the shortest ramp "
-                                       "within it).")),
+                                       "the duration, or with max_accel the shortest ramp "
+                                       "within it.")),
           // Below 1e-6 of the duration a ramp is lost to rounding against it.
           member("ease_fraction", number(ref(&TimingOptions::ease_fraction))
                                       .between(1e-6, 0.5)
@@ -372,9 +372,9 @@ Node frames_node() {
                                   .above(0)
                                   .in_unit("degrees per second")
                                   .defaults_to("60")
-                                  .describe("bank: the fastest the roll may change (the "
+                                  .describe("bank: the fastest the roll may change; the "
                                             "coordinated roll follows the curvature, which "
-                                            "jumps at G1 keys).")),
+                                            "jumps at G1 keys.")),
   });
   return frames.describe("Orientation along the path.");
 }

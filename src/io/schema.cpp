@@ -159,6 +159,40 @@ class Writer {
   std::vector<Limit> limits_;
 };
 
+// On one line, spaced: {"type": "number", "minimum": 0}.
+std::string flat(const Schema& s) {
+  if (!s.is_structured()) return s.dump();
+  std::string out = s.is_object() ? "{" : "[";
+  bool first = true;
+  for (const auto& item : s.items()) {
+    if (!first) out += ", ";
+    first = false;
+    if (s.is_object()) out += Schema(item.key()).dump() + ": ";
+    out += flat(item.value());
+  }
+  return out + (s.is_object() ? "}" : "]");
+}
+
+// Indented JSON, with every value that fits in what is left of a 100-column line on one line.
+void print(const Schema& s, int indent, std::string& out) {
+  const std::string flat = io_detail::flat(s);
+  if (!s.is_structured() || s.empty() || indent + flat.size() <= 100) {
+    out += flat;
+    return;
+  }
+  const bool object = s.is_object();
+  out += object ? "{" : "[";
+  bool first = true;
+  for (const auto& item : s.items()) {
+    out += first ? "\n" : ",\n";
+    first = false;
+    out.append(static_cast<std::size_t>(indent + 2), ' ');
+    if (object) out += Schema(item.key()).dump() + ": ";
+    print(item.value(), indent + 2, out);
+  }
+  out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + (object ? "}" : "]");
+}
+
 std::string make_schema() {
   Writer writer;
   const Schema body = writer.node(document_node());
@@ -173,7 +207,9 @@ std::string make_schema() {
       ". Building then checks that keyframe times are feasible under the timing limits.";
   s["$defs"] = writer.defs();
   for (const auto& item : body.items()) s[item.key()] = item.value();
-  return s.dump(2) + "\n";
+  std::string out;
+  print(s, 0, out);
+  return out + "\n";
 }
 
 }  // namespace
