@@ -8,3 +8,8 @@ target_link_libraries(spacing_reference PRIVATE flightpath_flightpath nlohmann_j
 add_executable(trajectory_bench trajectory_bench.cpp)
 target_link_libraries(trajectory_bench PRIVATE flightpath_flightpath benchmark::benchmark)
 flightpath_set_warnings(trajectory_bench)
+# The reader on keyframe lists of growing size (linear time; io_detail's work counters).
+add_executable(read_document_bench read_document_bench.cpp)
+target_link_libraries(read_document_bench PRIVATE flightpath_flightpath benchmark::benchmark)
+target_include_directories(read_document_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+flightpath_set_warnings(read_document_bench)
