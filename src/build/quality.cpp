@@ -45,6 +45,45 @@ double segment_segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, con
   return ((p + t1 * d1) - (r + t2 * d2)).norm();
 }
 
+// One segment evaluated on its own polynomial, t ∈ [0, 1] with both ends one-sided: at a key
+// the segment that ends there gives its own values, not the next one's (a G1 join has a jump
+// in curvature, and both sides count).
+struct SegmentEval {
+  const Path& path;
+  int i;
+  Vec3 position(double t) const noexcept {
+    return path.is_cubic(i) ? path.cubic(i).position(t) : path.segment(i).position(t);
+  }
+  Vec3 derivative(double t, int order) const noexcept {
+    return path.is_cubic(i) ? path.cubic(i).derivative_bernstein(t, order)
+                            : path.segment(i).derivative(t, order);
+  }
+  double curvature(double t) const noexcept {
+    return path.is_cubic(i) ? path.cubic(i).curvature(t) : path.segment(i).curvature(t);
+  }
+  bool speed_vanishes(double t) const noexcept {
+    if (!path.is_cubic(i)) return derivative(t, 1).norm() == 0.0;
+    return path.cubic(i).derivative_vanishes(derivative(t, 1), 1);
+  }
+};
+
+// The largest value of f on [a, b] near an interior sample that beat its neighbours: golden-
+// section search (Kiefer 1953), 60 steps, bracket shrinking by 0.618 each.
+template <class F>
+double refine_maximum(const F& f, double a, double b, double best) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
+    if (f1 > f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = f(x2);
+    }
+    best = std::max({best, f1, f2});
+  }
+  return best;
+}
+
 }  // namespace
 
 PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
@@ -53,14 +92,46 @@ PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
   const int n = path.segment_count();
   const int m = std::max(samples_per_segment, 8);
   const size_t nk = keys.size();
+  std::vector<Vec3> pts(static_cast<size_t>(m) + 1);
+  std::vector<double> kappa(static_cast<size_t>(m) + 1);
   for (int i = 0; i < n; ++i) {
+    const SegmentEval seg{path, i};
     const double seg_len = segment_arc_length(path, i);
     q.length += seg_len;
+    // Radii beyond 1e9 segment lengths are straight: the rounding of a straight segment's
+    // curvature would otherwise drive the adaptive rule to its depth limit everywhere.
     const auto kappa2_speed = [&](double t) {
-      const double k = path.curvature(i + t);
-      return k * k * path.speed(i + t);
+      const double k = seg.curvature(t);
+      if (k * seg_len <= 1e-9) return 0.0;
+      return k * k * seg.derivative(t, 1).norm();
     };
-    q.bending_energy += detail::adaptive_integral(kappa2_speed, 0.0, 1.0);
+    if (seg_len > 0.0)
+      q.bending_energy += detail::adaptive_integral(kappa2_speed, 0.0, 1.0, 1e-15 / seg_len);
+    // Curvature on the grid t_k = k/m, both ends included. Each interior sample above both
+    // neighbours is then refined to its local maximum between them, where the grid could miss
+    // the top of a narrow peak; radii beyond 1e9 segment lengths count as straight (rounding).
+    double seg_max = 0.0;
+    for (int k = 0; k <= m; ++k) {
+      kappa[static_cast<size_t>(k)] = seg.curvature(static_cast<double>(k) / m);
+      seg_max = std::max(seg_max, kappa[static_cast<size_t>(k)]);
+    }
+    const double grid_max = seg_max;
+    if (grid_max * seg_len > 1e-9) {
+      for (int k = 1; k < m; ++k) {
+        const double here = kappa[static_cast<size_t>(k)];
+        // A neighbour where the speed vanishes (curvature 0 by convention) borders a point of
+        // unbounded curvature, not a peak: no refinement into it.
+        if (here < 1e-3 * grid_max || here < kappa[static_cast<size_t>(k - 1)] ||
+            here < kappa[static_cast<size_t>(k + 1)] ||
+            seg.speed_vanishes(static_cast<double>(k - 1) / m) ||
+            seg.speed_vanishes(static_cast<double>(k + 1) / m))
+          continue;
+        seg_max =
+            refine_maximum([&](double t) { return seg.curvature(t); },
+                           static_cast<double>(k - 1) / m, static_cast<double>(k + 1) / m, seg_max);
+      }
+    }
+    if (std::isfinite(seg_max)) q.max_curvature = std::max(q.max_curvature, seg_max);
     if (nk < 2 || seg_len == 0.0) continue;
     const Vec3& a = keys[static_cast<size_t>(i) % nk];
     const Vec3& b = keys[static_cast<size_t>(i + 1) % nk];
@@ -76,23 +147,23 @@ PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
       turn_end = chord.cross(keys[static_cast<size_t>(i + 2) % nk] - b);
     Vec3 polygon_turn = turn_start + turn_end;
     if (turn_start.dot(turn_end) < 0.0) polygon_turn = Vec3::Zero();
-    std::vector<Vec3> pts(static_cast<size_t>(m) + 1);
+    const Vec3 axis =
+        polygon_turn.squaredNorm() > 0.0 ? Vec3(polygon_turn.normalized()) : Vec3::Zero();
     double min_speed = 1e300;
     bool turned_against = false;
     for (int k = 0; k <= m; ++k) {
-      const double u = i + static_cast<double>(k) / m;
-      const Vec3 x = path.position(u);
+      const double t = static_cast<double>(k) / m;
+      const Vec3 x = seg.position(t);
       pts[static_cast<size_t>(k)] = x;
-      q.max_curvature = std::max(q.max_curvature, path.curvature(u));
       q.max_deviation = std::max(q.max_deviation, point_segment_distance(x, a, b));
       q.overshoot = std::max({q.overshoot, -(x - a).dot(dir), (x - b).dot(dir)});
-      if (k > 0 && k < m) min_speed = std::min(min_speed, path.speed(u));
-      // Signed curvature about the polygon's turn axis; radii beyond 1e6 chords are straight.
-      const Vec3 d1 = path.derivative(u, 1);
+      const Vec3 d1 = seg.derivative(t, 1);
       const double sp = d1.norm();
-      const Vec3 bend = d1.cross(path.derivative(u, 2));
-      if (polygon_turn.squaredNorm() > 0.0 && sp > 0.0 &&
-          bend.dot(polygon_turn.normalized()) / (sp * sp * sp) < -1e-6 / chord_len)
+      if (k > 0 && k < m) min_speed = std::min(min_speed, sp);
+      // Signed curvature about the polygon's turn axis, on this segment's own polynomial up to
+      // and including its end key; radii beyond 1e6 chords count as straight.
+      if (axis.squaredNorm() > 0.0 && kappa[static_cast<size_t>(k)] > 0.0 &&
+          d1.cross(seg.derivative(t, 2)).dot(axis) / (sp * sp * sp) < -1e-6 / chord_len)
         turned_against = true;
     }
     if (min_speed < 1e-3 * seg_len) ++q.cusps;

@@ -93,8 +93,8 @@ void interior_handles(const std::vector<Keyframe>& keys, const std::vector<Vec3>
         const double h0 = h[prev_of(i) % h.size()], h1 = h[i % h.size()];
         const Vec3 v = (p[i] - p[prev_of(i)]) / h0 - (p[next_of(i)] - p[prev_of(i)]) / (h0 + h1) +
                        (p[next_of(i)] - p[i]) / h1;
-        hs->in[i] = h0 * v / 3.0;
-        hs->out[i] = h1 * v / 3.0;
+        hs->in[i] = options.scale * h0 * v / 3.0;
+        hs->out[i] = options.scale * h1 * v / 3.0;
         hs->in_set[i] = hs->out_set[i] = true;
       }
       break;
@@ -108,8 +108,8 @@ void interior_handles(const std::vector<Keyframe>& keys, const std::vector<Vec3>
             (1 - t) * (1 - c) * (1 + b) / 2 * back + (1 - t) * (1 + c) * (1 - b) / 2 * ahead;
         const Vec3 outgoing =
             (1 - t) * (1 + c) * (1 + b) / 2 * back + (1 - t) * (1 - c) * (1 - b) / 2 * ahead;
-        hs->in[i] = incoming / 3.0;
-        hs->out[i] = outgoing / 3.0;
+        hs->in[i] = options.scale * incoming / 3.0;
+        hs->out[i] = options.scale * outgoing / 3.0;
         hs->in_set[i] = hs->out_set[i] = true;
       }
       break;
@@ -134,40 +134,81 @@ std::vector<Vec3> solve_tridiagonal(std::vector<double> lower, std::vector<doubl
   return x;
 }
 
-// The C2 cubic spline's key derivatives D_i with respect to the knot parameter:
+// The C2 cubic spline's key derivatives D_i with respect to the knot parameter (segment i spans
+// an interval h_i of it, so on segment i dB/du = h_i·dB/dτ and the handles are h_i·D/3):
 // h_i D_{i-1} + 2(h_{i-1} + h_i) D_i + h_{i-1} D_{i+1}
 //   = 3 (h_i (p_i - p_{i-1}) / h_{i-1} + h_{i-1} (p_{i+1} - p_i) / h_i),
-// with 2 D_0 + D_1 = 3 (p_1 - p_0) / h_0 at a natural end (zero second derivative), D fixed
-// where a key gives its tangent, and the cyclic system (Sherman–Morrison) for closed paths.
+// with 2 D_0 + D_1 = 3 (p_1 - p_0) / h_0 at a natural end (zero second derivative), and the
+// cyclic system (Sherman–Morrison) for closed paths. A key's own tangent T is a derivative per
+// unit u, so it fixes D = T/h on each side: T/h_{i-1} for the segment arriving, T/h_i for the
+// one leaving. Those known values move to the right-hand side of the neighbours' equations, so
+// the neighbours stay C2 whatever the knot spacing; a key that fixes only one side
+// (tangent_in or tangent_out) ends the spline on its other side with a natural condition.
 void natural_handles(const std::vector<Keyframe>& keys, const std::vector<Vec3>& p, bool closed,
                      const TangentOptions& options, Handles* hs) {
   const size_t n = p.size();
   const std::vector<double> h = knot_intervals(p, closed, options.alpha);
+  const auto interval = [&](size_t segment) { return h[segment % h.size()]; };
+  const auto prev_of = [&](size_t i) { return (i + n - 1) % n; };
+  const auto next_of = [&](size_t i) { return (i + 1) % n; };
+  // The key's given derivative per unit u on the arriving (in) and leaving (out) side.
+  const auto given_in = [&](size_t i) -> std::optional<Vec3> {
+    return keys[i].tangent_in ? keys[i].tangent_in : keys[i].tangent;
+  };
+  const auto given_out = [&](size_t i) -> std::optional<Vec3> {
+    return keys[i].tangent_out ? keys[i].tangent_out : keys[i].tangent;
+  };
   std::vector<double> lower(n, 0.0), diag(n, 1.0), upper(n, 0.0);
   std::vector<Vec3> rhs(n, Vec3::Zero());
   for (size_t i = 0; i < n; ++i) {
     const bool has_prev = closed || i > 0, has_next = closed || i + 1 < n;
-    if (keys[i].tangent && !keys[i].tangent_in && !keys[i].tangent_out) {
-      rhs[i] = *keys[i].tangent;
-      continue;
-    }
-    if (has_prev && has_next) {
-      const size_t ip = (i + n - 1) % n, in = (i + 1) % n;
-      const double h0 = h[ip % h.size()], h1 = h[i % h.size()];
+    const bool free_in = has_prev && !given_in(i), free_out = has_next && !given_out(i);
+    const size_t ip = prev_of(i), in = next_of(i);
+    if (free_in && free_out) {
+      const double h0 = interval(ip), h1 = interval(i);
       lower[i] = h1;
       diag[i] = 2.0 * (h0 + h1);
       upper[i] = h0;
       rhs[i] = 3.0 * (h1 * (p[i] - p[ip]) / h0 + h0 * (p[in] - p[i]) / h1);
-    } else if (options.ends == EndCondition::kClamped) {
-      rhs[i] = Vec3::Zero();
-    } else if (has_next) {
+    } else if (!free_in && !free_out) {
+      continue;  // Fixed on every side it has: D_i is not used (the key's tangent gives both).
+    } else if (!has_prev || !has_next) {
+      if (options.ends == EndCondition::kClamped) continue;  // D = 0: a zero-length handle.
+      if (free_out) {
+        diag[i] = 2.0;
+        upper[i] = 1.0;
+        rhs[i] = 3.0 * (p[in] - p[i]) / interval(i);
+      } else {
+        lower[i] = 1.0;
+        diag[i] = 2.0;
+        rhs[i] = 3.0 * (p[i] - p[ip]) / interval(ip);
+      }
+    } else if (free_out) {  // Only the arriving side is given: a natural start on the other.
       diag[i] = 2.0;
       upper[i] = 1.0;
-      rhs[i] = 3.0 * (p[i + 1] - p[i]) / h[i];
-    } else {
+      rhs[i] = 3.0 * (p[in] - p[i]) / interval(i);
+    } else {  // Only the leaving side is given: a natural end on the arriving side.
       lower[i] = 1.0;
       diag[i] = 2.0;
-      rhs[i] = 3.0 * (p[i] - p[i - 1]) / h[i - 1];
+      rhs[i] = 3.0 * (p[i] - p[ip]) / interval(ip);
+    }
+  }
+  // Known derivatives of the neighbours into the right-hand side: row i's lower coefficient
+  // multiplies the leaving derivative of key i-1 (over segment i-1), its upper coefficient the
+  // arriving derivative of key i+1 (over segment i).
+  for (size_t i = 0; i < n; ++i) {
+    const size_t ip = prev_of(i), in = next_of(i);
+    if (lower[i] != 0.0 && (closed || i > 0)) {
+      if (const auto t = given_out(ip)) {
+        rhs[i] -= lower[i] * (*t / interval(ip));
+        lower[i] = 0.0;
+      }
+    }
+    if (upper[i] != 0.0 && (closed || i + 1 < n)) {
+      if (const auto t = given_in(in)) {
+        rhs[i] -= upper[i] * (*t / interval(i));
+        upper[i] = 0.0;
+      }
     }
   }
   std::vector<Vec3> d;
@@ -205,10 +246,12 @@ void natural_handles(const std::vector<Keyframe>& keys, const std::vector<Vec3>&
       for (size_t i = 0; i < n; ++i) d[i][axis] = y[i][axis] - f * z[i].x();
     }
   }
+  // Handles scaled as for every strategy (scale 1 keeps the C2 spline); a key's own tangent
+  // replaces them afterwards.
   for (size_t i = 0; i < n; ++i) {
     const bool has_prev = closed || i > 0, has_next = closed || i + 1 < n;
-    if (has_prev) hs->in[i] = h[(i + n - 1) % n % h.size()] * d[i] / 3.0;
-    if (has_next) hs->out[i] = h[i % h.size()] * d[i] / 3.0;
+    if (has_prev) hs->in[i] = options.scale * interval(prev_of(i)) * d[i] / 3.0;
+    if (has_next) hs->out[i] = options.scale * interval(i) * d[i] / 3.0;
     hs->in_set[i] = hs->out_set[i] = true;
   }
 }

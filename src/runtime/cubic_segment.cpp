@@ -1,5 +1,7 @@
-// The cubic segment's Bernstein reference evaluation and curvature.
+// The cubic segment's Bernstein reference evaluations and curvature.
 #include "flightpath/runtime/cubic_segment.hpp"
+
+#include <algorithm>
 
 namespace flightpath {
 
@@ -13,13 +15,44 @@ Vec3 CubicSegment::position_bernstein(double t) const noexcept {
   return v * p012 + t * p123;
 }
 
+Vec3 CubicSegment::derivative_bernstein(double t, int order) const noexcept {
+  const Vec3 d0 = points_[1] - points_[0], d1 = points_[2] - points_[1],
+             d2 = points_[3] - points_[2];
+  const double v = 1.0 - t;
+  switch (order) {
+    case 0:
+      return position_bernstein(t);
+    case 1:
+      // de Casteljau on the hodograph 3·(Δ0, Δ1, Δ2): at t = 1 it returns 3·Δ2 exactly.
+      return 3.0 * (v * (v * d0 + t * d1) + t * (v * d1 + t * d2));
+    case 2:
+      return 6.0 * (v * (d1 - d0) + t * (d2 - d1));
+    case 3:
+      return 6.0 * ((d2 - d1) - (d1 - d0));
+    default:
+      return Vec3::Zero();
+  }
+}
+
+double CubicSegment::extent() const noexcept {
+  double e = 0.0;
+  for (int k = 1; k < 4; ++k) e = std::max(e, (points_[k] - points_[0]).norm());
+  return e;
+}
+
+bool CubicSegment::derivative_vanishes(const Vec3& d, int order) const noexcept {
+  // 3!/(3 - order)!: the factor the order-th hodograph carries over the control polygon.
+  static constexpr double kFactor[4] = {1.0, 3.0, 6.0, 6.0};
+  const double n = d.norm();
+  if (n == 0.0) return true;
+  return !(n > 1e-12 * extent() * kFactor[std::clamp(order, 0, 3)]);
+}
+
 double CubicSegment::curvature(double t) const noexcept {
-  const Vec3 d1 = first_derivative(t);
+  const Vec3 d1 = derivative_bernstein(t, 1);
+  if (derivative_vanishes(d1, 1)) return 0.0;
   const double speed = d1.norm();
-  const double scale = (points_[3] - points_[0]).norm() + (points_[1] - points_[0]).norm() +
-                       (points_[2] - points_[3]).norm();
-  if (speed == 0.0 || !(speed > 1e-14 * scale)) return 0.0;
-  return d1.cross(second_derivative(t)).norm() / (speed * speed * speed);
+  return d1.cross(derivative_bernstein(t, 2)).norm() / (speed * speed * speed);
 }
 
 }  // namespace flightpath

@@ -79,6 +79,52 @@ Vec3 Path::derivative_on(int i, double t, int order) const noexcept {
   }
 }
 
+namespace {
+
+// The direction of travel at local t of one segment from its first derivative that does not
+// vanish at the segment's scale (l'Hôpital): if d^k B/dt^k is the first, B'(t + h) ≈ h^(k-1)/
+// (k-1)! · d^k B/dt^k, so the path leaves t along +d^k B and arrives at t along (−1)^(k−1)·d^k B.
+// `arriving` picks the one-sided limit from below t (used at the path's very end). False when
+// every derivative vanishes (a segment of zero length).
+template <typename Derivative, typename Vanishes>
+bool limit_direction(int degree, bool arriving, Derivative derivative, Vanishes vanishes,
+                     Vec3* direction) {
+  for (int order = 1; order <= degree; ++order) {
+    const Vec3 d = derivative(order);
+    if (vanishes(d, order) || !d.allFinite()) continue;
+    const Vec3 dir = d.normalized();
+    *direction = arriving && order % 2 == 0 ? Vec3(-dir) : dir;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool Path::segment_direction(int i, double t, bool arriving, Vec3* direction) const noexcept {
+  if (is_cubic(i)) {
+    const CubicSegment& c = cubic_[static_cast<size_t>(i)];
+    return limit_direction(
+        3, arriving, [&](int order) { return c.derivative_bernstein(t, order); },
+        [&](const Vec3& d, int order) { return c.derivative_vanishes(d, order); }, direction);
+  }
+  // Any degree: de Casteljau on the hodograph is exact at the ends as well.
+  const BezierCurve& g = segments_[static_cast<size_t>(i)];
+  const auto& p = g.control_points();
+  double extent = 0.0;
+  for (const Vec3& q : p) extent = std::max(extent, (q - p.front()).norm());
+  const int n = g.degree();
+  return limit_direction(
+      n, arriving, [&](int order) { return g.derivative(t, order); },
+      [&](const Vec3& d, int order) {
+        double factor = 1.0;  // n!/(n - order)!, the order-th hodograph's factor.
+        for (int r = 0; r < order; ++r) factor *= n - r;
+        const double norm = d.norm();
+        return norm == 0.0 || !(norm > 1e-12 * extent * factor);
+      },
+      direction);
+}
+
 Vec3 Path::tangent(double u) const noexcept {
   int i;
   double t;
@@ -87,25 +133,24 @@ Vec3 Path::tangent(double u) const noexcept {
 }
 
 Vec3 Path::tangent_on(int i, double t) const noexcept {
-  // At a vanishing speed the direction of travel is that of the first non-zero derivative
-  // (l'Hôpital); a zero-length segment borrows its neighbours' direction.
-  for (int order = 1; order <= 3; ++order) {
-    const Vec3 d = derivative_on(i, t, order);
-    const double n = d.norm();
-    if (n > 0.0 && std::isfinite(n)) {
-      // Near t = 1 the limit of the second derivative points backwards along travel.
-      const Vec3 dir = d / n;
-      return (order == 2 && t > 0.5) ? Vec3(-dir) : dir;
-    }
-  }
-  for (int j = i + 1; j < segment_count(); ++j) {
-    const Vec3 d = segments_[j].control_points().back() - segments_[j].control_points().front();
-    if (d.norm() > 0.0) return d.normalized();
-  }
-  for (int j = i - 1; j >= 0; --j) {
-    const Vec3 d = segments_[j].control_points().back() - segments_[j].control_points().front();
-    if (d.norm() > 0.0) return d.normalized();
-  }
+  // Inside a segment the direction is the one the path leaves t along; at its end (t = 1), the
+  // one it arrives along.
+  const bool arriving = t >= 1.0;
+  Vec3 dir;
+  if (segment_direction(i, t, arriving, &dir)) return dir;
+  // A zero-length segment takes the direction of its neighbours where they meet it: the one
+  // before when arriving, the one after when leaving, else the other.
+  const auto after = [&] {
+    for (int j = i + 1; j < segment_count(); ++j)
+      if (segment_direction(j, 0.0, false, &dir)) return true;
+    return false;
+  };
+  const auto before = [&] {
+    for (int j = i - 1; j >= 0; --j)
+      if (segment_direction(j, 1.0, true, &dir)) return true;
+    return false;
+  };
+  if (arriving ? (before() || after()) : (after() || before())) return dir;
   return Vec3::UnitX();
 }
 

@@ -4,6 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+
+#include "flightpath/build/tangents.hpp"
+#include "flightpath/io/document.hpp"
+#include "quality_reference.hpp"
+#include "test_util.hpp"
 
 namespace flightpath {
 namespace {
@@ -73,6 +79,98 @@ TEST(Quality, DetectsALoopAndACusp) {
   const Path arc({BezierCurve({Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0), Vec3(1, 0, 0)})});
   const PathQuality qa = measure_quality(arc, keys);
   EXPECT_EQ(qa.loops + qa.cusps, 0);
+}
+
+// A key where the curvature jumps (a G1 join): segment 0 bends hardest at its end, segment 1 is
+// straight. The end curvature of a cubic is (2/3)|Δ1 × Δ2|/|Δ2|³ (closed form); the largest
+// curvature is that one-sided value at the key, which a sampling that evaluates the key on the
+// next segment never sees.
+TEST(Quality, MaxCurvatureCountsTheOneSidedValuesAtKeys) {
+  const Vec3 p0(0, 0, 0), p1(1, 0, 0), p2(2, 0, 0), p3(2.3, 0.3, 0);
+  const Vec3 dir = (p3 - p2).normalized();
+  const Path path(
+      {BezierCurve({p0, p1, p2, p3}), BezierCurve({p3, p3 + dir, p3 + 2 * dir, p3 + 3 * dir})});
+  const Vec3 d1 = p2 - p1, d2 = p3 - p2;
+  const double end_curvature = 2.0 / 3.0 * d1.cross(d2).norm() / std::pow(d2.norm(), 3);
+  const PathQuality q = measure_quality(path, {p0, p3, p3 + 3 * dir});
+  EXPECT_NEAR(q.max_curvature, end_curvature, 1e-12 * end_curvature);
+  EXPECT_GT(end_curvature,
+            test::reference_curvature(path.segment(0).control_points(), 255.0 / 256));
+}
+
+// An S-curve is judged on the segment's own polynomial up to its end key: keys turning left
+// all the way, segment 0 turning left throughout, segment 1 starting with a right turn.
+TEST(Quality, SCurvesAreJudgedOnEachSegmentsOwnPolynomial) {
+  const Vec3 k0(0, 0, 0), k1(4, 0, 0), k2(6, 2, 0);
+  // Segment 0 turns left from k0 to k1 (curvature 0.15 to 0.48); segment 1 leaves k1 in the
+  // same direction but bends right first (curvature −0.48 at k1) before turning up to k2.
+  const Path path({BezierCurve({k0, Vec3(1, -0.5, 0), Vec3(3, -0.5, 0), k1}),
+                   BezierCurve({k1, Vec3(5, 0.5, 0), Vec3(5, -0.5, 0), k2})});
+  const std::vector<Vec3> keys = {k0, k1, k2};
+  const PathQuality q = measure_quality(path, keys);
+  EXPECT_EQ(q.inflections, test::reference_s_curves(path, keys, 256));
+  EXPECT_EQ(q.inflections, 1);  // Segment 1 only: segment 0 curves left from its start to k1.
+}
+
+// The FAQ's troublesome cases, every strategy, against the independent Bernstein evaluation:
+// the largest curvature (dense grid 8× finer, one-sided at the keys, peaks refined), the
+// S-curve count on the same rule, and the figures the issue measured independently.
+TEST(Quality, FaqExamplesAgreeWithAnIndependentDenseEvaluation) {
+  std::map<std::string, std::map<std::string, PathQuality>> all;
+  for (const char* name : {"faq_unequal_wide", "faq_short_hop"}) {
+    const std::string text =
+        test::read_file(test::source_path(std::string("examples/") + name + ".json"));
+    const Document doc = read_document(text, name).value();
+    std::vector<Vec3> keys;
+    for (const Keyframe& k : doc.keyframes) keys.push_back(k.position);
+    for (TangentStrategy s : all_strategies()) {
+      TangentOptions o = doc.tangents;
+      o.strategy = s;
+      const Path path = build_path(doc.keyframes, doc.closed, o).value();
+      const PathQuality q = measure_quality(path, keys, 256);
+      SCOPED_TRACE(std::string(name) + " " + std::string(strategy_name(s)));
+      const double ref = test::reference_max_curvature(path, 256);
+      EXPECT_NEAR(q.max_curvature, ref, 1e-7 * ref);
+      EXPECT_EQ(q.inflections, test::reference_s_curves(path, keys, 256));
+      // Bending energy ∫κ²|B'| dt by Simpson on 2·10^4 intervals a segment.
+      double energy = 0.0;
+      for (int i = 0; i < path.segment_count(); ++i) {
+        const auto& p = path.segment(i).control_points();
+        const int m = 20000;
+        for (int j = 0; j <= m; ++j) {
+          const double t = double(j) / m, k = test::reference_curvature(p, t);
+          const double w = (j == 0 || j == m) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+          energy += w * k * k * test::reference_speed(p, t) / (3.0 * m);
+        }
+      }
+      EXPECT_NEAR(q.bending_energy, energy, 1e-6 * energy);
+      all[name][std::string(strategy_name(s))] = q;
+    }
+  }
+  // Independently measured (issue 17): S-curves on faq_unequal_wide naive 2, bisect 1,
+  // bisect-limited 1; cross on faq_short_hop 0; bisect-limited's largest curvature 4.2164.
+  EXPECT_EQ(all["faq_unequal_wide"]["naive"].inflections, 2);
+  EXPECT_EQ(all["faq_unequal_wide"]["bisect"].inflections, 1);
+  EXPECT_EQ(all["faq_unequal_wide"]["bisect-limited"].inflections, 1);
+  EXPECT_EQ(all["faq_short_hop"]["cross"].inflections, 0);
+  EXPECT_NEAR(all["faq_unequal_wide"]["bisect-limited"].max_curvature, 4.2164, 5e-5);
+  // What the README's "Tangent strategies" section says of these two tables.
+  for (const auto& [name, rows] : all) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(rows.at("catmull-rom").inflections + rows.at("catmull-rom").loops, 0);
+    EXPECT_EQ(rows.at("bisect-limited").loops, 0);
+    for (const auto& [strategy, q] : rows) {
+      if (strategy != "natural") {
+        EXPECT_LE(rows.at("catmull-rom").bending_energy, q.bending_energy) << strategy;
+      }
+    }
+  }
+  EXPECT_EQ(all["faq_unequal_wide"]["naive"].loops, 1);
+  EXPECT_EQ(all["faq_unequal_wide"]["bisect"].loops, 1);
+  EXPECT_LT(all["faq_short_hop"]["natural"].bending_energy,
+            all["faq_short_hop"]["catmull-rom"].bending_energy);
+  EXPECT_LT(all["faq_unequal_wide"]["catmull-rom"].bending_energy,
+            all["faq_unequal_wide"]["natural"].bending_energy);
 }
 
 }  // namespace

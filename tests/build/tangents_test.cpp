@@ -335,6 +335,156 @@ TEST(Tangents, ClosedPathRepeatingTheFirstKeyHasNoZeroLengthSeam) {
   expect_joins(path, false, "closed CR");
 }
 
+// Clamped ends have zero-length end handles, so the speed vanishes at the first and last key;
+// the tangent there must be the limit direction, as close to the key as one looks. Two
+// independent references: the control points (a cubic with p2 = p3 arrives along p3 − p1) and
+// the secant of the positions just before the end.
+TEST(Tangents, ClampedEndsGiveTheLimitTangentAtTheFirstAndLastKey) {
+  // The example: catmull-rom, clamped; the last tangent was [0, 0, -1] (rounding noise
+  // of the power-basis derivative normalized).
+  TangentOptions o;
+  o.strategy = TangentStrategy::kCatmullRom;
+  o.ends = EndCondition::kClamped;
+  const Path example =
+      build_path(keys_of({Vec3(0, 0, 0), Vec3(10, 0, 2), Vec3(12, 5, 6), Vec3(0, 9, 3)}), false, o)
+          .value();
+  EXPECT_LT((example.tangent(3.0) - Vec3(-0.932, 0.180, -0.314)).norm(), 2e-3);
+  std::mt19937_64 rng(47);
+  double worst = 0.0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int n = 3 + trial % 6;
+    const auto p = test::random_points(rng, n, trial % 2 ? 1.0 : 1e5);
+    TangentOptions t;
+    t.strategy = trial % 3 == 0 ? TangentStrategy::kNatural : TangentStrategy::kCatmullRom;
+    t.alpha = 0.5 * ((trial / 3) % 3);
+    t.ends = EndCondition::kClamped;
+    const Path path = build_path(keys_of(p), false, t).value();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const int last = path.segment_count() - 1;
+    ASSERT_EQ(cp(path, last, 2), cp(path, last, 3));  // Clamped: zero-length handle.
+    const Vec3 arrive = (cp(path, last, 3) - cp(path, last, 1)).normalized();
+    const Vec3 leave = (cp(path, 0, 2) - cp(path, 0, 0)).normalized();
+    worst = std::max(
+        {worst, (path.tangent(path.u_max()) - arrive).norm(), (path.tangent(0.0) - leave).norm()});
+    const double h = 1e-6;
+    const Vec3 secant_end =
+        (path.position(path.u_max()) - path.position(path.u_max() - h)).normalized();
+    const Vec3 secant_start = (path.position(h) - path.position(0.0)).normalized();
+    EXPECT_LT((path.tangent(path.u_max()) - secant_end).norm(), 1e-3);
+    EXPECT_LT((path.tangent(0.0) - secant_start).norm(), 1e-3);
+  }
+  EXPECT_LT(worst, 1e-13);
+}
+
+// The natural spline with a key's own tangent: that key is fixed, every other key stays C2 in
+// the knot parameter, measured from the Bézier points: on segment j (interval h_j) the second
+// derivative is 6(P2 − 2P1 + P0)/h_j² at its start and 6(P3 − 2P2 + P1)/h_j² at its end.
+TEST(Tangents, NaturalWithAKeyTangentStaysC2AtEveryOtherKey) {
+  std::mt19937_64 rng(48);
+  for (int trial = 0; trial < 60; ++trial) {
+    const double alpha = trial % 2 ? 0.5 : 1.0;
+    const bool closed = trial % 3 == 0;
+    const int n = 5 + trial % 4;
+    auto k = keys_of(test::random_points(rng, n, 4.0));
+    const size_t fixed = static_cast<size_t>(trial % n);
+    const Vec3 given = test::random_points(rng, 1, 6.0)[0];
+    const int kind = trial % 5;  // 0..2: tangent, 3: tangent_in only, 4: tangent_out only.
+    if (kind < 3) k[fixed].tangent = given;
+    if (kind == 3) k[fixed].tangent_in = given;
+    if (kind == 4) k[fixed].tangent_out = given;
+    TangentOptions o;
+    o.strategy = TangentStrategy::kNatural;
+    o.alpha = alpha;
+    const Path path = build_path(k, closed, o).value();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const int segments = path.segment_count();
+    std::vector<double> h(static_cast<size_t>(segments));
+    for (int j = 0; j < segments; ++j)
+      h[j] = std::pow((cp(path, j, 3) - cp(path, j, 0)).norm(), alpha);
+    const auto second_start = [&](int j) {
+      return Vec3(6.0 * (cp(path, j, 2) - 2.0 * cp(path, j, 1) + cp(path, j, 0)) / (h[j] * h[j]));
+    };
+    const auto second_end = [&](int j) {
+      return Vec3(6.0 * (cp(path, j, 3) - 2.0 * cp(path, j, 2) + cp(path, j, 1)) / (h[j] * h[j]));
+    };
+    const auto first_start = [&](int j) {
+      return Vec3(3.0 * (cp(path, j, 1) - cp(path, j, 0)) / h[j]);
+    };
+    const auto first_end = [&](int j) {
+      return Vec3(3.0 * (cp(path, j, 3) - cp(path, j, 2)) / h[j]);
+    };
+    // The fixed side(s) have handles at ±given/3.
+    if (kind != 4 && (closed || fixed > 0)) {
+      const int j = static_cast<int>((fixed + segments - 1) % segments);
+      EXPECT_LT((cp(path, j, 2) - (k[fixed].position - given / 3.0)).norm(), 1e-13);
+    }
+    if (kind != 3 && (closed || fixed + 1 < static_cast<size_t>(n))) {
+      EXPECT_LT((cp(path, static_cast<int>(fixed), 1) - (k[fixed].position + given / 3.0)).norm(),
+                1e-13);
+    }
+    const int keys = closed ? n : n;
+    for (int i = 0; i < keys; ++i) {
+      const bool has_prev = closed || i > 0, has_next = closed || i + 1 < n;
+      const int a = (i + segments - 1) % segments, b = i % segments;
+      const double tol = 1e-9;
+      const auto close = [&](const Vec3& x, const Vec3& y) {
+        return (x - y).norm() <= tol * (1.0 + x.norm() + y.norm());
+      };
+      if (static_cast<size_t>(i) == fixed) {
+        // The free side of a half-fixed key ends the spline naturally.
+        if (kind == 3 && has_next) {
+          EXPECT_TRUE(close(second_start(b), Vec3::Zero())) << "free side of key " << i;
+        }
+        if (kind == 4 && has_prev) {
+          EXPECT_TRUE(close(second_end(a), Vec3::Zero())) << "free side of key " << i;
+        }
+        continue;
+      }
+      if (has_prev && has_next) {
+        EXPECT_TRUE(close(first_end(a), first_start(b))) << "C1 at key " << i;
+        EXPECT_TRUE(close(second_end(a), second_start(b)))
+            << "C2 at key " << i << ": " << second_end(a).transpose() << " | "
+            << second_start(b).transpose();
+      } else if (has_next) {
+        EXPECT_TRUE(close(second_start(b), Vec3::Zero())) << "natural start";
+      } else {
+        EXPECT_TRUE(close(second_end(a), Vec3::Zero())) << "natural end";
+      }
+    }
+  }
+}
+
+// `scale` multiplies the strategy's handle lengths for every strategy (closed forms: with
+// alpha 0, catmull-rom and kochanek-bartels with t = c = b = 0 have the handle
+// scale·(p_{i+1} − p_{i−1})/6; the natural spline's handles scale with it).
+TEST(Tangents, ScaleMultipliesTheHandlesOfEveryStrategy) {
+  const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0.5), Vec3(2, 1.5, 0),
+                               Vec3(3, 0, 1)};
+  for (TangentStrategy s : all_strategies()) {
+    TangentOptions one, more;
+    one.strategy = more.strategy = s;
+    one.alpha = more.alpha = 0.0;
+    more.scale = 1.25;
+    const Path a = build_path(keys_of(p), false, one).value();
+    const Path b = build_path(keys_of(p), false, more).value();
+    for (int i = 1; i + 1 < static_cast<int>(p.size()); ++i) {
+      const Vec3 out_a = cp(a, i, 1) - p[i], out_b = cp(b, i, 1) - p[i];
+      const Vec3 in_a = p[i] - cp(a, i - 1, 2), in_b = p[i] - cp(b, i - 1, 2);
+      EXPECT_LT((out_b - 1.25 * out_a).norm(), 1e-14) << strategy_name(s) << " key " << i;
+      EXPECT_LT((in_b - 1.25 * in_a).norm(), 1e-14) << strategy_name(s) << " key " << i;
+      if (s == TangentStrategy::kCatmullRom || s == TangentStrategy::kKochanekBartels ||
+          s == TangentStrategy::kNaive) {
+        EXPECT_LT((out_b - 1.25 * (p[i + 1] - p[i - 1]) / 6.0).norm(), 1e-15) << strategy_name(s);
+      }
+    }
+    // A key's own tangent is a Hermite derivative: scale leaves it alone.
+    auto k = keys_of(p);
+    k[2].tangent = Vec3(3, 0, 0);
+    EXPECT_EQ(cp(build_path(k, false, more).value(), 2, 1), p[2] + Vec3(1, 0, 0))
+        << strategy_name(s);
+  }
+}
+
 TEST(Tangents, NoKeysIsAnError) {
   Result<Path> r = build_path({}, false, {});
   ASSERT_FALSE(r.ok());

@@ -47,6 +47,24 @@ TEST(CubicSegment, DerivativesMatchTheGeneralCurve) {
   }
 }
 
+TEST(CubicSegment, BernsteinDerivativesAreExactAtTheEnds) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto p = test::random_points(rng, 4, trial % 2 ? 1.0 : 1e6);
+    const CubicSegment c(p[0], p[1], p[2], p[3]);
+    const BezierCurve g(p);
+    // The end-point forms, computed from the control points alone.
+    EXPECT_EQ(c.derivative_bernstein(0.0, 1), 3.0 * (p[1] - p[0]));
+    EXPECT_EQ(c.derivative_bernstein(1.0, 1), 3.0 * (p[3] - p[2]));
+    double scale = 0;
+    for (const Vec3& q : p) scale = std::max(scale, q.norm());
+    for (double t : {0.0, 0.1, 0.5, 0.9, 1.0})
+      for (int order = 1; order <= 3; ++order)
+        EXPECT_LE((c.derivative_bernstein(t, order) - g.derivative(t, order)).norm(),
+                  1e-13 * scale);
+  }
+}
+
 TEST(CubicSegment, CurvatureOfAStraightSegmentIsZeroAndOfADegeneratePointToo) {
   const CubicSegment line(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(3, 0, 0));
   EXPECT_EQ(line.curvature(0.4), 0.0);

@@ -57,6 +57,66 @@ TEST(Path, TangentIsDefinedWhereTheSpeedVanishes) {
   EXPECT_EQ(point.tangent(0.0), Vec3::UnitX());
 }
 
+// The limit direction where the speed vanishes, from the control points alone: a cubic that
+// arrives at p3 with p2 = p3 arrives along p3 − p1 (B'(1 − h) = 6h(p3 − p1) + O(h²)); with
+// p1 = p2 = p3 along p3 − p0; one that leaves p0 with p1 = p0 leaves along p2 − p0. In general
+// the first control point that differs from the end one gives the direction.
+TEST(Path, TangentAtAClampedEndIsTheLimitDirectionOnRandomSegments) {
+  std::mt19937_64 rng(17);
+  double worst = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double scale = std::pow(10.0, (trial % 7) - 3);
+    auto p = test::random_points(rng, 4, scale);
+    // Far from the origin too: the power-basis sum at t = 1 then leaves more rounding.
+    const Vec3 offset = (trial % 3 == 0 ? 1e4 * scale : 0.0) * Vec3(1, -2, 3);
+    for (Vec3& q : p) q += offset;
+    p[2] = p[3];                      // Clamped end.
+    if (trial % 4 == 1) p[1] = p[0];  // Clamped start too.
+    const Path path({BezierCurve({p[0], p[1], p[2], p[3]})});
+    const Vec3 arrive = (p[3] - p[1]).normalized();
+    const Vec3 leave = (trial % 4 == 1 ? p[2] - p[0] : p[1] - p[0]).normalized();
+    worst =
+        std::max({worst, (path.tangent(1.0) - arrive).norm(), (path.tangent(0.0) - leave).norm()});
+    // Just inside the end the ordinary direction agrees with the limit (continuity).
+    EXPECT_LT((path.tangent(1.0 - 1e-9) - arrive).norm(), 1e-6) << trial;
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+TEST(Path, TangentUsesTheNextNonVanishingDerivativeAtAnyDegree) {
+  const Vec3 a(0, 0, 0), b(1, 2, 0), c(3, 1, 1);
+  // p1 = p2 = p3: B'(1) = B''(1) = 0 and B'(1 − h) ∝ h²(p3 − p0), arriving along c − a.
+  const Path cubic({BezierCurve({a, c, c, c})});
+  EXPECT_LT((cubic.tangent(1.0) - (c - a).normalized()).norm(), 1e-15);
+  // A degree-6 segment whose last four points coincide arrives along p6 − p2.
+  const Path high({BezierCurve({a, b, b, c, c, c, c})});
+  EXPECT_FALSE(high.is_cubic(0));
+  EXPECT_LT((high.tangent(1.0) - (c - b).normalized()).norm(), 1e-15);
+  EXPECT_LT((high.tangent(0.0) - (b - a).normalized()).norm(), 1e-15);
+  // A hairpin at a join: the second segment leaves its start with p1 = p0, along p2 − p0.
+  const Path hairpin({BezierCurve({a, b, c, c}), BezierCurve({c, c, b, a})});
+  EXPECT_LT((hairpin.tangent(1.0) - (b - c).normalized()).norm(), 1e-15);
+  EXPECT_LT((hairpin.tangent(0.999999) - (c - b).normalized()).norm(), 1e-5);
+  // A zero-length segment takes the direction its neighbour leaves (or arrives) along.
+  const Path gap({BezierCurve({a, b, c, c}), BezierCurve({c, c, c, c}), BezierCurve({c, a, b, b})});
+  EXPECT_LT((gap.tangent(1.5) - (a - c).normalized()).norm(), 1e-15);
+  const Path gap_end({BezierCurve({a, b, c, c}), BezierCurve({c, c, c, c})});
+  EXPECT_LT((gap_end.tangent(2.0) - (c - b).normalized()).norm(), 1e-15);
+}
+
+TEST(Path, CurvatureAtAVanishingSpeedIsZeroNotRoundingNoise) {
+  // At a clamped end the speed is exactly 0 in the Bernstein form; the power-basis sum would
+  // leave ~1e-15 and a curvature of ~1e30.
+  std::mt19937_64 rng(19);
+  for (int trial = 0; trial < 200; ++trial) {
+    auto p = test::random_points(rng, 4, 100.0);
+    p[2] = p[3];
+    const CubicSegment c(p[0], p[1], p[2], p[3]);
+    EXPECT_EQ(c.curvature(1.0), 0.0);
+    EXPECT_EQ(c.derivative_bernstein(1.0, 1), Vec3::Zero());
+  }
+}
+
 TEST(Path, BatchPositionsEqualSingleQueries) {
   const Path p = seed_example_2();
   std::vector<double> u = {0.0, 0.3, 1.0, 1.7, 2.0};

@@ -9,8 +9,12 @@
 namespace flightpath {
 
 struct PathQuality {
-  double length = 0.0;          ///< Arc length, world units.
-  double max_curvature = 0.0;   ///< Largest curvature on a dense sampling, 1/world units.
+  double length = 0.0;  ///< Arc length, world units.
+  /// Largest curvature, 1/world units: each segment on its own polynomial at the dense sampling
+  /// (both ends included, so a key counts with the one-sided values of both its segments), the
+  /// segment's largest interior sample refined to the local maximum. Points where the speed
+  /// vanishes (a zero-length handle, a cusp) have no finite curvature and count as 0.
+  double max_curvature = 0.0;
   double bending_energy = 0.0;  ///< ∫ κ² ds over the path, 1/world units.
   /// Largest distance of the path from the keyframe polyline (each segment from the chord
   /// between its two keys), world units.
@@ -18,9 +22,11 @@ struct PathQuality {
   /// Largest distance the path runs past a segment's end keys along that segment's chord
   /// (overshooting the next key, or backing up behind the previous one), world units.
   double overshoot = 0.0;
-  int cusps = 0;        ///< Segments whose speed nearly vanishes inside (below 1e-3 of mean).
-  int loops = 0;        ///< Segments that cross themselves.
-  int inflections = 0;  ///< Segments that turn against the keyframe polygon's turn (S-curves).
+  int cusps = 0;  ///< Segments whose speed nearly vanishes inside (below 1e-3 of mean).
+  int loops = 0;  ///< Segments that cross themselves.
+  /// Segments that turn against the keyframe polygon's turn (S-curves), judged on the segment's
+  /// own polynomial from its start key to its end key.
+  int inflections = 0;
 };
 
 /// Measures `path` (segment i joining keys[i] and keys[i+1], wrapping when closed) on a dense

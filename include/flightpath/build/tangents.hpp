@@ -42,7 +42,9 @@ enum class EndCondition {
 
 struct TangentOptions {
   TangentStrategy strategy = TangentStrategy::kCatmullRom;
-  double scale = 1.0;  ///< Handle length multiplier for naive/cross/bisect(-limited).
+  /// Multiplies every strategy's handle lengths (not a key's own tangent); 1 keeps each spline
+  /// as defined (C1 or C2 where promised), other values trade that for rounder or flatter keys.
+  double scale = 1.0;
   double alpha = 0.5;  ///< Knot exponent for catmull-rom and natural: 0, 0.5, 1.
   EndCondition ends = EndCondition::kNatural;
 };

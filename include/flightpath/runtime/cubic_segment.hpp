@@ -39,10 +39,22 @@ class CubicSegment {
   Vec3 second_derivative(double t) const noexcept { return 6.0 * a_ * t + 2.0 * b_; }
   /// d³p/dt³ (constant).
   Vec3 third_derivative() const noexcept { return 6.0 * a_; }
+  /// d^order p / dt^order (order 1..3; 0 is the position, above 3 it is 0) from the Bernstein
+  /// form of the hodograph, Δ_k = p_{k+1} − p_k: exact at the ends (3·Δ_0 at t = 0, 3·Δ_2 at
+  /// t = 1, so a zero-length handle gives exactly 0) and accurate relative to each term near
+  /// them, where the power-basis sum leaves rounding of the size of the whole segment.
+  Vec3 derivative_bernstein(double t, int order) const noexcept;
+  /// The size of the segment, max_k |p_k − p_0| in world units: the scale against which a
+  /// derivative counts as vanishing (see derivative_vanishes).
+  double extent() const noexcept;
+  /// True when the order-th derivative d (from derivative_bernstein) is zero up to rounding at
+  /// this segment's scale: |d| ≤ 1e-12 · extent() · 3!/(3 − order)!.
+  bool derivative_vanishes(const Vec3& d, int order) const noexcept;
   /// |p'(t)| in world units per unit t.
   double speed(double t) const noexcept { return first_derivative(t).norm(); }
-  /// Curvature |p' × p''| / |p'|³ in 1/world units; 0 where the speed vanishes (a cusp or a
-  /// degenerate segment has no finite curvature to report).
+  /// Curvature |p' × p''| / |p'|³ in 1/world units, from the Bernstein-form derivatives. Where
+  /// the speed vanishes (derivative_vanishes) it is 0: the curvature there has no finite limit
+  /// unless the segment is straight near that point (a zero-length end handle or a cusp).
   double curvature(double t) const noexcept;
 
  private:

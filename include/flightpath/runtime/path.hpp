@@ -47,14 +47,20 @@ class Path {
   Vec3 derivative(double u, int order = 1) const noexcept;
   /// |dB/du| in world units per unit u.
   double speed(double u) const noexcept { return derivative(u, 1).norm(); }
-  /// Unit direction of travel at u; where the speed vanishes, the direction of the first
-  /// non-vanishing derivative (a repeated key still has a direction); +X for a point path.
+  /// Unit direction of travel at u. Where the speed vanishes (a zero-length handle at a clamped
+  /// end, a hairpin key, a cusp; "vanishes" relative to the segment's size, so rounding does not
+  /// count as speed) it is the limit direction, from the first derivative that does not vanish:
+  /// the direction the path leaves u along, and at u = segment_count() the one it arrives
+  /// along. A zero-length segment takes its neighbours' direction; +X for a point path.
   Vec3 tangent(double u) const noexcept;
-  /// Curvature in 1/world units (0 where the speed vanishes).
+  /// Curvature in 1/world units (0 where the speed vanishes: no finite limit there unless the
+  /// path is straight near u).
   double curvature(double u) const noexcept;
 
   /// The same queries on segment i at its local t ∈ [0, 1]: at t = 1 this is the end of
-  /// segment i (the left side of a join), where the global-u forms give the next segment's start.
+  /// segment i (the left side of a join), where the global-u forms give the next segment's start;
+  /// tangent_on(i, 1) is the direction the path arrives along there (a limit where the speed
+  /// vanishes, as for tangent()).
   Vec3 position_on(int segment, double t) const noexcept;
   Vec3 derivative_on(int segment, double t, int order = 1) const noexcept;
   Vec3 tangent_on(int segment, double t) const noexcept;
@@ -67,6 +73,10 @@ class Path {
   Box3 bounding_box() const;
 
  private:
+  // The limit direction of travel on segment i at local t (see tangent()); false when every
+  // derivative of the segment vanishes.
+  bool segment_direction(int i, double t, bool arriving, Vec3* direction) const noexcept;
+
   std::vector<BezierCurve> segments_;
   std::vector<CubicSegment> cubic_;
   std::vector<std::int32_t> general_;  // -1: cubic fast path; else index into segments_.
