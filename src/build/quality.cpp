@@ -107,9 +107,10 @@ PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
     };
     if (seg_len > 0.0)
       q.bending_energy += detail::adaptive_integral(kappa2_speed, 0.0, 1.0, 1e-15 / seg_len);
-    // Curvature on the grid t_k = k/m, both ends included. Each interior sample above both
-    // neighbours is then refined to its local maximum between them, where the grid could miss
-    // the top of a narrow peak; radii beyond 1e9 segment lengths count as straight (rounding).
+    // Curvature on the grid t_k = k/m, both ends included. Each sample at least as large as its
+    // neighbours is then refined to its local maximum between them (an end sample within its
+    // one cell), where the grid could miss the top of a narrow peak; radii beyond 1e9 segment
+    // lengths count as straight (rounding).
     double seg_max = 0.0;
     for (int k = 0; k <= m; ++k) {
       kappa[static_cast<size_t>(k)] = seg.curvature(static_cast<double>(k) / m);
@@ -117,18 +118,18 @@ PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
     }
     const double grid_max = seg_max;
     if (grid_max * seg_len > 1e-9) {
-      for (int k = 1; k < m; ++k) {
+      for (int k = 0; k <= m; ++k) {
+        const int lo = std::max(k - 1, 0), hi = std::min(k + 1, m);
         const double here = kappa[static_cast<size_t>(k)];
-        // A neighbour where the speed vanishes (curvature 0 by convention) borders a point of
+        // A bracket end where the speed vanishes (curvature 0 by convention) borders a point of
         // unbounded curvature, not a peak: no refinement into it.
-        if (here < 1e-3 * grid_max || here < kappa[static_cast<size_t>(k - 1)] ||
-            here < kappa[static_cast<size_t>(k + 1)] ||
-            seg.speed_vanishes(static_cast<double>(k - 1) / m) ||
-            seg.speed_vanishes(static_cast<double>(k + 1) / m))
+        if (here < 1e-3 * grid_max || here < kappa[static_cast<size_t>(lo)] ||
+            here < kappa[static_cast<size_t>(hi)] ||
+            seg.speed_vanishes(static_cast<double>(lo) / m) ||
+            seg.speed_vanishes(static_cast<double>(hi) / m))
           continue;
-        seg_max =
-            refine_maximum([&](double t) { return seg.curvature(t); },
-                           static_cast<double>(k - 1) / m, static_cast<double>(k + 1) / m, seg_max);
+        seg_max = refine_maximum([&](double t) { return seg.curvature(t); },
+                                 static_cast<double>(lo) / m, static_cast<double>(hi) / m, seg_max);
       }
     }
     if (std::isfinite(seg_max)) q.max_curvature = std::max(q.max_curvature, seg_max);

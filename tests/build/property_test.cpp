@@ -1,13 +1,17 @@
 // Property tests over thousands of random keyframe sets: duplicates, collinear runs, hairpins,
 // extreme scales, open and closed, every strategy, every frame mode. Whatever the input, the
 // pipeline's output is finite, interpolates the keys, is continuous as promised, monotone in s
-// and in time, and its quaternions are unit.
+// and in time, and its quaternions are unit. Then the README's promises checked the way a user
+// would: the tangent is the limit direction where the speed vanishes, `compare` measures equal
+// an independent dense evaluation, and every timing limit given holds or is rejected.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "flightpath/build/plan.hpp"
+#include "flightpath/build/quality.hpp"
+#include "quality_reference.hpp"
 
 namespace flightpath {
 namespace {
@@ -152,6 +156,199 @@ TEST_P(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, Properties, ::testing::Range(0, kShards));
+
+// Where a cubic segment's speed vanishes at an end (a zero-length handle: clamped ends, hairpin
+// keys, repeated keys), the direction of travel is, from the control points alone, towards the
+// first control point that differs from the end point (leaving) or from the last one that
+// differs (arriving). Differences are taken as zero only when exactly zero; ends whose nearest
+// distinct point is within 1e-9 of the segment's size are ambiguous and skipped.
+TEST(PropertiesOfTangents, TangentIsTheLimitDirectionWhereTheSpeedVanishes) {
+  std::mt19937_64 rng(77);
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    TangentOptions o;
+    o.strategy = all_strategies()[static_cast<size_t>(trial) % all_strategies().size()];
+    o.ends = trial % 2 ? EndCondition::kClamped : EndCondition::kNatural;
+    o.alpha = 0.5 * (trial % 3);
+    const std::vector<Keyframe> keys = random_keys(rng);
+    const Result<Path> built = build_path(keys, trial % 5 == 0, o);
+    ASSERT_TRUE(built.ok());
+    const Path& path = built.value();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    for (int i = 0; i < path.segment_count(); ++i) {
+      const std::vector<Vec3>& p = path.segment(i).control_points();
+      if (p.size() != 4) continue;
+      double extent = 0.0;
+      for (const Vec3& q : p) extent = std::max(extent, (q - p[0]).norm());
+      if (extent == 0.0) continue;
+      const auto limit = [&](bool leaving, Vec3* dir) {
+        for (int k = 1; k <= 3; ++k) {
+          const Vec3 d = leaving ? Vec3(p[k] - p[0]) : Vec3(p[3] - p[3 - k]);
+          if (d == Vec3::Zero()) continue;
+          if (d.norm() <= 1e-9 * extent) return false;
+          *dir = d.normalized();
+          return true;
+        }
+        return false;
+      };
+      Vec3 dir;
+      // Leaving the segment's start (at u = i the path uses the segment that starts there).
+      if (p[1] == p[0] && limit(true, &dir)) {
+        EXPECT_LT((path.tangent(i) - dir).norm(), 1e-9) << "leaving segment " << i;
+        ++checked;
+      }
+      // Arriving at the path's very end.
+      if (i + 1 == path.segment_count() && p[3] == p[2] && limit(false, &dir)) {
+        EXPECT_LT((path.tangent(path.u_max()) - dir).norm(), 1e-9) << "arriving at the end";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);  // 3227 at this seed.
+}
+
+// `compare` on random keyframe sets against the independent Bernstein evaluation of
+// quality_reference.hpp: the largest curvature (a grid 8× finer, one-sided at every key, peaks
+// refined) and the S-curve count. Paths whose speed comes near zero somewhere are left out of
+// the curvature comparison: the curvature is unbounded there and any sampling only gives a
+// lower bound.
+TEST(PropertiesOfCompare, MeasuresEqualAnIndependentDenseEvaluation) {
+  std::mt19937_64 rng(78);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    TangentOptions o;
+    o.strategy = all_strategies()[static_cast<size_t>(trial) % all_strategies().size()];
+    o.ends = trial % 4 == 1 ? EndCondition::kClamped : EndCondition::kNatural;
+    std::vector<Keyframe> keys(static_cast<size_t>(3 + trial % 5));
+    std::uniform_real_distribution<double> d(-5.0, 5.0);
+    for (Keyframe& k : keys) k.position = Vec3(d(rng), d(rng), d(rng));
+    const bool closed = trial % 3 == 0;
+    const Path path = build_path(keys, closed, o).value();
+    std::vector<Vec3> positions;
+    for (const Keyframe& k : keys) positions.push_back(k.position);
+    const int m = 64;
+    const PathQuality q = measure_quality(path, positions, m);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(q.inflections, test::reference_s_curves(path, positions, m));
+    bool vanishing = false;
+    for (int i = 0; i < path.segment_count() && !vanishing; ++i) {
+      const auto& p = path.segment(i).control_points();
+      double extent = 0.0;
+      for (const Vec3& x : p) extent = std::max(extent, (x - p[0]).norm());
+      for (int k = 0; k <= 8 * m && !vanishing; ++k)
+        vanishing = test::reference_speed(p, double(k) / (8 * m)) < 1e-3 * extent;
+    }
+    if (vanishing) continue;
+    const double ref = test::reference_max_curvature(path, m);
+    EXPECT_NEAR(q.max_curvature, ref, 1e-7 * ref);
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);  // 250 at this seed.
+}
+
+// Random timing requests on random paths: speed, duration, limits alone or keyframe times, any
+// easing, ease_time or ease_fraction, max_speed and max_accel in any combination. Each plan
+// either fails with an invalid-input error naming a timing option or a key, or honours every
+// limit given at 10^4 times (the timeline's exact speed and acceleration, and the same from
+// distances by central differences), starts and ends at rest when eased or under max_accel,
+// and passes every key at its time.
+TEST(PropertiesOfTiming, EveryLimitGivenIsHonouredOrRejected) {
+  std::mt19937_64 rng(79);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int honoured = 0, rejected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Document doc;
+    const int n = 2 + trial % 5;
+    doc.keyframes.resize(static_cast<size_t>(n));
+    Vec3 p = Vec3::Zero();
+    for (Keyframe& k : doc.keyframes) {
+      k.position = p;
+      p += Vec3(1 + 9 * unit(rng), 4 * unit(rng) - 2, unit(rng) - 0.5);
+    }
+    doc.timed = true;
+    TimingOptions& o = doc.timing;
+    const int mode = trial % 4;  // speed, duration, limits alone, keyframe times.
+    if (mode == 0) o.speed = 0.5 + 10 * unit(rng);
+    if (mode == 1) o.duration = 1 + 20 * unit(rng);
+    if (mode == 3) {
+      double t = 0.0;
+      for (Keyframe& k : doc.keyframes) {
+        k.time = t;
+        t += 0.3 + 4 * unit(rng);
+      }
+    }
+    o.ease = static_cast<TimingOptions::Ease>(trial / 4 % 4);
+    if (unit(rng) < 0.3) o.ease_time = 0.1 + 3 * unit(rng);
+    if (unit(rng) < 0.3) o.ease_fraction = 0.05 + 0.45 * unit(rng);
+    if (mode == 2 || unit(rng) < 0.5) o.max_speed = 1 + 15 * unit(rng);
+    if (unit(rng) < 0.6) o.max_accel = 0.2 + 10 * unit(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Result<Plan> plan = build_plan(doc);
+    if (!plan.ok()) {
+      EXPECT_EQ(plan.error().code, ErrorCode::kInvalidInput) << plan.error().to_string();
+      const std::string where = plan.error().location.to_string();
+      EXPECT_TRUE(where.rfind("option timing", 0) == 0 || where.find("time") != std::string::npos)
+          << plan.error().to_string();
+      ++rejected;
+      continue;
+    }
+    ASSERT_TRUE(plan.value().timeline.has_value());
+    const Timeline& tl = *plan.value().timeline;
+    const double D = tl.duration(), L = plan.value().length;
+    ASSERT_GT(D, 0.0);
+    const double h = 1e-5 * D;
+    for (int k = 0; k <= 10000; ++k) {
+      const double t = D * k / 10000;
+      const double v = tl.speed_at(t), a = tl.acceleration_at(t);
+      ASSERT_GE(v, 0.0);
+      if (o.max_speed) {
+        ASSERT_LE(v, *o.max_speed * (1 + 1e-9)) << "t " << t;
+      }
+      if (o.max_accel) {
+        ASSERT_LE(std::abs(a), *o.max_accel * (1 + 1e-9)) << "t " << t;
+      }
+      if (k == 0 || k == 10000) continue;
+      bool near_boundary = false;
+      for (const auto& piece : tl.pieces())
+        near_boundary = near_boundary || std::abs(t - piece.t_start) < 2 * h;
+      if (near_boundary) continue;
+      const double s0 = tl.distance_at(t - h), s1 = tl.distance_at(t), s2 = tl.distance_at(t + h);
+      ASSERT_GE(s2, s0);
+      if (o.max_speed) {
+        ASSERT_LE((s2 - s0) / (2 * h), *o.max_speed * (1 + 1e-6));
+      }
+      if (o.max_accel) {
+        ASSERT_LE(std::abs(s2 - 2 * s1 + s0) / (h * h),
+                  *o.max_accel * (1 + 1e-3) + 1e-9 * L / (h * h));
+      }
+    }
+    const bool in = o.ease == TimingOptions::Ease::kIn || o.ease == TimingOptions::Ease::kInOut;
+    const bool out = o.ease == TimingOptions::Ease::kOut || o.ease == TimingOptions::Ease::kInOut;
+    if (in || o.max_accel) {
+      EXPECT_EQ(tl.speed_at(0.0), 0.0);
+    }
+    if (out || o.max_accel) {
+      EXPECT_NEAR(tl.speed_at(D), 0.0, 1e-9 * L / D);
+    }
+    if (in) {
+      EXPECT_NEAR(tl.acceleration_at(0.0), 0.0, 1e-9 * L / (D * D));
+    }
+    if (out) {
+      EXPECT_NEAR(tl.acceleration_at(D), 0.0, 1e-9 * L / (D * D));
+    }
+    if (mode == 3) {
+      for (size_t i = 0; i < doc.keyframes.size(); ++i) {
+        EXPECT_NEAR(tl.distance_at(*doc.keyframes[i].time), plan.value().keyframe_s[i], 1e-9 * L);
+      }
+    }
+    EXPECT_NEAR(tl.distance_at(D), L, 1e-9 * L);
+    ++honoured;
+  }
+  // Both outcomes occur often enough for the property to mean something (284 and 116 at this
+  // seed).
+  EXPECT_GT(honoured, 150);
+  EXPECT_GT(rejected, 20);
+}
 
 }  // namespace
 }  // namespace flightpath

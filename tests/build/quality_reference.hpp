@@ -53,7 +53,8 @@ inline double reference_speed(const std::vector<Vec3>& p, double t) {
 }
 
 // The largest curvature of the path: `per_segment`·refine + 1 grid points a segment (both
-// ends), every grid peak refined by ternary search between its neighbours.
+// ends), every grid peak refined by ternary search between its neighbours (an end point within
+// its one cell).
 inline double reference_max_curvature(const Path& path, int per_segment, int refine = 8) {
   double best = 0.0;
   for (int i = 0; i < path.segment_count(); ++i) {
@@ -63,9 +64,10 @@ inline double reference_max_curvature(const Path& path, int per_segment, int ref
     for (int j = 0; j <= m; ++j) k[static_cast<size_t>(j)] = reference_curvature(p, double(j) / m);
     const double grid = *std::max_element(k.begin(), k.end());
     best = std::max(best, grid);
-    for (int j = 1; j < m; ++j) {
-      if (k[j] < k[j - 1] || k[j] < k[j + 1] || k[j] < 1e-3 * grid) continue;
-      double a = double(j - 1) / m, b = double(j + 1) / m;
+    for (int j = 0; j <= m; ++j) {
+      const int lo = std::max(j - 1, 0), hi = std::min(j + 1, m);
+      if (k[j] < k[lo] || k[j] < k[hi] || k[j] < 1e-3 * grid) continue;
+      double a = double(lo) / m, b = double(hi) / m;
       if (reference_speed(p, a) == 0.0 || reference_speed(p, b) == 0.0) continue;
       for (int it = 0; it < 200 && b - a > 1e-15; ++it) {
         const double x1 = a + (b - a) / 3, x2 = b - (b - a) / 3;

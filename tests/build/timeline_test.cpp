@@ -5,9 +5,33 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
 
 namespace flightpath {
 namespace {
+
+// Speed and acceleration from distance_at alone (central first and second differences), away
+// from the pieces' boundaries: an independent check that a limit holds between samples.
+struct Measured {
+  double max_speed = 0, max_accel = 0, min_speed = 1e300;
+};
+Measured measure_by_differences(const Timeline& tl, int samples = 10000) {
+  Measured m;
+  const double D = tl.duration(), h = 1e-5 * D;
+  for (int k = 1; k < samples; ++k) {
+    const double t = D * k / samples;
+    bool near_boundary = false;
+    for (const auto& p : tl.pieces())
+      near_boundary = near_boundary || std::abs(t - p.t_start) < 2 * h;
+    if (near_boundary) continue;
+    const double a = tl.distance_at(t - h), b = tl.distance_at(t), c = tl.distance_at(t + h);
+    m.max_speed = std::max(m.max_speed, (c - a) / (2 * h));
+    m.min_speed = std::min(m.min_speed, (c - a) / (2 * h));
+    m.max_accel = std::max(m.max_accel, std::abs(c - 2 * b + a) / (h * h));
+  }
+  return m;
+}
 
 // Dense checks between samples: s non-decreasing, speed ≥ 0, speed and acceleration within
 // limits, and speed the derivative of distance (central differences).
@@ -132,6 +156,149 @@ TEST(Timeline, EasingWithAccelerationLimitStaysWithinIt) {
   const Timeline tl = build_timeline(50.0, {}, {}, o).value();
   expect_well_behaved(tl, 5.0, 3.0);
   EXPECT_NEAR(tl.speed_at(tl.duration() / 2), 5.0, 1e-12);
+}
+
+// max_accel without easing: the motion starts and ends at rest and ramps at max_accel. Over a
+// duration D the cruise speed v solves L = v·(D − v/A) (smaller root); with L = 5, A = 1, D = 6:
+// v = 1, ramps of 1 s covering 0.5 each (closed form).
+TEST(Timeline, MaxAccelWithoutEasingStartsAndStopsAtRest) {
+  TimingOptions o;
+  o.duration = 6.0;
+  o.max_accel = 1.0;
+  const Timeline tl = build_timeline(5.0, {}, {}, o).value();
+  EXPECT_NEAR(tl.duration(), 6.0, 1e-12);
+  EXPECT_NEAR(tl.distance_at(6.0), 5.0, 1e-12);
+  EXPECT_EQ(tl.speed_at(0.0), 0.0);
+  EXPECT_NEAR(tl.speed_at(6.0), 0.0, 1e-12);
+  EXPECT_NEAR(tl.speed_at(3.0), 1.0, 1e-12);
+  EXPECT_NEAR(tl.acceleration_at(0.5), 1.0, 1e-12);
+  EXPECT_NEAR(tl.distance_at(1.0), 0.5, 1e-12);
+  const Measured m = measure_by_differences(tl);
+  EXPECT_LE(m.max_accel, 1.0 + 1e-4);
+  EXPECT_LE(m.max_speed, 1.0 + 1e-6);
+  // The case: 3 s is too short; the fastest motion within max_accel 1 over 5 units
+  // is the triangle of 2·√5 ≈ 4.4721 s.
+  o.duration = 3.0;
+  const Result<Timeline> bad = build_timeline(5.0, {}, {}, o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().location.to_string(), "option timing.duration");
+  EXPECT_NE(bad.error().message.find("max_accel 1"), std::string::npos) << bad.error().message;
+  EXPECT_NE(bad.error().message.find("4.473 s"), std::string::npos) << bad.error().message;
+  o.duration = 4.473;  // The figure the message gives is feasible.
+  ASSERT_TRUE(build_timeline(5.0, {}, {}, o).ok());
+  // A cruise speed with max_accel: ramps of v/A at both ends.
+  TimingOptions v;
+  v.speed = 2.0;
+  v.max_accel = 4.0;
+  const Timeline cruise = build_timeline(10.0, {}, {}, v).value();
+  EXPECT_NEAR(cruise.duration(), 0.5 + 4.5 + 0.5, 1e-12);  // 0.5 units each ramp, 9 cruising.
+  EXPECT_EQ(cruise.speed_at(0.0), 0.0);
+  EXPECT_NEAR(cruise.speed_at(cruise.duration()), 0.0, 1e-12);
+  EXPECT_LE(measure_by_differences(cruise).max_accel, 4.0 * (1 + 1e-4));
+  // Too short a path to reach that speed and stop within the limit: an error naming both.
+  v.speed = 20.0;
+  const Result<Timeline> fast = build_timeline(10.0, {}, {}, v);
+  ASSERT_FALSE(fast.ok());
+  EXPECT_EQ(fast.error().location.to_string(), "option timing.speed");
+  EXPECT_NE(fast.error().message.find("max_accel 4"), std::string::npos);
+}
+
+// Limits alone with easing on a path too short to reach max_speed: the peak speed drops until
+// the two smoothstep ramps (each 1.5·v/A s covering 0.75·v²/A) fit: v = √(L·A/1.5).
+TEST(Timeline, EasedLimitsOnAShortPathLowerThePeakSpeed) {
+  TimingOptions o;
+  o.max_speed = 10.0;
+  o.max_accel = 1.0;
+  o.ease = TimingOptions::Ease::kInOut;
+  const Result<Timeline> r = build_timeline(5.0, {}, {}, o);
+  ASSERT_TRUE(r.ok()) << r.error().to_string();
+  const Timeline& tl = r.value();
+  const double v = std::sqrt(5.0 / 1.5);  // 1.826
+  EXPECT_NEAR(tl.speed_at(tl.duration() / 2), v, 1e-12);
+  EXPECT_NEAR(tl.duration(), 2 * 1.5 * v, 1e-12);
+  EXPECT_NEAR(tl.distance_at(tl.duration()), 5.0, 1e-12);
+  const Measured m = measure_by_differences(tl);
+  EXPECT_LE(m.max_accel, 1.0 + 1e-4);
+  EXPECT_GT(m.max_accel, 0.99);  // The ramps use the limit.
+  // Ease in only: the end stops at rest at a constant max_accel.
+  o.ease = TimingOptions::Ease::kIn;
+  const Timeline in = build_timeline(5.0, {}, {}, o).value();
+  EXPECT_NEAR(in.speed_at(in.duration()), 0.0, 1e-12);
+  EXPECT_NEAR(in.acceleration_at(in.duration()), -1.0, 1e-12);
+  EXPECT_LE(measure_by_differences(in).max_accel, 1.0 + 1e-4);
+}
+
+// Easing with keyframe times: a ramp of ease_time seconds from rest (zero speed and
+// acceleration at the key) inside the end key interval, every key still hit at its time, no
+// backing up; different ease times give different motions.
+TEST(Timeline, EaseWithKeyTimesHonoursTheRampAndHitsEveryKey) {
+  const std::vector<double> s = {0.0, 10.0, 21.0, 30.0, 41.0, 51.0};
+  const std::vector<double> t = {0.0, 3.0, 5.5, 8.0, 11.0, 14.0};
+  std::vector<double> at_one_second;
+  for (double ease_time : {0.5, 1.5, 3.0}) {
+    for (auto ease :
+         {TimingOptions::Ease::kIn, TimingOptions::Ease::kOut, TimingOptions::Ease::kInOut}) {
+      TimingOptions o;
+      o.ease = ease;
+      o.ease_time = ease_time;
+      const Result<Timeline> r = build_timeline(51.0, s, t, o);
+      ASSERT_TRUE(r.ok()) << r.error().to_string();
+      const Timeline& tl = r.value();
+      SCOPED_TRACE(std::to_string(ease_time) + " " + std::to_string(int(ease)));
+      for (size_t i = 0; i < s.size(); ++i) EXPECT_NEAR(tl.distance_at(t[i]), s[i], 1e-9);
+      const bool in = ease != TimingOptions::Ease::kOut, out = ease != TimingOptions::Ease::kIn;
+      // Zero speed and acceleration at an eased end, from distances alone: s(δ) ∝ δ³ (a
+      // doubled δ gives 8× the distance; zero speed with an acceleration would give 4×).
+      const double d = 1e-3 * ease_time;
+      if (in) {
+        EXPECT_NEAR(tl.distance_at(2 * d) / tl.distance_at(d), 8.0, 0.05);
+        EXPECT_EQ(tl.speed_at(0.0), 0.0);
+        EXPECT_EQ(tl.acceleration_at(0.0), 0.0);
+        EXPECT_EQ(tl.pieces().front().dt, ease_time);  // The ramp lasts ease_time.
+      }
+      if (out) {
+        EXPECT_NEAR((51.0 - tl.distance_at(14.0 - 2 * d)) / (51.0 - tl.distance_at(14.0 - d)), 8.0,
+                    0.05);
+        EXPECT_NEAR(tl.speed_at(14.0), 0.0, 1e-12);
+        EXPECT_NEAR(tl.acceleration_at(14.0), 0.0, 1e-9);
+        EXPECT_NEAR(tl.pieces().back().dt, ease_time, 1e-12);
+      }
+      // No backing up, no overshoot between keys.
+      for (size_t i = 0; i + 1 < s.size(); ++i)
+        for (int k = 0; k <= 200; ++k) {
+          const double x = tl.distance_at(t[i] + (t[i + 1] - t[i]) * k / 200);
+          EXPECT_GE(x, s[i] - 1e-9);
+          EXPECT_LE(x, s[i + 1] + 1e-9);
+        }
+      EXPECT_GE(measure_by_differences(tl).min_speed, -1e-6);
+      if (ease == TimingOptions::Ease::kInOut) at_one_second.push_back(tl.distance_at(1.0));
+    }
+  }
+  EXPECT_NE(at_one_second[0], at_one_second[1]);
+  EXPECT_NE(at_one_second[1], at_one_second[2]);
+  // ease_fraction with key times is of the end interval: 0.25 of 3 s here.
+  TimingOptions f;
+  f.ease = TimingOptions::Ease::kInOut;
+  const Timeline tf = build_timeline(51.0, s, t, f).value();
+  EXPECT_NEAR(tf.pieces().front().dt, 0.75, 1e-15);
+  // A ramp longer than its key interval does not fit: an error naming ease_time.
+  f.ease_time = 3.5;
+  const Result<Timeline> bad = build_timeline(51.0, s, t, f);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().location.to_string(), "option timing.ease_time");
+}
+
+TEST(Timeline, KeyTimesUnderMaxAccelStartAndStopAtRest) {
+  TimingOptions o;
+  o.max_accel = 50.0;
+  const Timeline tl = build_timeline(30.0, {0.0, 10.0, 30.0}, {0.0, 2.0, 5.0}, o).value();
+  EXPECT_EQ(tl.speed_at(0.0), 0.0);
+  EXPECT_NEAR(tl.speed_at(5.0), 0.0, 1e-12);
+  EXPECT_LE(measure_by_differences(tl).max_accel, 50.0 * (1 + 1e-4));
+  o.max_accel = 1.0;  // Too low for these times: the key is named.
+  const Result<Timeline> bad = build_timeline(30.0, {0.0, 10.0, 30.0}, {0.0, 2.0, 5.0}, o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().location.to_string(), "key 1 time");
 }
 
 }  // namespace
