@@ -294,11 +294,11 @@ TEST(PropertiesOfTiming, EveryLimitGivenIsHonouredOrRejected) {
     }
     ASSERT_TRUE(plan.value().timeline.has_value());
     const Timeline& tl = *plan.value().timeline;
-    const double D = tl.duration(), L = plan.value().length;
+    const double D = tl.duration(), L = plan.value().length, t0 = tl.start_time();
     ASSERT_GT(D, 0.0);
     const double h = 1e-5 * D;
     for (int k = 0; k <= 10000; ++k) {
-      const double t = D * k / 10000;
+      const double t = t0 + D * k / 10000;
       const double v = tl.speed_at(t), a = tl.acceleration_at(t);
       ASSERT_GE(v, 0.0);
       if (o.max_speed) {
@@ -325,23 +325,23 @@ TEST(PropertiesOfTiming, EveryLimitGivenIsHonouredOrRejected) {
     const bool in = o.ease == TimingOptions::Ease::kIn || o.ease == TimingOptions::Ease::kInOut;
     const bool out = o.ease == TimingOptions::Ease::kOut || o.ease == TimingOptions::Ease::kInOut;
     if (in || o.max_accel) {
-      EXPECT_EQ(tl.speed_at(0.0), 0.0);
+      EXPECT_EQ(tl.speed_at(t0), 0.0);
     }
     if (out || o.max_accel) {
-      EXPECT_NEAR(tl.speed_at(D), 0.0, 1e-9 * L / D);
+      EXPECT_NEAR(tl.speed_at(t0 + D), 0.0, 1e-9 * L / D);
     }
     if (in) {
-      EXPECT_NEAR(tl.acceleration_at(0.0), 0.0, 1e-9 * L / (D * D));
+      EXPECT_NEAR(tl.acceleration_at(t0), 0.0, 1e-9 * L / (D * D));
     }
     if (out) {
-      EXPECT_NEAR(tl.acceleration_at(D), 0.0, 1e-9 * L / (D * D));
+      EXPECT_NEAR(tl.acceleration_at(t0 + D), 0.0, 1e-9 * L / (D * D));
     }
     if (mode == 3) {
       for (size_t i = 0; i < doc.keyframes.size(); ++i) {
         EXPECT_NEAR(tl.distance_at(*doc.keyframes[i].time), plan.value().keyframe_s[i], 1e-9 * L);
       }
     }
-    EXPECT_NEAR(tl.distance_at(D), L, 1e-9 * L);
+    EXPECT_NEAR(tl.distance_at(t0 + D), L, 1e-9 * L);
     ++honoured;
   }
   // Both outcomes occur often enough for the property to mean something (284 and 116 at this

@@ -20,7 +20,7 @@ Measured measure_by_differences(const Timeline& tl, int samples = 10000) {
   Measured m;
   const double D = tl.duration(), h = 1e-5 * D;
   for (int k = 1; k < samples; ++k) {
-    const double t = D * k / samples;
+    const double t = tl.start_time() + D * k / samples;
     bool near_boundary = false;
     for (const auto& p : tl.pieces())
       near_boundary = near_boundary || std::abs(t - p.t_start) < 2 * h;
@@ -286,6 +286,20 @@ TEST(Timeline, EaseWithKeyTimesHonoursTheRampAndHitsEveryKey) {
   const Result<Timeline> bad = build_timeline(51.0, s, t, f);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().location.to_string(), "option timing.ease_time");
+}
+
+TEST(Timeline, EasedKeyTimesKeepAbsoluteTimes) {
+  TimingOptions o;
+  o.ease = TimingOptions::Ease::kInOut;
+  o.ease_time = 1.0;
+  const Timeline tl = build_timeline(20.0, {0.0, 8.0, 20.0}, {2.0, 5.0, 9.0}, o).value();
+  EXPECT_EQ(tl.start_time(), 2.0);
+  EXPECT_NEAR(tl.end_time(), 9.0, 1e-15);
+  EXPECT_EQ(tl.pieces().front().t_start, 2.0);
+  EXPECT_EQ(tl.pieces().front().dt, 1.0);
+  EXPECT_EQ(tl.speed_at(2.0), 0.0);
+  EXPECT_NEAR(tl.distance_at(5.0), 8.0, 1e-12);
+  EXPECT_NEAR(tl.speed_at(9.0), 0.0, 1e-12);
 }
 
 TEST(Timeline, KeyTimesUnderMaxAccelStartAndStopAtRest) {
