@@ -11,18 +11,24 @@ namespace flightpath {
 struct ArcLengthOptions {
   /// Largest accepted error in s of any map query, relative to the total length L.
   double relative_tolerance = 1e-12;
-  /// Refinement rounds (each halves the intervals still above tolerance).
+  /// Most halvings (in the curve parameter) of a segment's first interval.
   int max_refinements = 48;
-  /// Ceres iterations per solve.
+  /// Ceres iterations per node.
   int max_solver_iterations = 50;
+  /// Worker threads (0: one per core, at most 8, for paths of 512 segments or more). The map
+  /// is the same, bit for bit, whatever the count.
+  int threads = 0;
 };
 
 /// What the build did and achieved.
 struct ArcLengthReport {
   int segments = 0;
   int intervals = 0;
-  int nodes_solved = 0;       ///< Inverse points solved with Ceres.
-  int solver_iterations = 0;  ///< Ceres iterations, summed over all solves.
+  int nodes_solved = 0;       ///< Inverse points solved, each a Ceres TinySolver problem.
+  int solver_iterations = 0;  ///< Ceres iterations, summed over the nodes.
+  int nodes_polished = 0;     ///< Nodes the solver left above tolerance, finished by bisection.
+  /// Halvings after a failed verification, the most along any interval's ancestry (pieces
+  /// halved before any solve are not counted).
   int refinement_rounds = 0;
   double max_error = 0.0;           ///< Largest measured |s(u(s)) - s|, world units.
   double max_relative_error = 0.0;  ///< max_error / L.
