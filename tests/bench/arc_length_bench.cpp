@@ -12,13 +12,14 @@ namespace {
 
 using flightpath::Vec3;
 
+// A random walk: uniform steps in [-1, 1]³.
 std::shared_ptr<const flightpath::Path> random_path(int segments, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> step(-1.0, 1.0);
   std::vector<flightpath::Keyframe> keys(static_cast<size_t>(segments) + 1);
   Vec3 p = Vec3::Zero();
   for (auto& k : keys) {
-    p += Vec3(step(rng), step(rng), step(rng)) * 3.0;
+    p += Vec3(step(rng), step(rng), step(rng));
     k.position = p;
   }
   flightpath::TangentOptions options;  // Centripetal Catmull–Rom.
@@ -74,25 +75,33 @@ void BM_Query_PositionAtDistanceRandom(benchmark::State& state) {
 BENCHMARK(BM_Query_PositionAtDistanceRandom);
 
 // Building the map: time and bytes per segment, for 10^3, 10^4, 10^5 segments of a random walk
-// (sharp turns where the speed nearly stops at the keys: the hard case).
+// (sharp turns where the speed nearly stops at the keys: the hard case), on all cores (threads
+// 0) and on one; the work counted as nodes solved and solver iterations.
+//   build/tests/bench/flightpath_bench --benchmark_filter=Build
 void BM_Build_ArcLengthMap(benchmark::State& state) {
   const auto path = random_path(static_cast<int>(state.range(0)), 3);
+  flightpath::ArcLengthOptions options;
+  options.threads = static_cast<int>(state.range(1));
   flightpath::ArcLengthReport report;
   for (auto _ : state) {
-    auto map = flightpath::build_arc_length_map(path, {}, &report);
+    auto map = flightpath::build_arc_length_map(path, options, &report);
     benchmark::DoNotOptimize(map.ok());
   }
-  state.counters["bytes_per_segment"] =
-      static_cast<double>(report.bytes) / static_cast<double>(report.segments);
-  state.counters["intervals_per_segment"] =
-      static_cast<double>(report.intervals) / static_cast<double>(report.segments);
+  const double segments = report.segments;
+  state.counters["bytes_per_segment"] = static_cast<double>(report.bytes) / segments;
+  state.counters["intervals_per_segment"] = report.intervals / segments;
+  state.counters["nodes_per_segment"] = report.nodes_solved / segments;
+  state.counters["iterations_per_node"] =
+      static_cast<double>(report.solver_iterations) / report.nodes_solved;
   state.counters["max_rel_error"] = report.max_relative_error;
-  state.counters["us_per_segment"] = report.seconds * 1e6 / static_cast<double>(report.segments);
+  state.counters["us_per_segment"] = report.seconds * 1e6 / segments;
 }
 BENCHMARK(BM_Build_ArcLengthMap)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
+    ->ArgNames({"segments", "threads"})
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({100000, 0})
+    ->Args({10000, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -5,21 +5,33 @@
 # and both tools' spacing error against an independent Gauss–Kronrod reference; then three.js
 # with arcLengthDivisions raised, and the divisions, time and memory it would need to match us.
 # Usage: tests/bench/e2e_threejs.sh [BUILD_DIR]   (needs tests/node: npm ci)
-# KEYS, SAMPLES, REPEAT and DIVISIONS change the run; CHECK=1 fails unless our spacing error is
-# below 1e-9 and below three.js's (CI runs a small one so that the benchmark cannot rot).
+# PATH_KIND=smooth (default: a smooth, wandering flight) or walk (a random walk, uniform steps
+# in [-1, 1]³: sharp turns everywhere, the hard case of the arc-length build). KEYS, SAMPLES,
+# REPEAT and DIVISIONS change the run; CHECK=1 fails unless our spacing error is below 1e-9 and
+# below three.js's (CI runs a small one so that the benchmark cannot rot).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
+kind=${PATH_KIND:-smooth}
 keys=${KEYS:-10000}
 n=${SAMPLES:-1000000}
 repeat=${REPEAT:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# A smooth, wandering 3D flight: keys along a Lissajous-like curve with a seeded jitter.
+# Both kinds from the same seeded generator (Park–Miller), written once for both tools.
+case $kind in
+  smooth)  # Keys along a Lissajous-like curve with a seeded jitter.
+    key='const a = i * 0.05;
+      k.push([100*Math.cos(a) + 20*Math.cos(3.1*a) + rnd(), 80*Math.sin(1.3*a) + rnd(),
+              10*Math.sin(0.7*a) + rnd()]);' ;;
+  walk)  # Each key a uniform step in [-1, 1]³ from the previous one.
+    key='p = p.map((x) => x + 2 * rnd()); k.push(p);' ;;
+  *) echo "e2e_threejs.sh: PATH_KIND must be smooth or walk, not '$kind'" >&2; exit 2 ;;
+esac
 node -e '
   let seed = 7; const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5;
-  const k = []; for (let i = 0; i < '"$keys"'; i++) { const a = i * 0.05;
-    k.push([100*Math.cos(a) + 20*Math.cos(3.1*a) + rnd(), 80*Math.sin(1.3*a) + rnd(), 10*Math.sin(0.7*a) + rnd()]); }
+  const k = []; let p = [0, 0, 0];
+  for (let i = 0; i < '"$keys"'; i++) { '"$key"' }
   process.stdout.write(JSON.stringify({keyframes: k, tangents: {strategy: "catmull-rom", alpha: 0.5}}));' > "$tmp/keys.json"
 measure() {  # appends "seconds peak_MiB" to the file $1 for the command that follows
   local log=$1
@@ -43,7 +55,7 @@ fp_err=$("$ref" "$tmp/keys.json" "$tmp/fp.json")
 th_err=$("$ref" "$tmp/keys.json" "$tmp/three.json")
 ar_err=$("$ref" "$tmp/keys.json" "$tmp/three_array.json")
 mb() { echo $(($(stat -c %s "$1") / 1000000)); }
-echo "keyframes $keys, samples $n, median of $repeat runs"
+echo "path $kind, keyframes $keys, samples $n, median of $repeat runs"
 printf "%-36s %9s %9s %12s %10s\n" tool seconds peak_MiB spacing_err output_MB
 printf "%-36s %9s %9s %12s %10s\n" flightpath "$fp_s" "$fp_mb" "$fp_err" "$(mb "$tmp/fp.json")"
 printf "%-36s %9s %9s %12s %10s\n" "three.js streamed (divisions 200)" "$st_s" "$st_mb" "$th_err" \

@@ -92,6 +92,16 @@ std::shared_ptr<const Path> keys_path(const std::vector<Vec3>& p,
   return std::make_shared<const Path>(build_path(keys, false, o).value());
 }
 
+// A random walk through `keys` keyframes, uniform steps in [-1, 1]³, centripetal Catmull–Rom:
+// sharp turns everywhere, where the speed nearly stops and t(s) behaves like a square root.
+std::shared_ptr<const Path> random_walk(int keys, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Vec3> p(static_cast<size_t>(keys));
+  Vec3 at = Vec3::Zero();
+  for (Vec3& x : p) x = at += test::random_points(rng, 1)[0];
+  return keys_path(p);
+}
+
 struct Case {
   const char* name;
   std::shared_ptr<const Path> path;
@@ -101,6 +111,7 @@ std::vector<Case> hard_cases() {
   std::mt19937_64 rng(51);
   std::vector<Case> cases;
   cases.push_back({"random catmull-rom", keys_path(test::random_points(rng, 12, 5.0))});
+  cases.push_back({"random walk", random_walk(200, 53)});
   // Near-cusp: the speed almost vanishes inside the segment (handles nearly cancel).
   cases.push_back(
       {"near cusp", std::make_shared<const Path>(std::vector<BezierCurve>{BezierCurve(
@@ -200,6 +211,58 @@ TEST(ArcLengthMap, ConcurrentQueriesAgreeWithSerialOnes) {
   t2.join();
   EXPECT_EQ(a, serial);
   EXPECT_EQ(b, serial);
+}
+
+TEST(ArcLengthMap, SameMapBitForBitWhateverTheThreadCount) {
+  const auto path = random_walk(700, 54);
+  ArcLengthOptions options;
+  options.threads = 1;
+  ArcLengthReport one;
+  const ArcLengthMap reference = build_arc_length_map(path, options, &one).value();
+  for (int threads : {2, 3, 7}) {
+    options.threads = threads;
+    ArcLengthReport report;
+    const ArcLengthMap map = build_arc_length_map(path, options, &report).value();
+    ASSERT_EQ(map.intervals().size(), reference.intervals().size()) << threads;
+    EXPECT_EQ(map.length(), reference.length());
+    for (size_t k = 0; k < map.intervals().size(); ++k) {
+      const ArcLengthMap::Interval &a = map.intervals()[k], &b = reference.intervals()[k];
+      ASSERT_EQ(a.s_start, b.s_start) << threads << " " << k;
+      ASSERT_EQ(a.inv_half_width, b.inv_half_width) << threads << " " << k;
+      ASSERT_EQ(a.segment, b.segment) << threads << " " << k;
+      ASSERT_EQ(a.coefficients, b.coefficients) << threads << " " << k;
+    }
+    EXPECT_EQ(report.nodes_solved, one.nodes_solved);
+    EXPECT_EQ(report.solver_iterations, one.solver_iterations);
+  }
+}
+
+TEST(ArcLengthMap, RandomWalkSolvesEachNodeOnceFromCloseGuesses) {
+  // The work of the hard case, counted: pieces are split before their nodes are solved, so
+  // almost every solved node ends in the map (6 interior nodes an interval), and the solver
+  // starts from the speed series' forward interpolant, so that most nodes need no iteration.
+  ArcLengthReport report;
+  const ArcLengthMap map = build_arc_length_map(random_walk(500, 55), {}, &report).value();
+  EXPECT_GT(report.intervals, 4 * 499);  // Sharp turns: several intervals a segment.
+  EXPECT_GE(report.nodes_solved, 6 * report.intervals);
+  EXPECT_LE(report.nodes_solved, 6 * report.intervals * 102 / 100);
+  EXPECT_GT(report.solver_iterations, 0);
+  EXPECT_LE(report.solver_iterations, report.nodes_solved / 2);
+  EXPECT_EQ(report.nodes_polished, 0);
+  EXPECT_LE(report.max_relative_error, 1e-12);
+  EXPECT_LE(report.refinement_rounds, 2);
+  // The achieved error, against the independent reference at every interval's start and
+  // middle (in order, so that the reference distance accumulates).
+  double worst = 0.0, u_before = 0.0, s_reference = 0.0;
+  for (const ArcLengthMap::Interval& iv : map.intervals()) {
+    for (double f : {0.0, 0.5}) {
+      const double s = iv.s_start + f * 2.0 / iv.inv_half_width, u = map.parameter_at(s);
+      s_reference += reference_length(map.path(), u_before, u);
+      u_before = u;
+      worst = std::max(worst, std::abs(s_reference - s));
+    }
+  }
+  EXPECT_LE(worst, 1e-11 * map.length());
 }
 
 TEST(ArcLengthMap, PointPathHasLengthZero) {
