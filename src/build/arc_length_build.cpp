@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -474,16 +475,21 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     }
     const double tol_abs = std::max(options.relative_tolerance * total,
                                     8 * std::numeric_limits<double>::epsilon() * total);
-    // Segments are independent: split them between worker threads, then concatenate the
-    // workers' pieces (each in order of s).
-    const unsigned workers = options.threads > 0
-                                 ? static_cast<unsigned>(std::min(options.threads, std::max(n, 1)))
-                             : n >= 512 ? detail::worker_count()
-                                        : 1;
-    std::vector<RefineResult> results(workers);
-    detail::for_each_range(static_cast<size_t>(n), workers, [&](unsigned w, size_t lo, size_t hi) {
-      results[w] = refine(path, seg_len, static_cast<int>(lo), static_cast<int>(hi), total, tol_abs,
-                          options);
+    // Segments are independent: the workers take chunks of them in turn (a worker that gets
+    // more of a shared machine does more chunks), then the chunks' pieces are concatenated in
+    // order.
+    constexpr int kChunk = 64;
+    const int chunks = (n + kChunk - 1) / kChunk;
+    const unsigned workers =
+        options.threads > 0 ? static_cast<unsigned>(std::min(options.threads, std::max(chunks, 1)))
+        : n >= 512          ? detail::worker_count()
+                            : 1;
+    std::vector<RefineResult> results(static_cast<size_t>(chunks));
+    std::atomic<int> next_chunk{0};
+    detail::for_each_range(workers, workers, [&](unsigned, size_t, size_t) {
+      for (int k = next_chunk++; k < chunks; k = next_chunk++)
+        results[k] = refine(path, seg_len, k * kChunk, std::min(n, (k + 1) * kChunk), total,
+                            tol_abs, options);
     });
     size_t piece_count = 0;
     for (const RefineResult& r : results) {
