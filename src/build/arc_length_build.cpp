@@ -72,6 +72,7 @@ struct Context {
   double quadrature_tolerance;
   const ArcLengthOptions& options;
   int nodes = 0, iterations = 0, polished = 0, rounds = 0;
+  double max_error = 0.0;
 };
 
 // Segment-local arc length at t, from a reference point (t_ref, s_ref) of the same segment.
@@ -326,11 +327,13 @@ std::array<Piece, 2> halves(const Piece& p, double s_mid, double integral_mid) {
   return {lo, hi};
 }
 
-// Builds and verifies the pieces of one segment, depth first, appending them to `done` in
-// order of s. A segment's pieces depend on that segment and the tolerance alone, so the map
-// does not depend on how the segments are split between threads.
+// Builds and verifies the pieces of one segment, depth first, appending them to `out` in order
+// of s as the map's intervals (`start`: the segment's distance from the path's start). A segment's
+// pieces depend on that segment and the tolerance alone, so the map does not depend on how the
+// segments are split between threads.
 void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>& series,
-                   std::vector<Piece>& stack, std::vector<Piece>& done) {
+                   std::vector<Piece>& stack, double start,
+                   std::vector<ArcLengthMap::Interval>& out) {
   const SegmentSpeed speed(c.path, seg);
   series.clear();
   stack.clear();
@@ -400,7 +403,13 @@ void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>&
     p.error = std::min(measure(c, speed, p), p.s_hi - p.s_lo);
     if (p.error <= c.tol_abs || !can_split) {
       c.rounds = std::max(c.rounds, p.rounds);
-      done.push_back(p);
+      c.max_error = std::max(c.max_error, p.error);
+      ArcLengthMap::Interval iv;
+      iv.s_start = start + p.s_lo;
+      iv.inv_half_width = 2.0 / (p.s_hi - p.s_lo);
+      iv.segment = seg;
+      iv.coefficients = coefficients_of(p);
+      out.push_back(iv);
       continue;
     }
     // The new boundary's distance: from the series, or a quadrature from the nearest node
@@ -422,29 +431,30 @@ void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>&
 }
 
 struct RefineResult {
-  std::vector<Piece> done;
-  std::vector<int> segment;  // Of each piece.
+  std::vector<ArcLengthMap::Interval> intervals;
   int nodes = 0, iterations = 0, polished = 0, rounds = 0;
+  double max_error = 0.0;
   std::string error;  // An exception's message (exceptions do not cross threads).
 };
 
-// Builds the pieces of segments [lo, hi).
-RefineResult refine(const Path& path, const std::vector<double>& seg_len, int lo, int hi,
-                    double total, double tol_abs, const ArcLengthOptions& options) {
+// Builds the intervals of segments [lo, hi).
+RefineResult refine(const Path& path, const std::vector<double>& seg_len,
+                    const std::vector<double>& seg_start, int lo, int hi, double total,
+                    double tol_abs, const ArcLengthOptions& options) {
   RefineResult out;
   try {
     Context c{path, total, tol_abs, 1e-4 * tol_abs, options};
     std::vector<SpeedSeries> series;
     std::vector<Piece> stack;
-    for (int i = lo; i < hi; ++i) {
-      if (!(seg_len[i] > 0.0)) continue;
-      build_segment(c, i, seg_len[i], series, stack, out.done);
-      out.segment.resize(out.done.size(), i);
-    }
+    out.intervals.reserve(static_cast<size_t>(hi - lo) * 8);  // About a random walk's.
+    for (int i = lo; i < hi; ++i)
+      if (seg_len[i] > 0.0)
+        build_segment(c, i, seg_len[i], series, stack, seg_start[i], out.intervals);
     out.nodes = c.nodes;
     out.iterations = c.iterations;
     out.polished = c.polished;
     out.rounds = c.rounds;
+    out.max_error = c.max_error;
   } catch (const std::exception& e) {
     out.error = e.what();
   }
@@ -476,7 +486,7 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     const double tol_abs = std::max(options.relative_tolerance * total,
                                     8 * std::numeric_limits<double>::epsilon() * total);
     // Segments are independent: the workers take chunks of them in turn (a worker that gets
-    // more of a shared machine does more chunks), then the chunks' pieces are concatenated in
+    // more of a shared machine does more chunks), then the chunks' intervals are concatenated in
     // order.
     constexpr int kChunk = 64;
     const int chunks = (n + kChunk - 1) / kChunk;
@@ -488,32 +498,23 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     std::atomic<int> next_chunk{0};
     detail::for_each_range(workers, workers, [&](unsigned, size_t, size_t) {
       for (int k = next_chunk++; k < chunks; k = next_chunk++)
-        results[k] = refine(path, seg_len, k * kChunk, std::min(n, (k + 1) * kChunk), total,
-                            tol_abs, options);
+        results[k] = refine(path, seg_len, seg_start, k * kChunk, std::min(n, (k + 1) * kChunk),
+                            total, tol_abs, options);
     });
-    size_t piece_count = 0;
+    size_t count = 0;
     for (const RefineResult& r : results) {
       if (!r.error.empty()) throw std::runtime_error(r.error);
       rep.nodes_solved += r.nodes;
       rep.solver_iterations += r.iterations;
       rep.nodes_polished += r.polished;
       rep.refinement_rounds = std::max(rep.refinement_rounds, r.rounds);
-      piece_count += r.done.size();
+      rep.max_error = std::max(rep.max_error, r.max_error);
+      count += r.intervals.size();
     }
     std::vector<ArcLengthMap::Interval> intervals;
-    intervals.reserve(piece_count);
-    for (const RefineResult& r : results) {
-      for (size_t k = 0; k < r.done.size(); ++k) {
-        const Piece& p = r.done[k];
-        rep.max_error = std::max(rep.max_error, p.error);
-        ArcLengthMap::Interval iv;
-        iv.s_start = seg_start[r.segment[k]] + p.s_lo;
-        iv.inv_half_width = 2.0 / (p.s_hi - p.s_lo);
-        iv.segment = r.segment[k];
-        iv.coefficients = coefficients_of(p);
-        intervals.push_back(iv);
-      }
-    }
+    intervals.reserve(count);
+    for (const RefineResult& r : results)
+      intervals.insert(intervals.end(), r.intervals.begin(), r.intervals.end());
     rep.intervals = static_cast<int>(intervals.size());
     rep.max_relative_error = total > 0 ? rep.max_error / total : 0.0;
     ArcLengthMap map(std::move(path_ptr), total, std::move(intervals));
