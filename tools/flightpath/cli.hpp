@@ -7,7 +7,7 @@
 
 namespace flightpath {
 
-/// Exit codes (DESIGN.md "Command-line tool").
+/// Exit codes (README "Commands").
 enum ExitCode : int {
   kExitOk = 0,
   kExitInternal = 1,

@@ -10,7 +10,7 @@
 
 namespace flightpath {
 
-/// How a path is timed (DESIGN.md `timing`). With keyframe times these are only limits and the
+/// How a path is timed (the document's `timing`). With keyframe times these are only limits and the
 /// easing of the end key intervals.
 struct TimingOptions {
   std::optional<double> speed;     ///< Cruise speed, world units per second (> 0).

@@ -1,5 +1,5 @@
 // The input document (build half): keyframes or explicit segments or a surface, with the
-// options of DESIGN.md, read from JSON with every error reported as a value with its JSON
+// options of the input format, read from JSON with every error reported as a value with its JSON
 // pointer.
 #pragma once
 

@@ -1,5 +1,5 @@
-// Writers for plans and surfaces (build half): the JSON output document of DESIGN.md, streamed,
-// with shortest round-trip numbers; OOGL (Geomview) and Wavefront OBJ for surfaces.
+// Writers for plans and surfaces (build half): the JSON output document (README "Output"),
+// streamed, with shortest round-trip numbers; OOGL (Geomview) and Wavefront OBJ for surfaces.
 #pragma once
 
 #include <iosfwd>
@@ -16,7 +16,7 @@ struct WriteOptions {
   int precision = 0;  ///< Significant digits; 0 writes the shortest round-trip form.
 };
 
-/// The output document {"flightpath": 1, ...} (DESIGN.md "Output document"). Samples are
+/// The output document {"flightpath": 1, ...} (README "Output"). Samples are
 /// streamed in chunks; no document tree is held in memory.
 void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
                      std::ostream& out);
