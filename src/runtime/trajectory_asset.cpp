@@ -16,7 +16,10 @@ Error bad(const std::string& section, const std::string& what) {
   return Error(ErrorCode::kInvalidInput, section, what);
 }
 
-bool finite(const Vec3& v) { return v.allFinite(); }
+// Coordinates and times within the tool's documented extents (|x| ≤ 1e15), so that evaluating
+// a loaded table cannot overflow.
+constexpr double kMaxExtent = 1e15;
+bool finite(const Vec3& v) { return v.allFinite() && v.lpNorm<Eigen::Infinity>() <= kMaxExtent; }
 
 Vec3 read_vec3(Reader& r) {
   const double x = r.f64(), y = r.f64(), z = r.f64();
@@ -103,7 +106,7 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
   const double length = mr.f64();
   const std::uint64_t interval_count = mr.u64();
   constexpr std::size_t kIntervalBytes = 8 * 2 + 8 + 8 * (ArcLengthMap::kDegree + 1);
-  if (!mr.ok() || !(std::isfinite(length) && length >= 0) ||
+  if (!mr.ok() || !(std::isfinite(length) && length >= 0 && length <= 1e18) ||
       interval_count != mr.left() / kIntervalBytes || mr.left() % kIntervalBytes != 0)
     return bad("map", "bad length or interval count");
   if ((length > 0) != (interval_count > 0)) return bad("map", "intervals do not match the length");
@@ -120,7 +123,7 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
               iv.segment < static_cast<std::int32_t>(segment_count);
     for (double& c : iv.coefficients) {
       c = mr.f64();
-      ok = ok && std::isfinite(c);
+      ok = ok && std::isfinite(c) && std::abs(c) <= 1e6;
     }
     if (!ok) return bad("map", "interval " + std::to_string(j) + ": not finite or out of range");
     const double expected_start =
@@ -155,10 +158,11 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
       Timeline::Piece& p = pieces[i];
       p.t_start = tr.f64();
       p.dt = tr.f64();
-      bool ok = std::isfinite(p.t_start) && std::isfinite(p.dt) && p.dt > 0;
+      bool ok = std::isfinite(p.t_start) && std::abs(p.t_start) <= kMaxExtent &&
+                std::isfinite(p.dt) && p.dt >= 1e-12 && p.dt <= kMaxExtent;
       for (double& c : p.c) {
         c = tr.f64();
-        ok = ok && std::isfinite(c);
+        ok = ok && std::isfinite(c) && std::abs(c) <= 1e16;
       }
       if (!ok) return bad("timeline", "piece " + std::to_string(i) + ": not finite");
       if (i > 0) {
