@@ -1,5 +1,6 @@
 // The command-line tool, run in-process: commands, formats, exit codes, atomic output.
 #include "cli.hpp"
+#include "tool/cli_run.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,17 +16,8 @@
 namespace flightpath {
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun run(const std::vector<std::string>& args, const std::string& stdin_text = "") {
-  std::istringstream in(stdin_text);
-  std::ostringstream out, err;
-  const int code = run_cli(args, in, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::CliRun;
+using test::run;
 
 std::string example(const std::string& name) { return test::source_path("examples/" + name); }
 

@@ -25,23 +25,15 @@
 #include "flightpath/runtime/bezier_surface.hpp"
 #include "output_file.hpp"
 #include "test_util.hpp"
+#include "tool/cli_run.hpp"
 
 namespace flightpath {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-CliRun run(const std::vector<std::string>& args, const std::string& stdin_text = "") {
-  std::istringstream in(stdin_text);
-  std::ostringstream out, err;
-  const int code = run_cli(args, in, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::CliRun;
+using test::run;
 
 // One line on standard error, the documented prefix, and nothing on standard output.
 void expect_one_line_error(const CliRun& r, int code, const std::string& starts_with = "") {
