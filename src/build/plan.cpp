@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "detail/parallel.hpp"
+#include "flightpath/build/camera_build.hpp"
 #include "flightpath/build/frames.hpp"
 #include "flightpath/runtime/arc_length.hpp"
 
@@ -119,6 +120,14 @@ Result<Plan> build_plan(const Document& doc) {
     trajectory_keys[k] = {key_u[k], key_s[k], k < key_time.size() ? key_time[k] : 0.0};
   plan.trajectory = std::make_shared<const Trajectory>(
       std::move(map), std::move(timeline), std::move(frames).value(), std::move(trajectory_keys));
+  // The camera rig is built on the trajectory it rides.
+  Result<std::shared_ptr<const CameraTrack>> camera = build_camera_track(doc, *plan.trajectory);
+  if (!camera) return camera.error();
+  if (camera.value()) {
+    const Trajectory& tr = *plan.trajectory;
+    plan.trajectory = std::make_shared<const Trajectory>(
+        tr.shared_map(), tr.timeline(), tr.frames(), tr.keys(), std::move(camera).value());
+  }
   describe(&plan);
   return plan;
 }
@@ -273,12 +282,18 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
       out->acceleration[i] = state.acceleration;
     }
     if (framed) out->orientation[i] = state.orientation;
+    if (!out->aim.empty()) out->aim[i] = state.aim;
+    if (!out->fov.empty()) out->fov[i] = state.fov;
+    if (!out->focus_distance.empty()) out->focus_distance[i] = state.focus_distance;
   }
 }
 
 namespace {
 
-void resize_samples(Samples* out, size_t n, bool timed, bool framed) {
+void resize_samples(Samples* out, size_t n, bool timed, bool framed, const Trajectory& tr) {
+  out->aim.resize(tr.has_aim() ? n : 0);
+  out->fov.resize(tr.has_fov() ? n : 0);
+  out->focus_distance.resize(tr.has_focus() ? n : 0);
   out->u.resize(n);
   out->s.resize(n);
   out->position.resize(n);
@@ -295,7 +310,7 @@ void resize_samples(Samples* out, size_t n, bool timed, bool framed) {
 void PlanSampler::sample(size_t first, size_t last, Samples* out) const {
   last = std::min(last, count_);
   first = std::min(first, last);
-  resize_samples(out, last - first, timed(), framed());
+  resize_samples(out, last - first, timed(), framed(), *plan_->trajectory);
   fill(first, last, out, 0);
 }
 
@@ -306,7 +321,7 @@ Result<Samples> sample_plan(const Plan& plan, const SamplingOptions& sampling,
   const PlanSampler& sampler = made.value();
   const size_t n = sampler.size();
   Samples out;
-  resize_samples(&out, n, sampler.timed(), sampler.framed());
+  resize_samples(&out, n, sampler.timed(), sampler.framed(), *plan.trajectory);
   // Each sample is independent: large counts are split over worker threads.
   detail::for_each_range(n, n < (1u << 16) ? 1 : detail::worker_count(),
                          [&](unsigned, size_t lo, size_t hi) { sampler.fill(lo, hi, &out, lo); });

@@ -369,7 +369,9 @@ class Reader {
       case Check::kNone:
         return true;
       case Check::kKeyTimes:
-        return key_times(at);
+        return key_times(at, doc_->keyframes);
+      case Check::kTargetKeyTimes:
+        return key_times(at, doc_->camera.target->keyframes);
       case Check::kSharedEndPoints:
         return shared_end_points(at);
       case Check::kEqualRows:
@@ -394,8 +396,7 @@ class Reader {
     return true;
   }
 
-  bool key_times(const Place& at) {
-    const std::vector<Keyframe>& keys = doc_->keyframes;
+  bool key_times(const Place& at, const std::vector<Keyframe>& keys) {
     const bool any_time =
         std::any_of(keys.begin(), keys.end(), [](const Keyframe& k) { return k.time.has_value(); });
     if (!any_time) return true;

@@ -21,15 +21,31 @@ Ref<T> in(S Document::*section, T S::*member) {
   return [section, member](Document& d, const Indices&) -> T& { return (d.*section).*member; };
 }
 
+// A section reached through a function (the camera target's own tangents and timing).
+template <class S>
+using Section = std::function<S&(Document&)>;
+
+template <class S, class T>
+Ref<T> in(Section<S> section, T S::*member) {
+  return [section, member](Document& d, const Indices&) -> T& { return section(d).*member; };
+}
+
 template <class T>
 Ref<T> top(T Document::*member) {
   return [member](Document& d, const Indices&) -> T& { return d.*member; };
 }
 
+using Keys = std::function<std::vector<Keyframe>&(Document&)>;
+
 template <class T>
-Ref<T> key(T Keyframe::*member) {
-  return [member](Document& d, const Indices& ix) -> T& { return d.keyframes[ix.back()].*member; };
+Ref<T> key(
+    T Keyframe::*member,
+    Keys keys = [](Document& d) -> std::vector<Keyframe>& { return d.keyframes; }) {
+  return
+      [member, keys](Document& d, const Indices& ix) -> T& { return keys(d)[ix.back()].*member; };
 }
+
+std::vector<Keyframe>& target_keys(Document& d) { return d.camera.target->keyframes; }
 
 void put(double& f, const Value& v) { f = std::get<double>(v); }
 void put(std::optional<double>& f, const Value& v) { f = std::get<double>(v); }
@@ -137,8 +153,42 @@ Node choice(std::string expectation, std::vector<Node> alternatives) {
 
 // ---- the table --------------------------------------------------------------------------------
 
-Node keyframes_node() {
-  auto kb = [](double Keyframe::*field, const char* doc) {
+// The field of view in degrees, strictly between 0 and 180.
+Node fov_node(Ref<std::optional<double>> ref, const char* doc) {
+  Node n = number(std::move(ref)).above(0).at_most(180).in_unit("degrees").describe(doc);
+  n.max_exclusive = true;
+  return n;
+}
+
+// The camera's members of a keyframe: what it looks at and its lens there.
+std::vector<Member> camera_key_members() {
+  Node look_at = vec3(key(&Keyframe::look_at))
+                     .describe(
+                         "What the camera looks at when it passes the key; between keys "
+                         "the aim points follow a curve of their own, made by the same "
+                         "tangent strategy. Every key has one or none has.");
+  Node fov = fov_node(key(&Keyframe::fov),
+                      "The vertical field of view at the key; interpolated in time between the "
+                      "keys that set one, without overshoot.");
+  Node focal = number(key(&Keyframe::focal_length))
+                   .above(0)
+                   .in_unit("millimetres")
+                   .describe("The focal length at the key, with camera.sensor; instead of fov.");
+  Node focus = number(key(&Keyframe::focus_distance))
+                   .above(0)
+                   .in_unit("world units")
+                   .describe(
+                       "The focus distance at the key; interpolated in time between the "
+                       "keys that set one, without overshoot.");
+  return {member("look_at", look_at), member("fov", fov), member("focal_length", focal),
+          member("focus_distance", focus)};
+}
+
+Node keyframes_node(
+    Keys keys_of = [](Document& d) -> std::vector<Keyframe>& { return d.keyframes; },
+    bool camera_keys = true) {
+  auto key = [keys_of](auto member) { return io_detail::key(member, keys_of); };
+  auto kb = [key](double Keyframe::*field, const char* doc) {
     return number(key(field)).between(-1, 1).defaults_to("0").describe(doc);
   };
   const Node position = vec3(key(&Keyframe::position)).describe("Where the path passes the key.");
@@ -166,18 +216,26 @@ Node keyframes_node() {
              kb(&Keyframe::continuity, "Kochanek–Bartels continuity (non-zero makes a corner).")),
       member("bias", kb(&Keyframe::bias, "Kochanek–Bartels bias (-1 early, 1 late).")),
   });
+  if (camera_keys) {
+    for (Member& m : camera_key_members()) keyframe.members.push_back(std::move(m));
+    keyframe.conflicts = {{{"fov"}, {"focal_length"}, "the field of view"}};
+  }
   Node keys = array(choice("a keyframe object or a position [x, y, z]",
                            {Node(position).describe("A key given by its position alone."),
                             keyframe.describe("A key with its options.")}),
-                    "keyframe", "keyframes", [](Document& d, const Indices&, const Value& v) {
+                    "keyframe", "keyframes",
+                    camera_keys ? Store([](Document& d, const Indices&, const Value& v) {
                       d.kind = DocumentKind::kKeyframes;
                       d.keyframes.resize(std::get<Count>(v).n);
-                    });
+                    })
+                                : Store([keys_of](Document& d, const Indices&, const Value& v) {
+                                    keys_of(d).resize(std::get<Count>(v).n);
+                                  }));
   keys.min_items = 1;
   keys.limit = Limit::kKeyframes;
   keys.expectation = "an array of keyframes";
-  keys.check = Check::kKeyTimes;
-  keys.def = "keyframes";
+  keys.check = camera_keys ? Check::kKeyTimes : Check::kTargetKeyTimes;
+  keys.def = camera_keys ? "keyframes" : "target_keyframes";
   return keys.describe("The keys the path passes through, in order.");
 }
 
@@ -240,27 +298,29 @@ Node surface_node() {
   return surface.describe("A Bézier surface patch, tessellated.");
 }
 
-Node tangents_node() {
+Node tangents_node(Section<TangentOptions> section = [](Document& d) -> TangentOptions& {
+  return d.tangents;
+}) {
   std::vector<std::pair<std::string, TangentStrategy>> strategies;
   for (TangentStrategy s : all_strategies()) strategies.emplace_back(strategy_name(s), s);
-  const Node strategy = enumeration(strategies, in(&Document::tangents, &TangentOptions::strategy))
+  const Node strategy = enumeration(strategies, in(section, &TangentOptions::strategy))
                             .defaults_to("\"catmull-rom\"")
                             .describe("How the handles at each key are chosen.");
   Node options = object({
       member("strategy", strategy),
-      member("scale", number(in(&Document::tangents, &TangentOptions::scale))
+      member("scale", number(in(section, &TangentOptions::scale))
                           .between(0, 1000)
                           .defaults_to("1")
                           .describe("Handle length multiplier for naive, cross, bisect and "
                                     "bisect-limited.")),
-      member("alpha", number(in(&Document::tangents, &TangentOptions::alpha))
+      member("alpha", number(in(section, &TangentOptions::alpha))
                           .between(0, 1)
                           .defaults_to("0.5")
                           .describe("Knot exponent of catmull-rom and natural: 0 uniform, 0.5 "
                                     "centripetal, 1 chordal.")),
       member("ends", enumeration<EndCondition>(
                          {{"natural", EndCondition::kNatural}, {"clamped", EndCondition::kClamped}},
-                         in(&Document::tangents, &TangentOptions::ends))
+                         in(section, &TangentOptions::ends))
                          .defaults_to("\"natural\"")
                          .describe("End keys of an open path: zero curvature (natural) or a "
                                    "zero-length handle (clamped).")),
@@ -303,9 +363,11 @@ Node sampling_node() {
   return sampling.describe("Where the samples are placed.");
 }
 
-Node timing_node() {
+Node timing_node(
+    Section<TimingOptions> section = [](Document& d) -> TimingOptions& { return d.timing; },
+    Store given = [](Document& d, const Indices&, const Value&) { d.timed = true; }) {
   using Ease = TimingOptions::Ease;
-  const auto ref = [](auto field) { return in(&Document::timing, field); };
+  const auto ref = [section](auto field) { return in(section, field); };
   const auto positive = [](Node n, const char* unit, const char* doc) {
     return n.above(0).in_unit(unit).describe(doc);
   };
@@ -337,7 +399,7 @@ Node timing_node() {
           member("max_accel", positive(number(ref(&TimingOptions::max_accel)),
                                        "world units per second²", "Acceleration limit.")),
       },
-      [](Document& d, const Indices&, const Value&) { d.timed = true; });
+      std::move(given));
   timing.conflicts = {{{"speed"}, {"duration"}, "the speed"}};
   return timing.describe("How the path is timed; without it samples carry no time.");
 }
@@ -379,6 +441,82 @@ Node frames_node() {
   return frames.describe("Orientation along the path.");
 }
 
+Node target_node() {
+  const auto tangents = [](Document& d) -> TangentOptions& { return d.camera.target->tangents; };
+  const auto timing = [](Document& d) -> TimingOptions& { return d.camera.target->timing; };
+  Node target = object(
+      {
+          member("keyframes", keyframes_node(target_keys, /*camera_keys=*/false),
+                 /*required=*/true),
+          member("closed", boolean(Ref<bool>([](Document& d, const Indices&) -> bool& {
+                             return d.camera.target->closed;
+                           }))
+                               .defaults_to("false")
+                               .describe("The target's last key joins back to its first.")),
+          member("tangents", tangents_node(tangents)),
+          member("timing",
+                 timing_node(timing, [](Document& d, const Indices&,
+                                        const Value&) { d.camera.target->timed = true; })),
+      },
+      [](Document& d, const Indices&, const Value&) { d.camera.target.emplace(); });
+  target.conflicts = {
+      {{"keyframes", "*", "time"}, {"timing", "duration"}, "the keyframe times"},
+      {{"keyframes", "*", "time"}, {"timing", "speed"}, "the keyframe times"},
+  };
+  return target.describe(
+      "A path of its own for the camera to look at, at the same time t: keyframes with their own "
+      "times or timing (without either, the camera's timing block); clamped at its ends.");
+}
+
+Node camera_node() {
+  const auto ref = [](auto field) { return in(&Document::camera, field); };
+  Node focus_number = number(ref(&CameraSpec::focus_distance))
+                          .above(0)
+                          .in_unit("world units")
+                          .describe("The focus distance all along.");
+  Node focus_auto = enumeration<bool>({{"auto", true}}, ref(&CameraSpec::focus_auto))
+                        .describe("Focus on the aim point: the distance from the camera to it.");
+  focus_auto.load = {};
+  Node camera = object(
+      {
+          member("look_at", vec3(ref(&CameraSpec::look_at))
+                                .describe("A fixed point the camera looks at all along.")),
+          member("target", target_node()),
+          member("look_ahead",
+                 number(ref(&CameraSpec::look_ahead))
+                     .above(0)
+                     .in_unit("seconds")
+                     .describe("Look at where the camera itself will be this much later "
+                               "(clamped at the end of the path); needs timing.")),
+          member("fov", fov_node(ref(&CameraSpec::fov), "The vertical field of view all along.")),
+          member("focal_length", number(ref(&CameraSpec::focal_length))
+                                     .above(0)
+                                     .in_unit("millimetres")
+                                     .describe("The focal length all along, with sensor; "
+                                               "instead of fov.")),
+          member("sensor", number(ref(&CameraSpec::sensor))
+                               .above(0)
+                               .in_unit("millimetres")
+                               .defaults_to("24")
+                               .describe("The sensor height focal lengths are taken with: "
+                                         "fov = 2·atan(sensor / (2·focal_length)).")),
+          member("focus_distance", choice("a number or \"auto\"", {focus_number, focus_auto})
+                                       .describe("The focus distance all along, or \"auto\".")),
+      },
+      [](Document& d, const Indices&, const Value&) { d.camera.given = true; });
+  camera.conflicts = {
+      {{"look_at"}, {"target"}, "the fixed aim point"},
+      {{"look_at"}, {"look_ahead"}, "the fixed aim point"},
+      {{"target"}, {"look_ahead"}, "the target"},
+      {{"fov"}, {"focal_length"}, "the field of view"},
+  };
+  return camera.describe(
+      "The camera rig: where it looks (a fixed point, per-key look_at points, a target path or a "
+      "look-ahead) and its lens (field of view or focal length, focus distance). When it aims, "
+      "the orientation has local -Z toward the aim point and +Y as close to frames.up as it "
+      "can be, plus key roll.");
+}
+
 Node make_document_node() {
   const Node keyframes = keyframes_node();
   Node document = object({
@@ -392,16 +530,27 @@ Node make_document_node() {
       member("timing", timing_node()),
       member("frames", frames_node()),
       member("sampling", sampling_node()),
+      member("camera", camera_node()),
   });
   document.exactly_one_of = {"keyframes", "segments", "surface"};
   document.exclusions = {
-      {{"surface", "closed", "tangents", "timing", "frames", "sampling"},
+      {{"surface", "closed", "tangents", "timing", "frames", "sampling", "camera"},
        "not used by a surface document"},
       {{"segments", "tangents"}, "not used with explicit \"segments\" (their handles are given)"},
   };
   document.conflicts = {
       {{"keyframes", "*", "time"}, {"timing", "duration"}, "the keyframe times"},
       {{"keyframes", "*", "time"}, {"timing", "speed"}, "the keyframe times"},
+      {{"keyframes", "*", "look_at"}, {"camera", "look_at"}, "the keys' aim points"},
+      {{"keyframes", "*", "look_at"}, {"camera", "target"}, "the keys' aim points"},
+      {{"keyframes", "*", "look_at"}, {"camera", "look_ahead"}, "the keys' aim points"},
+      {{"keyframes", "*", "fov"}, {"camera", "fov"}, "the keys' fields of view"},
+      {{"keyframes", "*", "fov"}, {"camera", "focal_length"}, "the keys' fields of view"},
+      {{"keyframes", "*", "focal_length"}, {"camera", "fov"}, "the keys' focal lengths"},
+      {{"keyframes", "*", "focal_length"}, {"camera", "focal_length"}, "the keys' focal lengths"},
+      {{"keyframes", "*", "focus_distance"},
+       {"camera", "focus_distance"},
+       "the keys' focus distances"},
   };
   return choice("an object or an array of positions",
                 {Node(keyframes).describe("A bare array of keyframes."),
@@ -419,6 +568,7 @@ const Node& document_node() {
 const char* check_description(Check check) {
   switch (check) {
     case Check::kKeyTimes:
+    case Check::kTargetKeyTimes:
       return "keyframe times are given for every key or for none, strictly increasing";
     case Check::kSharedEndPoints:
       return "consecutive segments share their end points";

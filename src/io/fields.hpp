@@ -36,6 +36,7 @@ enum class Limit { kNone, kSamples, kKeyframes, kSurfaceResolution };
 enum class Check {
   kNone,
   kKeyTimes,           ///< Keyframe times: all or none, strictly increasing.
+  kTargetKeyTimes,     ///< The same for the camera target's keyframes.
   kSharedEndPoints,    ///< Consecutive segments share their end points.
   kEqualRows,          ///< Surface rows all as long as row 0.
   kSurfaceResolution,  ///< Not a check: the default resolution, 10 per degree.

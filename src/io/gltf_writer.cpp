@@ -89,7 +89,7 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
                {"bufferViews", json::array()}};
   BufferBuilder buf;
   // Animation samples: strictly increasing times (a repeated time is written once).
-  std::vector<float> times, translations, rotations;
+  std::vector<float> times, translations, rotations, aims, yfovs;
   float last = -1.0f;
   for (size_t k = 0; k < samples.size(); ++k) {
     const float t = static_cast<float>(samples.time.empty() ? samples.s[k] : samples.time[k]);
@@ -104,6 +104,11 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
       rotations.insert(rotations.end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
                                          static_cast<float>(q.z()), static_cast<float>(q.w())});
     }
+    if (!samples.aim.empty()) {
+      const Vec3 a = to_y_up(samples.aim[k]);
+      for (int i = 0; i < 3; ++i) aims.push_back(static_cast<float>(a[i]));
+    }
+    if (!samples.fov.empty()) yfovs.push_back(static_cast<float>(samples.fov[k] * M_PI / 180.0));
   }
   std::vector<float> line;
   for (const Vec3& p0 : samples.position) {
@@ -129,8 +134,17 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
   nodes.push_back({{"name", "flightpath camera"}, {"camera", 0}});
   nodes.push_back({{"name", "path"}, {"mesh", 0}});
   nodes.push_back({{"name", "keyframes"}, {"mesh", 1}});
-  gltf["cameras"] = {{{"type", "perspective"},
-                      {"perspective", {{"yfov", 0.8}, {"znear", 0.01}, {"zfar", 10000.0}}}}};
+  // The camera's aim point, a node of its own animated with the camera (a viewer can show it).
+  const bool aimed = !aims.empty();
+  if (aimed) nodes.push_back({{"name", "flightpath aim"}});
+  gltf["cameras"] = {
+      {{"type", "perspective"},
+       {"perspective",
+        {{"yfov", yfovs.empty() ? 0.8 : yfovs[0]}, {"znear", 0.01}, {"zfar", 10000.0}}}}};
+  // An animated field of view goes through KHR_animation_pointer: used, not required, so a
+  // reader without it still plays the position and rotation (with the first yfov).
+  const bool zoom = yfovs.size() >= 2 && times.size() >= 2;
+  if (zoom) gltf["extensionsUsed"] = {"KHR_animation_pointer"};
   if (times.size() >= 2) {
     const int time_acc = buf.add(gltf, std::move(times), 1, "SCALAR", true);
     const int tr_acc = buf.add(gltf, std::move(translations), 3, "VEC3", false);
@@ -141,16 +155,33 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
       samplers.push_back({{"input", time_acc}, {"output", rot_acc}, {"interpolation", "LINEAR"}});
       channels.push_back({{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}});
     }
+    if (aimed) {
+      const int aim_acc = buf.add(gltf, std::move(aims), 3, "VEC3", false);
+      samplers.push_back({{"input", time_acc}, {"output", aim_acc}, {"interpolation", "LINEAR"}});
+      channels.push_back(
+          {{"sampler", samplers.size() - 1}, {"target", {{"node", 3}, {"path", "translation"}}}});
+    }
+    if (zoom) {
+      const int fov_acc = buf.add(gltf, std::move(yfovs), 1, "SCALAR", false);
+      samplers.push_back({{"input", time_acc}, {"output", fov_acc}, {"interpolation", "LINEAR"}});
+      channels.push_back(
+          {{"sampler", samplers.size() - 1},
+           {"target",
+            {{"path", "pointer"},
+             {"extensions",
+              {{"KHR_animation_pointer", {{"pointer", "/cameras/0/perspective/yfov"}}}}}}}});
+    }
     gltf["animations"] = {{{"name", "flight"}, {"samplers", samplers}, {"channels", channels}}};
   } else if (!translations.empty()) {
     // A static camera (a zero-length path, or one sample time): placed and turned once.
     nodes[0]["translation"] = {translations[0], translations[1], translations[2]};
     if (!rotations.empty())
       nodes[0]["rotation"] = {rotations[0], rotations[1], rotations[2], rotations[3]};
+    if (aimed) nodes[3]["translation"] = {aims[0], aims[1], aims[2]};
   }
   gltf["nodes"] = nodes;
   gltf["meshes"] = meshes;
-  gltf["scenes"] = {{{"nodes", {0, 1, 2}}}};
+  gltf["scenes"] = {{{"nodes", aimed ? json{0, 1, 2, 3} : json{0, 1, 2}}}};
   std::vector<std::uint8_t>& bytes = buf.bytes();
   while (bytes.size() % 4) bytes.push_back(0);
   if (!binary) {

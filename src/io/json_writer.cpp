@@ -51,11 +51,11 @@ class ChunkedWriter {
   std::string buf_;
 };
 
-// One row at a time into a stack buffer (at most 16 numbers and 150 characters of names).
+// One row at a time into a stack buffer (at most 24 numbers and 250 characters of names).
 // Rows [first, last) of `samples`; `index` is the first row's place in the whole array.
 void format_samples(const Samples& samples, size_t first, size_t last, int precision,
                     std::string& buf, size_t index) {
-  char row[16 * kMaxNumberChars + 256];
+  char row[24 * kMaxNumberChars + 384];
   const auto vec = [precision](char* p, const Vec3& v) {
     *p++ = '[';
     p = put_number(p, v.x(), precision);
@@ -97,6 +97,10 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
       p = put_number(p, q.w(), precision);
       *p++ = ']';
     }
+    if (k < samples.aim.size()) p = vec(put(p, ",\"aim\":"), samples.aim[k]);
+    if (k < samples.fov.size()) p = put_number(put(p, ",\"fov\":"), samples.fov[k], precision);
+    if (k < samples.focus_distance.size())
+      p = put_number(put(p, ",\"focus_distance\":"), samples.focus_distance[k], precision);
     *p++ = '}';
     buf.append(row, static_cast<size_t>(p - row));
   }

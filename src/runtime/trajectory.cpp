@@ -10,11 +10,13 @@ namespace flightpath {
 Trajectory::Trajectory() : Trajectory(std::make_shared<const ArcLengthMap>(), {}, {}, {}) {}
 
 Trajectory::Trajectory(std::shared_ptr<const ArcLengthMap> map, Timeline timeline,
-                       FrameTrack frames, std::vector<Key> keys)
+                       FrameTrack frames, std::vector<Key> keys,
+                       std::shared_ptr<const CameraTrack> camera)
     : map_(map ? std::move(map) : std::make_shared<const ArcLengthMap>()),
       timeline_(std::move(timeline)),
       frames_(std::move(frames)),
-      keys_(std::move(keys)) {}
+      keys_(std::move(keys)),
+      camera_(std::move(camera)) {}
 
 int Trajectory::key_interval_at_distance(double s) const noexcept {
   if (keys_.size() < 2) return 0;
@@ -72,6 +74,7 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
   } else {
     out->key_interval = 0;
   }
+  if (camera_) camera_->apply(out, &cursor->camera);
 }
 
 void Trajectory::fill_state_at_time(double t, Cursor* cursor, TrajectoryState* out) const noexcept {
@@ -99,9 +102,19 @@ void Trajectory::pose_at_time(double t, Cursor* cursor, Vec3* position,
   double local;
   path.locate(u, &segment, &local);
   *position = path.position_on(segment, local);
-  if (orientation)
+  if (orientation && has_aim()) {
+    TrajectoryState state;
+    state.u = u;
+    state.s = s;
+    state.time =
+        timed() ? (std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time())) : 0.0;
+    state.position = *position;
+    camera_->apply(&state, &cursor->camera);
+    *orientation = state.orientation;
+  } else if (orientation) {
     *orientation =
         frames_.orientation(s, *position, path.tangent_on(segment, local), &cursor->node);
+  }
   if (speed) *speed = v;
 }
 
@@ -124,6 +137,7 @@ Vec3 Trajectory::position_at_time(double t) const noexcept {
 }
 
 Eigen::Quaterniond Trajectory::orientation_at_distance(double s) const noexcept {
+  if (has_aim()) return state_at_distance(s).orientation;
   s = std::isnan(s) ? 0.0 : std::clamp(s, 0.0, length());
   const double u = map_->parameter_at(s);
   int segment;
@@ -133,6 +147,7 @@ Eigen::Quaterniond Trajectory::orientation_at_distance(double s) const noexcept 
 }
 
 Eigen::Quaterniond Trajectory::orientation_at_time(double t) const noexcept {
+  if (has_aim()) return state_at_time(t).orientation;
   return orientation_at_distance(timeline_.distance_at(t));
 }
 

@@ -437,6 +437,8 @@ TEST(Document, TheTablesDefaultsAreTheOptionStructsDefaults) {
     }
     Document fresh;
     fresh.keyframes.resize(1);
+    fresh.camera.target.emplace();
+    fresh.camera.target->keyframes.resize(1);
     EXPECT_EQ(show(n.load(fresh, {0})), show(want)) << at;
     ++defaults;
   });

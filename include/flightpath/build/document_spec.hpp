@@ -30,6 +30,30 @@ struct SurfaceSpec {
   int resolution_i = 0, resolution_j = 0;  ///< Output grid RI×RJ (each ≥ 2).
 };
 
+/// The keyframes a camera looks at (`camera.target`): a path of its own, with its own timing,
+/// looked at at the camera's time t.
+struct TargetSpec {
+  std::vector<Keyframe> keyframes;
+  bool closed = false;
+  TangentOptions tangents;
+  bool timed = false;  ///< A `timing` block was given.
+  TimingOptions timing;
+};
+
+/// The camera rig (`camera`): where it aims and its lens. Per-key aim points and lens values sit
+/// on the keyframes (Keyframe::look_at, fov, focal_length, focus_distance).
+struct CameraSpec {
+  bool given = false;                    ///< A `camera` block was given.
+  std::optional<Vec3> look_at;           ///< A fixed aim point.
+  std::optional<TargetSpec> target;      ///< A path to look at, at the same time.
+  std::optional<double> look_ahead;      ///< Seconds: look where the camera will be then.
+  std::optional<double> fov;             ///< Vertical field of view, degrees, all along.
+  std::optional<double> focal_length;    ///< Millimetres, all along.
+  double sensor = 24.0;                  ///< Sensor height, millimetres.
+  std::optional<double> focus_distance;  ///< World units, all along.
+  bool focus_auto = false;               ///< Focus on the aim point.
+};
+
 /// What a document describes.
 enum class DocumentKind { kKeyframes, kSegments, kSurface };
 
@@ -45,6 +69,7 @@ struct Document {
   TimingOptions timing;
   FrameOptions frames;
   SurfaceSpec surface;  ///< kSurface.
+  CameraSpec camera;
 };
 
 }  // namespace flightpath

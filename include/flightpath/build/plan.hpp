@@ -58,6 +58,10 @@ class PlanSampler {
   bool timed() const noexcept { return plan_ && plan_->timeline.has_value(); }
   /// Whether samples carry orientations.
   bool framed() const noexcept { return plan_ && plan_->trajectory->has_frames(); }
+  /// Whether samples carry the camera's aim point, field of view, focus distance.
+  bool aimed() const noexcept { return plan_ && plan_->trajectory->has_aim(); }
+  bool has_fov() const noexcept { return plan_ && plan_->trajectory->has_fov(); }
+  bool has_focus() const noexcept { return plan_ && plan_->trajectory->has_focus(); }
   /// Samples [first, last) into `out` (resized; `time`, `speed` and `acceleration` when the
   /// plan is timed, `orientation` with frames). Thread-safe: distinct threads may sample
   /// distinct ranges.

@@ -22,6 +22,11 @@ struct Keyframe {
   std::optional<Vec3> tangent_in;   ///< Incoming Hermite derivative (overrides tangent).
   std::optional<Vec3> tangent_out;  ///< Outgoing Hermite derivative (overrides tangent).
   double tension = 0.0, continuity = 0.0, bias = 0.0;  ///< Kochanek–Bartels parameters.
+  // Camera keys (build/camera_build.hpp): what the camera looks at and its lens at this key.
+  std::optional<Vec3> look_at;           ///< The aim point at this key.
+  std::optional<double> fov;             ///< Vertical field of view, degrees.
+  std::optional<double> focal_length;    ///< Millimetres, with the camera's sensor height.
+  std::optional<double> focus_distance;  ///< World units.
 };
 
 enum class TangentStrategy {

@@ -23,6 +23,10 @@ struct Samples {
   std::vector<double> speed;         ///< World units per second (with time).
   std::vector<double> acceleration;  ///< World units per second² (with time).
   std::vector<Eigen::Quaterniond> orientation;  ///< Unit [x, y, z, w] (empty without frames).
+  // The camera rig's (empty when the trajectory's camera track does not set them).
+  std::vector<Vec3> aim;               ///< The point looked at.
+  std::vector<double> fov;             ///< Vertical field of view, degrees.
+  std::vector<double> focus_distance;  ///< World units.
 
   std::size_t size() const noexcept { return u.size(); }
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "flightpath/runtime/arc_length.hpp"
+#include "flightpath/runtime/camera_track.hpp"
 #include "flightpath/runtime/frame_track.hpp"
 #include "flightpath/runtime/span.hpp"
 #include "flightpath/runtime/timeline.hpp"
@@ -30,6 +31,10 @@ struct TrajectoryState {
   /// Local −Z along the tangent, local +Y the frame's up; identity without frames.
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   int key_interval = 0;  ///< i with key i at or before s and key i + 1 after it.
+  // With a camera track (Trajectory::camera()); zero without one, or where it sets none.
+  Vec3 aim = Vec3::Zero();      ///< The point the camera looks at (local −Z points to it).
+  double fov = 0.0;             ///< Vertical field of view, degrees.
+  double focus_distance = 0.0;  ///< World units.
 };
 
 /// A built or loaded trajectory. Immutable; every query is const, noexcept, allocation-free and
@@ -45,8 +50,9 @@ class Trajectory {
   Trajectory();
   /// Assembles a trajectory (for the builder and the asset loader). `map` must not be null;
   /// `timeline` empty means untimed; `frames` empty means no frames; `keys` sorted by s.
+  /// `camera` null means no camera rig: the frames alone orient it.
   Trajectory(std::shared_ptr<const ArcLengthMap> map, Timeline timeline, FrameTrack frames,
-             std::vector<Key> keys);
+             std::vector<Key> keys, std::shared_ptr<const CameraTrack> camera = nullptr);
 
   const Path& path() const noexcept { return map_->path(); }
   const ArcLengthMap& map() const noexcept { return *map_; }
@@ -55,7 +61,13 @@ class Trajectory {
   const FrameTrack& frames() const noexcept { return frames_; }
   const std::vector<Key>& keys() const noexcept { return keys_; }
   bool timed() const noexcept { return !timeline_.empty(); }
-  bool has_frames() const noexcept { return !frames_.empty(); }
+  /// Orientations are answered: a frame track, or a camera track that aims.
+  bool has_frames() const noexcept { return !frames_.empty() || (camera_ && camera_->aims()); }
+  /// The camera rig; null without one.
+  const std::shared_ptr<const CameraTrack>& camera() const noexcept { return camera_; }
+  bool has_aim() const noexcept { return camera_ && camera_->aims(); }
+  bool has_fov() const noexcept { return camera_ && camera_->has_fov(); }
+  bool has_focus() const noexcept { return camera_ && camera_->has_focus(); }
   double length() const noexcept { return map_->length(); }
   double start_time() const noexcept { return timeline_.start_time(); }
   double end_time() const noexcept { return timeline_.end_time(); }
@@ -75,7 +87,7 @@ class Trajectory {
 
   /// Search positions carried between sorted queries (a cursor); start from a default one.
   struct Cursor {
-    std::size_t interval = 0, node = 0, key = 0, piece = 0;
+    std::size_t interval = 0, node = 0, key = 0, piece = 0, camera = 0;
   };
   /// state_at_distance with a cursor: O(1) a query for sorted distances. With `with_time` the
   /// caller gives the time whose distance s is (no inverse is taken).
@@ -97,6 +109,7 @@ class Trajectory {
   Timeline timeline_;
   FrameTrack frames_;
   std::vector<Key> keys_;
+  std::shared_ptr<const CameraTrack> camera_;
 };
 
 /// A batch job over caller-owned spans (ozz style): states at each of `times` (or `distances`,
