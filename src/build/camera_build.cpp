@@ -316,9 +316,13 @@ Result<std::shared_ptr<const CameraTrack>> build_camera_track(const Document& do
         samples.push_back(probe.at(starts[k] + (starts[k + 1] - starts[k]) * i / 16.0));
   samples.push_back(probe.at(x1));
   const auto near = [&](const Probe::Sample& s) { return !(s.distance > p.near_radius); };
+  // The edges of the near regions are found to 1e-9 of the clock's range, so that a hold
+  // covers little more than where the aim point is at the camera.
+  const double edge = 1e-9 * std::max(1.0, x1 - x0);
   refine(probe, &samples, [&](std::size_t j) {
     const Probe::Sample &a = samples[j], &b = samples[j + 1];
-    return !near(a) && !near(b) && angle(a.direction, b.direction) > 0.02;
+    if (near(a) != near(b)) return b.x - a.x > edge;
+    return !near(a) && angle(a.direction, b.direction) > 0.02;
   });
 
   // Holds: every run of nodes within the radius, and every interval whose direction still

@@ -106,6 +106,46 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   EXPECT_TRUE(by_distance.validate() && by_distance.run());
   EXPECT_EQ(g_allocations.load() - trajectory_before, 0);
   EXPECT_TRUE(std::isfinite(sink));
+  // The camera rig's queries, for each aim source (and the lens channels), allocate nothing.
+  std::vector<Plan> rigs;
+  for (int source = 0; source < 4; ++source) {
+    Document cam = doc;
+    cam.camera.given = true;
+    cam.camera.focus_auto = true;
+    if (source == 0) cam.camera.look_at = Vec3(1, 2, 3);
+    if (source == 1)
+      for (Keyframe& k : cam.keyframes) k.look_at = k.position + Vec3(0, 0, -5);
+    if (source == 2) {
+      cam.camera.target.emplace();
+      cam.camera.target->keyframes = {keys[0], keys[4]};
+    }
+    if (source == 3) cam.camera.look_ahead = 0.5;
+    cam.keyframes[2].fov = 40;
+    cam.keyframes[5].focal_length = 50;
+    rigs.push_back(build_plan(cam).value());
+  }
+  const long camera_before = g_allocations.load();
+  for (const Plan& rig : rigs) {
+    const Trajectory& ct = *rig.trajectory;
+    Trajectory::Cursor cursor;
+    TrajectoryState st;
+    Vec3 position;
+    Eigen::Quaterniond q;
+    double speed;
+    for (int k = 0; k <= 100; ++k) {
+      const double t = ct.start_time() + ct.duration() * k / 100.0, ss = ct.length() * k / 100.0;
+      const TrajectoryState a = ct.state_at_time(t), b = ct.state_at_distance(ss);
+      sink += a.aim.x() + a.fov + a.focus_distance + b.orientation.w() +
+              ct.orientation_at_time(t).x() + ct.orientation_at_distance(ss).y();
+      ct.fill_state_at_time(t, &cursor, &st);
+      ct.pose_at_time(t, &cursor, &position, &q, &speed);
+      sink += st.aim.y() + q.z() + ct.camera()->parts().fov.at(t);
+    }
+    by_time.trajectory = &ct;
+    EXPECT_TRUE(by_time.run());
+  }
+  EXPECT_EQ(g_allocations.load() - camera_before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
   // The counter works: building does allocate.
   const long build_before = g_allocations.load();
   (void)build_arc_length_map(path);
