@@ -91,8 +91,12 @@ add_test(NAME engine_playback_matches_the_tool
           $<TARGET_FILE:flightpath_tool> $<TARGET_FILE:engine_playback> ${PROJECT_SOURCE_DIR})
 add_test(NAME gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
-# Both need tests/node/node_modules (npm ci); without it they report themselves skipped.
-set_tests_properties(schema_agrees_with_reader gltf_validates PROPERTIES SKIP_RETURN_CODE 77)
+# The camera rig played by three.js (GLTFLoader, KHR_animation_pointer plugin, AnimationMixer).
+add_test(NAME camera_gltf_plays_in_threejs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_threejs_test.sh $<TARGET_FILE:flightpath_tool> ${PROJECT_SOURCE_DIR})
+# They need tests/node/node_modules (npm ci); without it they report themselves skipped.
+set_tests_properties(schema_agrees_with_reader gltf_validates camera_gltf_plays_in_threejs
+  PROPERTIES SKIP_RETURN_CODE 77)
 
 # The fuzz targets as ordinary tests (no libFuzzer): every example, every bad document and every
 # kept finding (tests/fuzz/regressions/) goes through the same checks as under the fuzzer.

@@ -7,7 +7,8 @@ src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 files=()
-for ex in camera_timed drone_loop_banked camera_flythrough seed_piecewise_2 closed_loop; do
+for ex in camera_timed drone_loop_banked camera_flythrough seed_piecewise_2 closed_loop \
+    camera_orbit_lookat camera_flythrough_lookahead camera_target_follow; do
   "$tool" plan "$src/examples/$ex.json" --format gltf -o "$tmp/$ex.gltf"
   "$tool" plan "$src/examples/$ex.json" --format glb -o "$tmp/$ex.glb"
   files+=("$tmp/$ex.gltf" "$tmp/$ex.glb")

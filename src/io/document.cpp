@@ -35,8 +35,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t ca
   return row[b.size()];
 }
 
-// The closest of `names` to `text` when it is within 2 edits: a likely typo.
+// The closest of `names` to `text` when it is within 2 edits: a likely typo. A name that `text`
+// (3 characters or more) begins is an abbreviation, likelier than any typo ("pos": "position").
 std::string_view closest(std::string_view text, const std::vector<std::string_view>& names) {
+  if (text.size() >= 3)
+    for (std::string_view name : names)
+      if (name.size() > text.size() && name.substr(0, text.size()) == text) return name;
   std::string_view best;
   std::size_t best_distance = 3;
   for (std::string_view name : names) {

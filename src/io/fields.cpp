@@ -541,16 +541,18 @@ Node make_document_node() {
   document.conflicts = {
       {{"keyframes", "*", "time"}, {"timing", "duration"}, "the keyframe times"},
       {{"keyframes", "*", "time"}, {"timing", "speed"}, "the keyframe times"},
-      {{"keyframes", "*", "look_at"}, {"camera", "look_at"}, "the keys' aim points"},
-      {{"keyframes", "*", "look_at"}, {"camera", "target"}, "the keys' aim points"},
-      {{"keyframes", "*", "look_at"}, {"camera", "look_ahead"}, "the keys' aim points"},
-      {{"keyframes", "*", "fov"}, {"camera", "fov"}, "the keys' fields of view"},
-      {{"keyframes", "*", "fov"}, {"camera", "focal_length"}, "the keys' fields of view"},
-      {{"keyframes", "*", "focal_length"}, {"camera", "fov"}, "the keys' focal lengths"},
-      {{"keyframes", "*", "focal_length"}, {"camera", "focal_length"}, "the keys' focal lengths"},
-      {{"keyframes", "*", "focus_distance"},
-       {"camera", "focus_distance"},
-       "the keys' focus distances"},
+      // The camera's side first: it is found in O(1), so a document without a camera block
+      // pays nothing per key for these.
+      {{"camera", "look_at"}, {"keyframes", "*", "look_at"}, "the camera's fixed aim point"},
+      {{"camera", "target"}, {"keyframes", "*", "look_at"}, "the camera's target"},
+      {{"camera", "look_ahead"}, {"keyframes", "*", "look_at"}, "the camera's look-ahead"},
+      {{"camera", "fov"}, {"keyframes", "*", "fov"}, "the camera's field of view"},
+      {{"camera", "fov"}, {"keyframes", "*", "focal_length"}, "the camera's field of view"},
+      {{"camera", "focal_length"}, {"keyframes", "*", "fov"}, "the camera's focal length"},
+      {{"camera", "focal_length"}, {"keyframes", "*", "focal_length"}, "the camera's focal length"},
+      {{"camera", "focus_distance"},
+       {"keyframes", "*", "focus_distance"},
+       "the camera's focus distance"},
   };
   return choice("an object or an array of positions",
                 {Node(keyframes).describe("A bare array of keyframes."),

@@ -448,7 +448,8 @@ TEST(Document, TheTablesDefaultsAreTheOptionStructsDefaults) {
 TEST(Document, ReadingWorkIsLinearInTheNumberOfKeyframes) {
   // Twice the keyframe objects, twice the work, to the value: parsing visits each JSON value
   // once and the reader each value a bounded number of times (once more for the conflict
-  // search over the key times). Counted, not timed.
+  // search over the key times, and each key once for its fov/focal_length conflict). Counted,
+  // not timed.
   const auto work = [](int n) {
     std::string text = "{\"keyframes\": [";
     for (int i = 0; i < n; ++i)
@@ -464,7 +465,7 @@ TEST(Document, ReadingWorkIsLinearInTheNumberOfKeyframes) {
   EXPECT_EQ(large.parsed, 5u * 400000u + 4u);
   const double per_key_small = static_cast<double>(small.checked) / 200000.0;
   const double per_key_large = static_cast<double>(large.checked) / 400000.0;
-  EXPECT_LE(per_key_small, 6.0);
+  EXPECT_LE(per_key_small, 7.0);
   EXPECT_NEAR(per_key_large, per_key_small, 1e-4);
 }
 

@@ -375,9 +375,8 @@ TEST(Cli, ValidateChecksOnly) {
   const CliRun bad = run({"validate", "-"}, R"({"keyframes": [{"pos": [0,0,0]}]})");
   EXPECT_EQ(bad.code, 3);
   EXPECT_EQ(bad.err,
-            "flightpath: error: /keyframes/0/pos: unknown key \"pos\"; expected one of "
-            "\"position\" \"time\" \"roll\" \"tangent\" \"tangent_in\" \"tangent_out\" "
-            "\"tension\" \"continuity\" \"bias\"\n");
+            "flightpath: error: /keyframes/0/pos: unknown key \"pos\" (did you mean "
+            "\"position\"?)\n");
 }
 
 }  // namespace
