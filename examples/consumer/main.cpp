@@ -17,11 +17,12 @@ int main() {
     std::puts(locate(plan.error(), doc).to_string().c_str());
     return 1;
   }
-  const flightpath::Trajectory& tr = *plan.value().trajectory;   // immutable, thread-safe
+  const flightpath::Trajectory& tr = plan.value().trajectory();  // immutable, thread-safe
   const flightpath::TrajectoryState st = tr.state_at_time(1.5);  // const noexcept
   std::printf("t=1.5 s: position (%.6f, %.6f, %.6f), speed %.3f\n", st.position.x(),
               st.position.y(), st.position.z(), st.speed);
-  const std::string bytes = flightpath::save_trajectory_asset({plan.value().trajectory, "", {}});
+  const std::string bytes =
+      flightpath::save_trajectory_asset({plan.value().shared_trajectory(), "", {}});
 
   // An engine's side: load and play with a job over caller-owned spans.
   auto asset = flightpath::load_trajectory_asset(flightpath::Span<const unsigned char>(

@@ -125,13 +125,14 @@ Result<bool> check_extents(const Document& doc) {
 long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexcept {
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter:
-      return plus(times(plan.path->segment_count(), std::max(1, sampling.per_segment)), 1);
+      return plus(times(plan.path().segment_count(), std::max(1, sampling.per_segment)), 1);
     case SamplingOptions::Mode::kArcLength:
-      if (sampling.spacing) return plus(saturate(std::floor(plan.length / *sampling.spacing)), 2);
+      if (sampling.spacing) return plus(saturate(std::floor(plan.length() / *sampling.spacing)), 2);
       return std::max(1LL, sampling.count.value_or(100));
     case SamplingOptions::Mode::kTime:
-      if (!plan.timeline) return 0;  // An error of its own (time sampling of an untimed path).
-      return plus(saturate(std::floor(plan.timeline->duration() * sampling.fps.value_or(30.0))), 2);
+      if (!plan.timed()) return 0;  // An error of its own (time sampling of an untimed path).
+      return plus(saturate(std::floor(plan.timeline().duration() * sampling.fps.value_or(30.0))),
+                  2);
   }
   return 0;
 }
@@ -203,7 +204,7 @@ Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) 
 
 Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling,
                              const WorkLimits& limits) {
-  const Path& path = *plan.path;
+  const Path& path = plan.path();
   int highest = 0, highest_segment = 0;
   for (int i = 0; i < path.segment_count(); ++i)
     if (path.segment(i).degree() > highest) highest = path.segment(i).degree(), highest_segment = i;

@@ -10,41 +10,36 @@
 #include "flightpath/runtime/arc_length.hpp"
 
 namespace flightpath {
-namespace {
+Plan::Plan() : Plan(std::make_shared<const Trajectory>(), {}, {}, {}, {}) {}
 
-// Fills the plan's views of its trajectory.
-void describe(Plan* plan) {
-  const Trajectory& tr = *plan->trajectory;
+Plan::Plan(std::shared_ptr<const Trajectory> trajectory, std::string strategy,
+           std::vector<double> keyframe_roll, FrameOptions frames, ArcLengthReport arc_length)
+    : trajectory_(std::move(trajectory)),
+      strategy_(std::move(strategy)),
+      frames_(frames),
+      arc_length_(arc_length) {
+  const Trajectory& tr = *trajectory_;
   const ArcLengthMap& map = tr.map();
-  plan->path = map.shared_path();
-  plan->length = map.length();
-  const int n = plan->path->segment_count();
-  plan->segment_start.assign(static_cast<size_t>(n), 0.0);
-  plan->segment_length.assign(static_cast<size_t>(n), 0.0);
-  for (int i = 0; i < n; ++i) {
-    plan->segment_start[static_cast<size_t>(i)] = map.distance_at(i);
-    const double end = i + 1 == n ? map.length() : map.distance_at(i + 1);
-    plan->segment_length[static_cast<size_t>(i)] =
-        end - plan->segment_start[static_cast<size_t>(i)];
+  const size_t n = static_cast<size_t>(tr.path().segment_count());
+  segment_start_.resize(n);
+  segment_length_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    segment_start_[i] = map.distance_at(static_cast<double>(i));
+    const double end = i + 1 == n ? map.length() : map.distance_at(static_cast<double>(i + 1));
+    segment_length_[i] = end - segment_start_[i];
   }
-  plan->keyframe_u.clear();
-  plan->keyframe_s.clear();
-  plan->keyframe_time.clear();
   for (const Trajectory::Key& k : tr.keys()) {
-    plan->keyframe_u.push_back(k.u);
-    plan->keyframe_s.push_back(k.s);
-    if (tr.timed()) plan->keyframe_time.push_back(k.time);
+    keyframe_u_.push_back(k.u);
+    keyframe_s_.push_back(k.s);
+    if (tr.timed()) keyframe_time_.push_back(k.time);
   }
-  if (tr.timed())
-    plan->timeline = tr.timeline();
-  else
-    plan->timeline.reset();
+  // Roll is per key or nothing: a table of another size is not this trajectory's.
+  if (keyframe_roll.size() == keyframe_u_.size()) keyframe_roll_ = std::move(keyframe_roll);
 }
 
-}  // namespace
-
 Result<Plan> build_plan(const Document& doc) {
-  Plan plan;
+  std::string strategy;
+  ArcLengthReport arc_length;
   if (doc.kind == DocumentKind::kSurface)
     return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
                      "a surface is tessellated, not planned");
@@ -61,9 +56,9 @@ Result<Plan> build_plan(const Document& doc) {
     Result<Path> built = build_path(doc.keyframes, doc.closed, doc.tangents);
     if (!built) return built.error();
     path = std::make_shared<const Path>(std::move(built).value());
-    plan.strategy = std::string(strategy_name(doc.tangents.strategy));
+    strategy = std::string(strategy_name(doc.tangents.strategy));
   }
-  Result<ArcLengthMap> built_map = build_arc_length_map(path, {}, &plan.arc_length);
+  Result<ArcLengthMap> built_map = build_arc_length_map(path, {}, &arc_length);
   if (!built_map) return built_map.error();
   auto map = std::make_shared<const ArcLengthMap>(std::move(built_map).value());
   const double L = map->length();
@@ -78,12 +73,12 @@ Result<Plan> build_plan(const Document& doc) {
     key_u.push_back(k);
     key_s.push_back(k < n ? map->distance_at(k) : L);
   }
+  std::vector<double> key_roll;
   bool any_roll = false;
   for (const Keyframe& k : doc.keyframes) any_roll = any_roll || k.roll != 0.0;
   if (any_roll && doc.kind == DocumentKind::kKeyframes)
     for (int k = 0; k < keys; ++k)
-      plan.keyframe_roll.push_back(
-          doc.keyframes[static_cast<size_t>(k) % doc.keyframes.size()].roll);
+      key_roll.push_back(doc.keyframes[static_cast<size_t>(k) % doc.keyframes.size()].roll);
 
   Timeline timeline;
   std::vector<double> key_time;
@@ -109,42 +104,38 @@ Result<Plan> build_plan(const Document& doc) {
     for (double s : key_s) key_time.push_back(timeline.time_at_distance(s));
   }
 
-  plan.frames = doc.frames;
-  Result<FrameTrack> frames =
-      build_frame_track(*map, timeline, key_s, plan.keyframe_roll, doc.frames);
+  Result<FrameTrack> frames = build_frame_track(*map, timeline, key_s, key_roll, doc.frames);
   if (!frames) return frames.error();
 
   std::vector<Trajectory::Key> trajectory_keys(static_cast<size_t>(keys));
   for (size_t k = 0; k < trajectory_keys.size(); ++k)
     trajectory_keys[k] = {key_u[k], key_s[k], k < key_time.size() ? key_time[k] : 0.0};
-  plan.trajectory = std::make_shared<const Trajectory>(
-      std::move(map), std::move(timeline), std::move(frames).value(), std::move(trajectory_keys));
-  describe(&plan);
-  return plan;
+  return Plan(
+      std::make_shared<const Trajectory>(std::move(map), std::move(timeline),
+                                         std::move(frames).value(), std::move(trajectory_keys)),
+      std::move(strategy), std::move(key_roll), doc.frames, arc_length);
 }
 
 Plan plan_from_trajectory(std::shared_ptr<const Trajectory> trajectory, std::string strategy) {
-  Plan plan;
-  plan.trajectory = trajectory ? std::move(trajectory) : std::make_shared<const Trajectory>();
-  plan.strategy = std::move(strategy);
-  switch (plan.trajectory->frames().mode()) {
+  if (!trajectory) trajectory = std::make_shared<const Trajectory>();
+  FrameOptions frames;
+  switch (trajectory->frames().mode()) {
     case FrameTrack::Mode::kFrenet:
-      plan.frames.mode = FrameOptions::Mode::kFrenet;
+      frames.mode = FrameOptions::Mode::kFrenet;
       break;
     case FrameTrack::Mode::kRmf:
-      plan.frames.mode = FrameOptions::Mode::kRmf;
+      frames.mode = FrameOptions::Mode::kRmf;
       break;
     case FrameTrack::Mode::kUp:
-      plan.frames.mode = FrameOptions::Mode::kUp;
+      frames.mode = FrameOptions::Mode::kUp;
       break;
     case FrameTrack::Mode::kBank:
-      plan.frames.mode = FrameOptions::Mode::kBank;
+      frames.mode = FrameOptions::Mode::kBank;
       break;
     case FrameTrack::Mode::kNone:
       break;
   }
-  describe(&plan);
-  return plan;
+  return Plan(std::move(trajectory), std::move(strategy), {}, frames, {});
 }
 
 Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& sampling,
@@ -152,13 +143,13 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
   PlanSampler out;
   out.plan_ = &plan;
   out.mode_ = sampling.mode;
-  if (report) *report = plan.arc_length;
+  if (report) *report = plan.arc_length();
   const auto too_many = [&](const char* option, const std::string& what) {
     return Error::at(
         ErrorCode::kLimitExceeded, Location::option(option),
         what + " gives more than the limit of " + std::to_string(max_samples) + " samples");
   };
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   switch (sampling.mode) {
     case SamplingOptions::Mode::kParameter: {
       out.per_segment_ = std::max(1, sampling.per_segment);
@@ -214,7 +205,7 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
 }
 
 void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const {
-  const Trajectory& tr = *plan_->trajectory;
+  const Trajectory& tr = plan_->trajectory();
   const Path& path = tr.path();
   const double length = tr.length();
   const bool timed = tr.timed(), framed = tr.has_frames();

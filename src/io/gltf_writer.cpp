@@ -112,8 +112,8 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
                 {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
   }
   std::vector<float> keys;
-  for (double u : plan.keyframe_u) {
-    const Vec3 p = to_y_up(plan.path->position(u));
+  for (double u : plan.keyframe_u()) {
+    const Vec3 p = to_y_up(plan.path().position(u));
     keys.insert(keys.end(),
                 {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
   }

@@ -105,36 +105,32 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
 void write_header(const Plan& plan, const WriteOptions& options, std::ostream& out) {
   ChunkedWriter w(out, options.precision);
   w.raw("{\"flightpath\":1");
-  if (!plan.strategy.empty()) w.raw(",\"strategy\":\"").raw(plan.strategy).raw("\"");
-  w.raw(plan.path->closed() ? ",\"closed\":true" : ",\"closed\":false");
-  w.raw(",\"length\":").num(plan.length);
-  if (plan.timeline)
+  if (!plan.strategy().empty()) w.raw(",\"strategy\":\"").raw(plan.strategy()).raw("\"");
+  w.raw(plan.path().closed() ? ",\"closed\":true" : ",\"closed\":false");
+  w.raw(",\"length\":").num(plan.length());
+  if (plan.timed())
     w.raw(",\"start_time\":")
-        .num(plan.timeline->start_time())
+        .num(plan.timeline().start_time())
         .raw(",\"duration\":")
-        .num(plan.timeline->duration());
+        .num(plan.timeline().duration());
   w.raw(",\n\"keyframes\":[");
-  for (size_t k = 0; k < plan.keyframe_u.size(); ++k) {
-    const double u = plan.keyframe_u[k];
-    const size_t seg = static_cast<size_t>(u);
-    const double s = seg < plan.segment_start.size() ? plan.segment_start[seg] : plan.length;
-    w.raw(k ? ",{\"u\":" : "{\"u\":").num(u).raw(",\"s\":").num(s);
-    if (k < plan.keyframe_time.size()) w.raw(",\"time\":").num(plan.keyframe_time[k]);
+  for (size_t k = 0; k < plan.keyframe_u().size(); ++k) {
+    w.raw(k ? ",{\"u\":" : "{\"u\":")
+        .num(plan.keyframe_u()[k])
+        .raw(",\"s\":")
+        .num(plan.keyframe_s()[k]);
+    if (k < plan.keyframe_time().size()) w.raw(",\"time\":").num(plan.keyframe_time()[k]);
     w.raw("}");
   }
   w.raw("],\n\"segments\":[");
-  for (int i = 0; i < plan.path->segment_count(); ++i) {
+  for (int i = 0; i < plan.path().segment_count(); ++i) {
     w.raw(i ? ",\n{\"points\":[" : "\n{\"points\":[");
-    const auto& pts = plan.path->segment(i).control_points();
+    const auto& pts = plan.path().segment(i).control_points();
     for (size_t k = 0; k < pts.size(); ++k) {
       if (k) w.raw(",");
       w.vec(pts[k]);
     }
-    // A hand-made Plan may lack the lengths build_plan fills in.
-    const size_t at = static_cast<size_t>(i);
-    const double length = at < plan.segment_length.size() ? plan.segment_length[at]
-                                                          : segment_arc_length(*plan.path, i);
-    w.raw("],\"length\":").num(length).raw("}");
+    w.raw("],\"length\":").num(plan.segment_length()[static_cast<size_t>(i)]).raw("}");
   }
   w.raw("],\n\"samples\":[");
 }
@@ -154,9 +150,9 @@ void write_plan_json(const Plan& plan, const Samples& samples, const WriteOption
 Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
                              const WriteOptions& options, std::ostream& out) {
   // The header holds every control point: check them before writing anything.
-  bool finite = std::isfinite(plan.length);
-  for (int i = 0; finite && i < plan.path->segment_count(); ++i)
-    for (const Vec3& p : plan.path->segment(i).control_points()) finite = finite && p.allFinite();
+  bool finite = std::isfinite(plan.length());
+  for (int i = 0; finite && i < plan.path().segment_count(); ++i)
+    for (const Vec3& p : plan.path().segment(i).control_points()) finite = finite && p.allFinite();
   if (!finite) return Error{ErrorCode::kInternal, "", "the path has a non-finite point (a bug)"};
   write_header(plan, options, out);
   Result<bool> rows = detail::write_sampled_rows(

@@ -104,7 +104,7 @@ void write_plan_oogl(const Plan& plan, const Samples& samples, std::ostream& out
     }
   }
   s += "0.6 0.6 0.6 1\n}\n";
-  const Path& path = *plan.path;
+  const Path& path = plan.path();
   size_t vertices = 0;
   for (int i = 0; i < path.segment_count(); ++i)
     vertices += path.segment(i).control_points().size();

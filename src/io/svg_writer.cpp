@@ -75,7 +75,7 @@ void square_range(double lo_a, double hi_a, double lo_b, double hi_b, Panel* p) 
 }  // namespace
 
 void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out) {
-  const Path& path = *plan.path;
+  const Path& path = plan.path();
   const int n = path.segment_count();
   // The curve itself: `per` points in every `stride`-th segment, about 65 536 in all.
   constexpr int kCurvePoints = 1 << 16;
@@ -90,7 +90,7 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
   for (int i = 0; i < n; ++i)
     for (const Vec3& c : path.segment(i).control_points()) box.extend(c);
   const bool handles = n <= 4096;
-  const size_t key_stride = std::max<size_t>(1, plan.keyframe_u.size() / 2048);
+  const size_t key_stride = std::max<size_t>(1, plan.keyframe_u().size() / 2048);
   std::string s =
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1100\" height=\"760\" viewBox=\"0 0 1100 "
       "760\" font-family=\"sans-serif\" font-size=\"12\">\n"
@@ -99,8 +99,8 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
       "font-size:10px}.axis{fill:#333}</style>\n"
       "<rect width=\"1100\" height=\"760\" fill=\"white\"/>\n";
   s += "<text x=\"20\" y=\"24\" font-size=\"16\">flightpath preview: " +
-       std::to_string(path.segment_count()) + " segments, length " + label(plan.length) +
-       (plan.timeline ? ", duration " + label(plan.timeline->duration()) + " s" : "") + ", " +
+       std::to_string(path.segment_count()) + " segments, length " + label(plan.length()) +
+       (plan.timed() ? ", duration " + label(plan.timeline().duration()) + " s" : "") + ", " +
        std::to_string(samples.size()) + " samples</text>\n";
   const int axes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
   const char* names[3] = {"top (x, y)", "front (x, z)", "side (y, z)"};
@@ -125,14 +125,14 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     for (size_t k = 0; k < samples.size(); k += stride)
       s += "<circle cx=\"" + fmt(p.px(samples.position[k][a])) + "\" cy=\"" +
            fmt(p.py(samples.position[k][b])) + "\" r=\"1.5\" fill=\"#d62728\"/>\n";
-    for (size_t k = 0; k < plan.keyframe_u.size(); k += key_stride) {
-      const Vec3 q = path.position(plan.keyframe_u[k]);
+    for (size_t k = 0; k < plan.keyframe_u().size(); k += key_stride) {
+      const Vec3 q = path.position(plan.keyframe_u()[k]);
       s += "<circle cx=\"" + fmt(p.px(q[a])) + "\" cy=\"" + fmt(p.py(q[b])) +
            "\" r=\"4\" fill=\"#2ca02c\" stroke=\"black\"/>\n";
     }
   }
   // Plots along s: speed (timed paths) and curvature.
-  const double L = std::max(plan.length, 1e-12);
+  const double L = std::max(plan.length(), 1e-12);
   for (int plot = 0; plot < 2; ++plot) {
     const bool speed = plot == 0;
     std::vector<std::pair<double, double>> pts;
@@ -145,7 +145,7 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
         for (int k = 0; k <= per; ++k) {
           const double t = k / static_cast<double>(per);
           pts.emplace_back(
-              plan.segment_start[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t),
+              plan.segment_start()[static_cast<size_t>(i)] + segment_arc_length(path, i, 0.0, t),
               path.curvature(i + t));
         }
     }

@@ -36,7 +36,7 @@ const flightpath::Plan& plan() {
 constexpr int kPoints = 1'000'000;
 
 void BM_Trajectory_PlainHornerPositions(benchmark::State& state) {
-  const flightpath::Path& path = plan().trajectory->path();
+  const flightpath::Path& path = plan().trajectory().path();
   std::vector<double> u(kPoints);
   for (int k = 0; k < kPoints; ++k) u[k] = path.u_max() * k / (kPoints - 1);
   std::vector<Vec3> out(kPoints);
@@ -51,7 +51,7 @@ BENCHMARK(BM_Trajectory_PlainHornerPositions)->Unit(benchmark::kMillisecond);
 
 // The batch job at 10^6 sorted times: position + orientation (+ speed), cursors walking.
 void run_job(benchmark::State& state, bool with_speed) {
-  const flightpath::Trajectory& tr = *plan().trajectory;
+  const flightpath::Trajectory& tr = plan().trajectory();
   std::vector<double> times(kPoints);
   for (int k = 0; k < kPoints; ++k) times[k] = tr.start_time() + tr.duration() * k / (kPoints - 1);
   std::vector<Vec3> positions(kPoints);
@@ -81,7 +81,7 @@ BENCHMARK(BM_Trajectory_JobPositionOrientationSpeedSortedTimes)->Unit(benchmark:
 
 // One call per random time, as an engine asking for one object's state each frame.
 void BM_Trajectory_StateAtRandomTime(benchmark::State& state) {
-  const flightpath::Trajectory& tr = *plan().trajectory;
+  const flightpath::Trajectory& tr = plan().trajectory();
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> t(tr.start_time(), tr.end_time());
   std::vector<double> times(4096);

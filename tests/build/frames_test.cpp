@@ -209,8 +209,8 @@ TEST(FrameTrack, EveryModeIsContinuousUnderRefinement) {
         Document doc = climb(closed, mode);
         if (roll) doc.keyframes[2].roll = 30, doc.keyframes[0].roll = -20;
         const Plan plan = build_plan(doc).value();
-        const double coarse = largest_up_step(*plan.trajectory, 2000);
-        const double fine = largest_up_step(*plan.trajectory, 20000);
+        const double coarse = largest_up_step(plan.trajectory(), 2000);
+        const double fine = largest_up_step(plan.trajectory(), 20000);
         EXPECT_LT(fine, coarse / 5)
             << "closed " << closed << " mode " << static_cast<int>(mode) << " roll " << roll;
         EXPECT_LT(coarse, 0.05);
@@ -226,7 +226,7 @@ TEST(FrameTrack, BankRollRateStaysWithinItsLimit) {
       read_document(R"([[0,0,0],[10,0,0],[10,10,0],[20,10,0],[20,0,0]])", "z").value().keyframes;
   doc.timing.speed = 8;
   const Plan plan = build_plan(doc).value();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   const double rate = doc.frames.max_roll_rate_degrees * M_PI / 180;
   const int n = 40000;
   double prev_roll = 0, prev_time = 0, worst = 0, peak = 0;
@@ -363,12 +363,12 @@ TEST(FrameTrack, RandomClosedLoopsClose) {
                                         FrameOptions::Mode::kBank, FrameOptions::Mode::kFrenet};
     doc.frames.mode = modes[trial % 4];
     const Plan plan = build_plan(doc).value();
-    const Trajectory& tr = *plan.trajectory;
+    const Trajectory& tr = plan.trajectory();
     const Quat a = tr.state_at_distance(0).orientation,
                b = tr.state_at_distance(tr.length()).orientation;
     EXPECT_LT(a.angularDistance(b), 1e-9) << trial;
     FrameTrackReport report;
-    build_frame_track(tr.map(), tr.timeline(), plan.keyframe_s, plan.keyframe_roll, doc.frames,
+    build_frame_track(tr.map(), tr.timeline(), plan.keyframe_s(), plan.keyframe_roll(), doc.frames,
                       &report);
     EXPECT_LE(std::abs(report.seam_twist), M_PI) << trial;
   }
@@ -382,7 +382,7 @@ TEST(FrameTrack, KeyRollIsPeriodicOnClosedPaths) {
                      "loop")
                      .value();
   const Plan plan = build_plan(doc).value();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   const double coarse = largest_up_step(tr, 2000), fine = largest_up_step(tr, 20000);
   EXPECT_LT(fine, coarse / 5);
   // Just before the seam the roll is already close to key 0's 40°.

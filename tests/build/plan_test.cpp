@@ -79,12 +79,12 @@ TEST(PlanSampler, ParameterSamplingMatchesTheRuntimeSampler) {
   doc.sampling.per_segment = 7;
   const Plan plan = build_plan(doc).value();
   const PlanSampler sampler = make_plan_sampler(plan, doc.sampling, 1'000'000).value();
-  Samples reference = sample_by_parameter(*plan.path, 7);
+  Samples reference = sample_by_parameter(plan.path(), 7);
   // The trajectory takes s from the arc-length map (to 1e-12 of L), the runtime sampler from
   // quadrature; everything else is the same evaluation.
   Samples streamed = in_ranges(sampler);
   for (size_t k = 0; k < reference.size(); ++k) {
-    ASSERT_NEAR(streamed.s[k], reference.s[k], 1e-12 * plan.length) << k;
+    ASSERT_NEAR(streamed.s[k], reference.s[k], 1e-12 * plan.length()) << k;
     reference.s[k] = streamed.s[k];
   }
   expect_same(streamed, reference);
@@ -100,8 +100,8 @@ TEST(PlanSampler, ArcLengthCountMatchesFillAtDistancesAndSpacingEndsAtTheLength)
   ASSERT_NE(sampler.map(), nullptr);
   Samples reference;
   for (long long k = 0; k < *doc.sampling.count; ++k)
-    reference.s.push_back(plan.length * static_cast<double>(k) / 100'000.0);
-  reference.s.back() = plan.length;
+    reference.s.push_back(plan.length() * static_cast<double>(k) / 100'000.0);
+  reference.s.back() = plan.length();
   fill_samples_at_distances(*sampler.map(), &reference);
   expect_same(in_ranges(sampler), reference);
   expect_same(sample_plan(plan, doc.sampling, 1'000'000).value(), reference);
@@ -110,9 +110,9 @@ TEST(PlanSampler, ArcLengthCountMatchesFillAtDistancesAndSpacingEndsAtTheLength)
   doc.sampling.spacing = 0.37;
   const PlanSampler spaced = make_plan_sampler(plan, doc.sampling, 1'000'000).value();
   const Samples s = in_ranges(spaced);
-  ASSERT_EQ(s.size(), static_cast<size_t>(std::floor(plan.length / 0.37)) + 2);
+  ASSERT_EQ(s.size(), static_cast<size_t>(std::floor(plan.length() / 0.37)) + 2);
   for (size_t k = 0; k + 1 < s.size(); ++k) EXPECT_EQ(s.s[k], static_cast<double>(k) * 0.37);
-  EXPECT_EQ(s.s.back(), plan.length);
+  EXPECT_EQ(s.s.back(), plan.length());
 }
 
 TEST(PlanSampler, TimeSamplingFollowsTheTimeline) {
@@ -121,8 +121,8 @@ TEST(PlanSampler, TimeSamplingFollowsTheTimeline) {
   doc.sampling.mode = SamplingOptions::Mode::kTime;
   doc.sampling.fps = 24;
   const Plan plan = build_plan(doc).value();
-  ASSERT_TRUE(plan.timeline);
-  const Timeline& tl = *plan.timeline;
+  ASSERT_TRUE(plan.timed());
+  const Timeline& tl = plan.timeline();
   const PlanSampler sampler = make_plan_sampler(plan, doc.sampling, 1'000'000).value();
   EXPECT_TRUE(sampler.timed());
   const Samples s = in_ranges(sampler);
@@ -135,7 +135,7 @@ TEST(PlanSampler, TimeSamplingFollowsTheTimeline) {
     EXPECT_EQ(s.s[k], tl.distance_at(s.time[k]));
     EXPECT_EQ(s.speed[k], tl.speed_at(s.time[k]));
     EXPECT_EQ(s.acceleration[k], tl.acceleration_at(s.time[k]));
-    EXPECT_NEAR(sampler.map()->distance_at(s.u[k]), s.s[k], 1e-9 * plan.length);
+    EXPECT_NEAR(sampler.map()->distance_at(s.u[k]), s.s[k], 1e-9 * plan.length());
   }
   expect_same(s, sample_plan(plan, doc.sampling, 1'000'000).value());
 }

@@ -70,13 +70,13 @@ TEST_P(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     Result<Plan> plan = build_plan(doc);
     ASSERT_TRUE(plan.ok()) << plan.error().to_string();
-    const Path& path = *plan.value().path;
+    const Path& path = plan.value().path();
     // Keys interpolated (relative to the scale).
     double scale = 0;
     for (const Keyframe& k : doc.keyframes)
       scale = std::max(scale, k.position.cwiseAbs().maxCoeff());
-    for (size_t i = 0; i < plan.value().keyframe_u.size(); ++i)
-      EXPECT_LE((path.position(plan.value().keyframe_u[i]) -
+    for (size_t i = 0; i < plan.value().keyframe_u().size(); ++i)
+      EXPECT_LE((path.position(plan.value().keyframe_u()[i]) -
                  doc.keyframes[i % doc.keyframes.size()].position)
                     .norm(),
                 1e-12 * std::max(scale, 1e-300));
@@ -142,8 +142,8 @@ TEST_P(Properties, RandomKeyframeSetsGiveFiniteMonotoneInterpolatingOutput) {
         // No sign jumps: the orientation is a continuous function of s, so a query just
         // before each sample gives nearly the same quaternion, in the same hemisphere.
         if (s.s[k] > 0) {
-          const double before = std::max(0.0, s.s[k] - 1e-7 * plan.value().length);
-          const Eigen::Quaterniond q = plan.value().trajectory->orientation_at_distance(before);
+          const double before = std::max(0.0, s.s[k] - 1e-7 * plan.value().length());
+          const Eigen::Quaterniond q = plan.value().trajectory().orientation_at_distance(before);
           if (q.angularDistance(s.orientation[k]) < 1e-3) {  // Not a hairpin's reversal.
             EXPECT_GT(q.coeffs().dot(s.orientation[k].coeffs()), 0.0) << k;
           }
@@ -292,9 +292,9 @@ TEST(PropertiesOfTiming, EveryLimitGivenIsHonouredOrRejected) {
       ++rejected;
       continue;
     }
-    ASSERT_TRUE(plan.value().timeline.has_value());
-    const Timeline& tl = *plan.value().timeline;
-    const double D = tl.duration(), L = plan.value().length, t0 = tl.start_time();
+    ASSERT_TRUE(plan.value().timed());
+    const Timeline& tl = plan.value().timeline();
+    const double D = tl.duration(), L = plan.value().length(), t0 = tl.start_time();
     ASSERT_GT(D, 0.0);
     const double h = 1e-5 * D;
     for (int k = 0; k <= 10000; ++k) {
@@ -338,7 +338,7 @@ TEST(PropertiesOfTiming, EveryLimitGivenIsHonouredOrRejected) {
     }
     if (mode == 3) {
       for (size_t i = 0; i < doc.keyframes.size(); ++i) {
-        EXPECT_NEAR(tl.distance_at(*doc.keyframes[i].time), plan.value().keyframe_s[i], 1e-9 * L);
+        EXPECT_NEAR(tl.distance_at(*doc.keyframes[i].time), plan.value().keyframe_s()[i], 1e-9 * L);
       }
     }
     EXPECT_NEAR(tl.distance_at(t0 + D), L, 1e-9 * L);

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string json = out.str();
   if (json.find("nan") != std::string::npos || json.find("inf") != std::string::npos)
     __builtin_trap();
-  if (plan.value().frames.mode == flightpath::FrameOptions::Mode::kNone) {
+  if (plan.value().frames().mode == flightpath::FrameOptions::Mode::kNone) {
     auto sampler = flightpath::make_plan_sampler(plan.value(), doc.value().sampling, 20000);
     if (!sampler.ok()) __builtin_trap();
     std::ostringstream streamed;

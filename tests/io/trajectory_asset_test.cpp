@@ -31,16 +31,16 @@ TEST(TrajectoryAsset, RoundTripsBitExactly) {
                               "seed_piecewise_3.json", "camera_flythrough.json"}) {
     SCOPED_TRACE(example);
     const Plan plan = plan_of(example);
-    TrajectoryAsset saved{plan.trajectory, plan.strategy, {}};
+    TrajectoryAsset saved{plan.shared_trajectory(), plan.strategy(), {}};
     saved.sampling.mode = 2;
     saved.sampling.fps = 24;
     const std::string bytes = save_trajectory_asset(saved);
     const Result<TrajectoryAsset> loaded = load(bytes);
     ASSERT_TRUE(loaded) << loaded.error().to_string();
-    EXPECT_EQ(loaded.value().strategy, plan.strategy);
+    EXPECT_EQ(loaded.value().strategy, plan.strategy());
     EXPECT_EQ(loaded.value().sampling.fps, 24.0);
     EXPECT_EQ(save_trajectory_asset(loaded.value()), bytes);  // Saved again: the same bytes.
-    const Trajectory& a = *plan.trajectory;
+    const Trajectory& a = plan.trajectory();
     const Trajectory& b = *loaded.value().trajectory;
     ASSERT_EQ(a.timed(), b.timed());
     ASSERT_EQ(a.has_frames(), b.has_frames());
@@ -65,7 +65,7 @@ TEST(TrajectoryAsset, RoundTripsBitExactly) {
 
 TEST(TrajectoryAsset, DamagedBytesAreClearErrors) {
   const Plan plan = plan_of("drone_loop_banked.json");
-  const std::string bytes = save_trajectory_asset({plan.trajectory, plan.strategy, {}});
+  const std::string bytes = save_trajectory_asset({plan.shared_trajectory(), plan.strategy(), {}});
   // Every truncation.
   for (size_t n = 0; n < bytes.size(); n += (n < 200 ? 1 : 97)) {
     const Result<TrajectoryAsset> r = load(bytes.substr(0, n));
@@ -88,22 +88,23 @@ TEST(TrajectoryAsset, DamagedBytesAreClearErrors) {
 // A well-formed file whose tables break the invariants (recomputed checksum): refused.
 TEST(TrajectoryAsset, TablesThatBreakTheirInvariantsAreRefused) {
   const Plan plan = plan_of("camera_timed.json");
-  TrajectoryAsset asset{plan.trajectory, plan.strategy, {}};
+  TrajectoryAsset asset{plan.shared_trajectory(), plan.strategy(), {}};
   // Intervals that do not cover [0, L]: drop one from the middle.
-  std::vector<ArcLengthMap::Interval> intervals = plan.trajectory->map().intervals();
+  std::vector<ArcLengthMap::Interval> intervals = plan.trajectory().map().intervals();
   intervals.erase(intervals.begin() + static_cast<long>(intervals.size() / 2));
   asset.trajectory = std::make_shared<const Trajectory>(
-      std::make_shared<const ArcLengthMap>(plan.trajectory->map().shared_path(),
-                                           plan.trajectory->length(), intervals),
-      plan.trajectory->timeline(), plan.trajectory->frames(), plan.trajectory->keys());
+      std::make_shared<const ArcLengthMap>(plan.trajectory().map().shared_path(),
+                                           plan.trajectory().length(), intervals),
+      plan.trajectory().timeline(), plan.trajectory().frames(), plan.trajectory().keys());
   const Result<TrajectoryAsset> r = load(save_trajectory_asset(asset));
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().where, "map");
   // Keys out of order.
-  std::vector<Trajectory::Key> keys = plan.trajectory->keys();
+  std::vector<Trajectory::Key> keys = plan.trajectory().keys();
   std::swap(keys[1], keys[2]);
-  asset.trajectory = std::make_shared<const Trajectory>(
-      plan.trajectory->shared_map(), plan.trajectory->timeline(), plan.trajectory->frames(), keys);
+  asset.trajectory = std::make_shared<const Trajectory>(plan.trajectory().shared_map(),
+                                                        plan.trajectory().timeline(),
+                                                        plan.trajectory().frames(), keys);
   EXPECT_EQ(load(save_trajectory_asset(asset)).error().where, "keys");
 }
 

@@ -75,7 +75,7 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   doc.timing.speed = 3;
   doc.frames.mode = FrameOptions::Mode::kBank;
   const Plan plan = build_plan(doc).value();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   std::vector<double> times(1000);
   for (size_t k = 0; k < times.size(); ++k) times[k] = tr.start_time() + tr.duration() * k / 999.0;
   std::vector<Eigen::Quaterniond> orientations(1000);

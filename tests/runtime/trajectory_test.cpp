@@ -25,7 +25,7 @@ Plan timed_plan() {
 
 TEST(Trajectory, StateAtATimeIsItsPartsComposed) {
   const Plan plan = timed_plan();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   EXPECT_EQ(tr.start_time(), 2.0);  // Key times are kept absolute.
   EXPECT_EQ(tr.end_time(), 9.0);
   for (int k = 0; k <= 200; ++k) {
@@ -50,7 +50,7 @@ TEST(Trajectory, StateAtATimeIsItsPartsComposed) {
 
 TEST(Trajectory, TimeAtDistanceInvertsTheTimelineLikeABisection) {
   const Plan plan = timed_plan();
-  const Timeline& tl = plan.trajectory->timeline();
+  const Timeline& tl = plan.trajectory().timeline();
   for (int k = 0; k <= 500; ++k) {
     const double s = tl.length() * k / 500;
     double a = tl.start_time(), b = tl.end_time();
@@ -64,7 +64,7 @@ TEST(Trajectory, TimeAtDistanceInvertsTheTimelineLikeABisection) {
 
 TEST(Trajectory, KeyIntervals) {
   const Plan plan = timed_plan();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   ASSERT_EQ(tr.keys().size(), 4u);
   EXPECT_EQ(tr.key_interval_at_distance(0.0), 0);
   EXPECT_EQ(tr.key_interval_at_distance(tr.keys()[1].s), 1);
@@ -75,7 +75,7 @@ TEST(Trajectory, KeyIntervals) {
 
 TEST(TrajectorySamplingJob, EqualsSingleQueriesAndValidatesItsSpans) {
   const Plan plan = timed_plan();
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   std::vector<double> times(301);
   for (size_t k = 0; k < times.size(); ++k) times[k] = 2.0 + 7.0 * k / 300;
   std::vector<Vec3> positions(times.size());

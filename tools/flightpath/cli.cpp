@@ -309,7 +309,7 @@ Result<bool> check_before_building(const Document& doc, const Common& c) {
 // What plan and validate both check after building: the sampling request and its cost, and the
 // request only a timed path can answer.
 Result<bool> check_request(const Plan& plan, const Document& doc, const Common& c) {
-  if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timeline)
+  if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timed())
     return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
                      "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
   Result<bool> work = check_plan_work(plan, doc.sampling, work_limits(c));
@@ -324,7 +324,7 @@ constexpr long long kClosestCubicWork = 64;
 constexpr long long kClosestWorkPerDegree = 8192;
 
 Result<bool> check_closest_work(const Plan& plan, size_t queries, long long max_work) {
-  const Path& path = *plan.path;
+  const Path& path = plan.path();
   double per_query = 0.0;
   for (int i = 0; i < path.segment_count(); ++i) {
     const int d = path.segment(i).degree();
@@ -470,14 +470,14 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (Result<bool> r = check_request(plan.value(), doc.value(), c); !r) return fail(r.error());
   if (c.format == "fpb") {
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length);
-    const TrajectoryAsset saved{plan.value().trajectory, plan.value().strategy,
+    if (c.report) print_report(err, plan.value().arc_length());
+    const TrajectoryAsset saved{plan.value().shared_trajectory(), plan.value().strategy(),
                                 asset_sampling(doc.value().sampling)};
     Result<bool> written =
         write_output(c.output, out, [&](std::ostream& os) { os << save_trajectory_asset(saved); });
     return written ? kExitOk : fail(written.error());
   }
-  const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
+  const bool large_path = plan.value().path().segment_count() >= kLargeSegments;
   const bool to_stdout = c.output.empty() || c.output == "-";
   const bool shared = to_stdout && progress.shares_terminal(out);
   // What the writer stage shows; on a terminal shared with the output, the line is cleared
@@ -490,10 +490,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   };
   if (c.format == "baked") {
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length);
+    if (c.report) print_report(err, plan.value().arc_length());
     writing("writing", false);
     Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
-      os << save_baked_path(plan.value().trajectory->map());
+      os << save_baked_path(plan.value().trajectory().map());
     });
     return written ? kExitOk : fail(written.error());
   }
@@ -590,12 +590,12 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   if (!plan) return report(err, plan.error(), doc.value());
   if (Result<bool> w = check_closest_work(plan.value(), queries.size(), c.max_work); !w)
     return report(err, w.error(), doc.value());
-  const ArcLengthMap& map = plan.value().trajectory->map();
+  const ArcLengthMap& map = plan.value().trajectory().map();
   // Every answer first, checked finite, so that a failure writes nothing.
   std::vector<ClosestPoint> found;
   std::vector<double> distance_along;
   for (const Vec3& q : queries) {
-    found.push_back(closest_point(*plan.value().path, q));
+    found.push_back(closest_point(plan.value().path(), q));
     distance_along.push_back(map.distance_at(found.back().u));
     if (!std::isfinite(found.back().u) || !std::isfinite(found.back().distance) ||
         !found.back().position.allFinite() || !std::isfinite(distance_along.back()))

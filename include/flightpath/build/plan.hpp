@@ -2,11 +2,9 @@
 // summary the writers need.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
-#include <optional>
 
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/document_spec.hpp"
@@ -19,24 +17,59 @@
 namespace flightpath {
 
 /// A built flight path and what the writers report about it: the runtime Trajectory (path,
-/// arc-length map, timeline, frame track, keys) and the build's own facts beside it. The
-/// vectors are views of the trajectory, set once by build_plan().
-struct Plan {
-  std::shared_ptr<const Trajectory> trajectory = std::make_shared<const Trajectory>();
-  std::shared_ptr<const Path> path = std::make_shared<const Path>();
-  std::string strategy;                ///< Tangent strategy name; empty for explicit segments.
-  std::vector<double> segment_length;  ///< World units, per segment.
-  std::vector<double> segment_start;   ///< Arc length at the start of each segment.
-  double length = 0.0;                 ///< Total arc length L.
+/// arc-length map, timeline, frame track, keys) and the build's own facts beside it. Sealed:
+/// made only by build_plan() or plan_from_trajectory(), which derive every view from the
+/// trajectory, so the per-segment and per-key tables always have the trajectory's sizes
+/// (segment_length() and segment_start() one per segment, keyframe_u() and keyframe_s() one per
+/// key, keyframe_time() one per key when timed and none otherwise, keyframe_roll() one per key or
+/// none). Copies share the trajectory.
+class Plan {
+ public:
+  /// The plan of a point at the origin, untimed, without frames.
+  Plan();
+
+  const Trajectory& trajectory() const noexcept { return *trajectory_; }
+  const std::shared_ptr<const Trajectory>& shared_trajectory() const noexcept {
+    return trajectory_;
+  }
+  const Path& path() const noexcept { return trajectory_->path(); }
+  bool timed() const noexcept { return trajectory_->timed(); }
+  /// The trajectory's timeline (empty when untimed).
+  const Timeline& timeline() const noexcept { return trajectory_->timeline(); }
+  /// Total arc length L.
+  double length() const noexcept { return trajectory_->length(); }
+  /// Tangent strategy name; empty for explicit segments.
+  const std::string& strategy() const noexcept { return strategy_; }
+  /// World units, per segment.
+  const std::vector<double>& segment_length() const noexcept { return segment_length_; }
+  /// Arc length at the start of each segment.
+  const std::vector<double>& segment_start() const noexcept { return segment_start_; }
   /// Global parameter of each key (segment joins); a closed path ends with its first key
   /// again, at u = segment count and s = L.
-  std::vector<double> keyframe_u;
-  std::vector<double> keyframe_s;     ///< Arc length of each key.
-  std::optional<Timeline> timeline;   ///< Present when the path is timed.
-  std::vector<double> keyframe_time;  ///< Absolute seconds, per key, when timed.
-  std::vector<double> keyframe_roll;  ///< Degrees, per key (empty when all are 0).
-  FrameOptions frames;
-  ArcLengthReport arc_length;  ///< How the arc-length map was built.
+  const std::vector<double>& keyframe_u() const noexcept { return keyframe_u_; }
+  /// Arc length of each key.
+  const std::vector<double>& keyframe_s() const noexcept { return keyframe_s_; }
+  /// Absolute seconds, per key, when timed.
+  const std::vector<double>& keyframe_time() const noexcept { return keyframe_time_; }
+  /// Degrees, per key (empty when all are 0).
+  const std::vector<double>& keyframe_roll() const noexcept { return keyframe_roll_; }
+  /// The frame options the track was built with.
+  const FrameOptions& frames() const noexcept { return frames_; }
+  /// How the arc-length map was built (zeros for a loaded trajectory).
+  const ArcLengthReport& arc_length() const noexcept { return arc_length_; }
+
+ private:
+  friend Result<Plan> build_plan(const Document&);
+  friend Plan plan_from_trajectory(std::shared_ptr<const Trajectory>, std::string);
+  Plan(std::shared_ptr<const Trajectory> trajectory, std::string strategy,
+       std::vector<double> keyframe_roll, FrameOptions frames, ArcLengthReport arc_length);
+
+  std::shared_ptr<const Trajectory> trajectory_;
+  std::string strategy_;
+  std::vector<double> segment_length_, segment_start_;
+  std::vector<double> keyframe_u_, keyframe_s_, keyframe_time_, keyframe_roll_;
+  FrameOptions frames_;
+  ArcLengthReport arc_length_;
 };
 
 /// Builds the trajectory of a keyframes or segments document: path, arc-length map, timeline,
@@ -55,15 +88,15 @@ class PlanSampler {
  public:
   std::size_t size() const noexcept { return count_; }
   /// Whether samples carry time, speed and acceleration.
-  bool timed() const noexcept { return plan_ && plan_->timeline.has_value(); }
+  bool timed() const noexcept { return plan_ && plan_->timed(); }
   /// Whether samples carry orientations.
-  bool framed() const noexcept { return plan_ && plan_->trajectory->has_frames(); }
+  bool framed() const noexcept { return plan_ && plan_->trajectory().has_frames(); }
   /// Samples [first, last) into `out` (resized; `time`, `speed` and `acceleration` when the
   /// plan is timed, `orientation` with frames). Thread-safe: distinct threads may sample
   /// distinct ranges.
   void sample(std::size_t first, std::size_t last, Samples* out) const;
   /// The arc-length map of the plan.
-  const ArcLengthMap* map() const noexcept { return &plan_->trajectory->map(); }
+  const ArcLengthMap* map() const noexcept { return &plan_->trajectory().map(); }
 
  private:
   friend Result<PlanSampler> make_plan_sampler(const Plan&, const SamplingOptions&, long long,
