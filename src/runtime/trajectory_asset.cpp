@@ -39,6 +39,148 @@ bool is_trajectory_asset(Span<const unsigned char> bytes) noexcept {
          std::memcmp(bytes.data(), detail::fpb::kMagic, sizeof detail::fpb::kMagic) == 0;
 }
 
+TrajectoryTables tables_of(const TrajectoryAsset& asset) {
+  const Trajectory& tr = *asset.trajectory;
+  TrajectoryTables t;
+  t.closed = tr.path().closed();
+  for (int i = 0; i < tr.path().segment_count(); ++i)
+    t.segments.push_back(tr.path().segment(i).control_points());
+  t.length = tr.map().length();
+  t.intervals = tr.map().intervals();
+  t.pieces = tr.timeline().pieces();
+  t.frame_mode = tr.frames().mode();
+  t.frame_nodes = tr.frames().nodes();
+  t.keys = tr.keys();
+  t.strategy = asset.strategy;
+  t.sampling = asset.sampling;
+  return t;
+}
+
+Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
+  // Path: segments sharing end points.
+  if (t.segments.empty()) return bad("path", "no segments");
+  std::vector<BezierCurve> curves;
+  curves.reserve(t.segments.size());
+  for (std::size_t i = 0; i < t.segments.size(); ++i) {
+    std::vector<Vec3>& points = t.segments[i];
+    if (points.empty() || points.size() > 256)
+      return bad("path", "segment " + std::to_string(i) + ": 1 to 256 points expected");
+    for (const Vec3& p : points)
+      if (!finite(p))
+        return bad("path", "segment " + std::to_string(i) + ": a point is not finite");
+    if (i > 0 && points.front() != curves.back().control_points().back())
+      return bad("path", "segment " + std::to_string(i) + " does not start where the last ends");
+    curves.emplace_back(std::move(points));
+  }
+  if (t.closed && curves.front().control_points().front() != curves.back().control_points().back())
+    return bad("path", "a closed path must end where it starts");
+  const auto segment_count = static_cast<std::int32_t>(curves.size());
+  auto path = std::make_shared<const Path>(std::move(curves), t.closed);
+
+  // Map: intervals in order, covering [0, L]; within a segment t(x) runs from 0 at its first
+  // interval's start through matching values at every join to 1 at its last interval's end.
+  const double length = t.length;
+  if (!(std::isfinite(length) && length >= 0 && length <= 1e18)) return bad("map", "bad length");
+  std::vector<ArcLengthMap::Interval>& intervals = t.intervals;
+  if ((length > 0) != !intervals.empty()) return bad("map", "intervals do not match the length");
+  const double tol = 1e-9 * std::max(length, 1e-300);
+  constexpr double kJoin = 1e-6;
+  for (std::size_t j = 0; j < intervals.size(); ++j) {
+    const ArcLengthMap::Interval& iv = intervals[j];
+    const std::string at = "interval " + std::to_string(j);
+    bool ok = std::isfinite(iv.s_start) && std::isfinite(iv.inv_half_width) &&
+              iv.inv_half_width > 0 && std::isfinite(2.0 / iv.inv_half_width) && iv.segment >= 0 &&
+              iv.segment < segment_count;
+    for (double c : iv.coefficients) ok = ok && std::isfinite(c) && std::abs(c) <= 1e6;
+    if (!ok) return bad("map", at + ": not finite or out of range");
+    const double expected_start =
+        j == 0 ? 0.0 : intervals[j - 1].s_start + 2.0 / intervals[j - 1].inv_half_width;
+    if (std::abs(iv.s_start - expected_start) > tol ||
+        (j > 0 && iv.segment < intervals[j - 1].segment))
+      return bad("map", at + " does not follow the one before");
+    double at_start = 0, at_end = 0, sign = 1;
+    for (std::size_t k = 0; k < iv.coefficients.size(); ++k, sign = -sign) {
+      at_start += sign * iv.coefficients[k];
+      at_end += iv.coefficients[k];
+    }
+    if (!(at_start >= -1e-9 && at_start <= 1 + 1e-9 && at_end >= -1e-9 && at_end <= 1 + 1e-9 &&
+          at_end >= at_start - 1e-9))
+      return bad("map", at + " leaves its segment");
+    const bool first_of_segment = j == 0 || iv.segment != intervals[j - 1].segment;
+    if (first_of_segment && std::abs(at_start) > kJoin)
+      return bad("map", at + ": t must start at 0 on its segment's first interval");
+    const bool last_of_segment =
+        j + 1 == intervals.size() || intervals[j + 1].segment != iv.segment;
+    if (last_of_segment && std::abs(at_end - 1.0) > kJoin)
+      return bad("map", at + ": t must reach 1 at the end of its segment");
+    if (!first_of_segment) {
+      double prev_end = 0;
+      for (double c : intervals[j - 1].coefficients) prev_end += c;
+      if (std::abs(at_start - prev_end) > kJoin)
+        return bad("map", at + ": t must continue from the previous interval of its segment");
+    }
+  }
+  if (!intervals.empty() &&
+      std::abs(intervals.back().s_start + 2.0 / intervals.back().inv_half_width - length) > tol)
+    return bad("map", "the intervals do not end at the length");
+  auto map = std::make_shared<const ArcLengthMap>(path, length, std::move(intervals));
+
+  // Timeline: contiguous pieces.
+  for (std::size_t i = 0; i < t.pieces.size(); ++i) {
+    const Timeline::Piece& p = t.pieces[i];
+    bool ok = std::isfinite(p.t_start) && std::abs(p.t_start) <= kMaxExtent &&
+              std::isfinite(p.dt) && p.dt >= 1e-12 && p.dt <= kMaxExtent;
+    for (double c : p.c) ok = ok && std::isfinite(c) && std::abs(c) <= 1e16;
+    if (!ok) return bad("timeline", "piece " + std::to_string(i) + ": not finite");
+    if (i > 0) {
+      const Timeline::Piece& q = t.pieces[i - 1];
+      const double end = q.t_start + q.dt;
+      if (std::abs(p.t_start - end) > 1e-9 * std::max(1.0, std::abs(end)))
+        return bad("timeline", "piece " + std::to_string(i) + " does not follow the one before");
+    }
+  }
+  Timeline timeline = t.pieces.empty() ? Timeline() : Timeline(std::move(t.pieces));
+
+  // Frames: nodes sorted in s within [0, L], unit vectors.
+  if (static_cast<unsigned>(t.frame_mode) > 4) return bad("frames", "bad mode");
+  for (std::size_t j = 0; j < t.frame_nodes.size(); ++j) {
+    const FrameTrack::Node& n = t.frame_nodes[j];
+    const bool ok = std::isfinite(n.s) && n.s >= 0 && n.s <= length + tol && finite(n.position) &&
+                    finite(n.tangent) && finite(n.normal) && std::isfinite(n.twist) &&
+                    std::isfinite(n.twist_slope) && n.orientation.coeffs().allFinite() &&
+                    std::abs(n.tangent.norm() - 1) < 1e-9 && std::abs(n.normal.norm() - 1) < 1e-9 &&
+                    std::abs(n.orientation.norm() - 1) < 1e-9 &&
+                    (j == 0 || n.s >= t.frame_nodes[j - 1].s);
+    if (!ok)
+      return bad("frames", "node " + std::to_string(j) + ": not finite, not unit or out of order");
+  }
+  FrameTrack frames =
+      t.frame_nodes.empty() ? FrameTrack() : FrameTrack(t.frame_mode, std::move(t.frame_nodes));
+
+  // Keys: sorted in s.
+  for (std::size_t i = 0; i < t.keys.size(); ++i) {
+    const Trajectory::Key& k = t.keys[i];
+    if (!(std::isfinite(k.u) && std::isfinite(k.s) && std::isfinite(k.time)) ||
+        (i > 0 && k.s < t.keys[i - 1].s))
+      return bad("keys", "key " + std::to_string(i) + ": not finite or out of order");
+  }
+
+  // Meta: the strategy's name and the document's sampling.
+  const TrajectoryAsset::Sampling& sm = t.sampling;
+  if (t.strategy.size() > 64) return bad("meta", "strategy name too long");
+  if (sm.mode > 2 || sm.per_segment == 0 || (sm.count && *sm.count < 1) ||
+      (sm.spacing && !(*sm.spacing > 0 && std::isfinite(*sm.spacing))) ||
+      (sm.fps && !(*sm.fps > 0 && std::isfinite(*sm.fps))))
+    return bad("meta", "bad sampling");
+
+  TrajectoryAsset asset;
+  asset.strategy = std::move(t.strategy);
+  asset.sampling = sm;
+  asset.trajectory = std::make_shared<const Trajectory>(std::move(map), std::move(timeline),
+                                                        std::move(frames), std::move(t.keys));
+  return asset;
+}
+
 Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
   namespace fpb = detail::fpb;
   if (!is_trajectory_asset(bytes))
@@ -74,119 +216,63 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
   for (std::uint32_t id : {fpb::kPath, fpb::kMap, fpb::kKeys})
     if (!table[id].present) return bad("header", "section " + std::to_string(id) + " missing");
 
-  // PATH: segments sharing end points.
+  // Each section is decoded with its sizes checked against its bytes before anything is
+  // allocated for it; the invariants are assemble_trajectory_asset()'s.
+  TrajectoryTables t;
   Reader pr(table[fpb::kPath].data, table[fpb::kPath].size);
-  const bool closed = pr.u32() != 0;
+  t.closed = pr.u32() != 0;
   const std::uint32_t segment_count = pr.u32();
   if (!pr.ok() || segment_count == 0 || segment_count > pr.left() / 8)
     return bad("path", "bad segment count");
-  std::vector<BezierCurve> curves;
-  curves.reserve(segment_count);
+  t.segments.reserve(segment_count);
   for (std::uint32_t i = 0; i < segment_count; ++i) {
     const std::uint32_t degree = pr.u32();
     if (!pr.ok() || degree > 255 || (std::size_t{degree} + 1) * 24 > pr.left())
       return bad("path", "segment " + std::to_string(i) + ": bad degree or truncated");
     std::vector<Vec3> points(degree + 1);
-    for (Vec3& p : points) {
-      p = read_vec3(pr);
-      if (!finite(p))
-        return bad("path", "segment " + std::to_string(i) + ": a point is not finite");
-    }
-    if (i > 0 && points.front() != curves.back().control_points().back())
-      return bad("path", "segment " + std::to_string(i) + " does not start where the last ends");
-    curves.emplace_back(std::move(points));
+    for (Vec3& p : points) p = read_vec3(pr);
+    t.segments.push_back(std::move(points));
   }
   if (!pr.ok() || pr.left() != 0) return bad("path", "wrong size");
-  if (closed && curves.front().control_points().front() != curves.back().control_points().back())
-    return bad("path", "a closed path must end where it starts");
-  auto path = std::make_shared<const Path>(std::move(curves), closed);
 
-  // MAP: intervals in order, covering [0, L], each inside its segment.
   Reader mr(table[fpb::kMap].data, table[fpb::kMap].size);
-  const double length = mr.f64();
+  t.length = mr.f64();
   const std::uint64_t interval_count = mr.u64();
   constexpr std::size_t kIntervalBytes = 8 * 2 + 8 + 8 * (ArcLengthMap::kDegree + 1);
-  if (!mr.ok() || !(std::isfinite(length) && length >= 0 && length <= 1e18) ||
-      interval_count != mr.left() / kIntervalBytes || mr.left() % kIntervalBytes != 0)
-    return bad("map", "bad length or interval count");
-  if ((length > 0) != (interval_count > 0)) return bad("map", "intervals do not match the length");
-  std::vector<ArcLengthMap::Interval> intervals(static_cast<std::size_t>(interval_count));
-  const double tol = 1e-9 * std::max(length, 1e-300);
-  for (std::size_t j = 0; j < intervals.size(); ++j) {
-    ArcLengthMap::Interval& iv = intervals[j];
+  if (!mr.ok() || interval_count != mr.left() / kIntervalBytes || mr.left() % kIntervalBytes != 0)
+    return bad("map", "bad interval count");
+  t.intervals.resize(static_cast<std::size_t>(interval_count));
+  for (ArcLengthMap::Interval& iv : t.intervals) {
     iv.s_start = mr.f64();
     iv.inv_half_width = mr.f64();
     iv.segment = mr.i32();
     mr.u32();
-    bool ok = std::isfinite(iv.s_start) && std::isfinite(iv.inv_half_width) &&
-              iv.inv_half_width > 0 && iv.segment >= 0 &&
-              iv.segment < static_cast<std::int32_t>(segment_count);
-    for (double& c : iv.coefficients) {
-      c = mr.f64();
-      ok = ok && std::isfinite(c) && std::abs(c) <= 1e6;
-    }
-    if (!ok) return bad("map", "interval " + std::to_string(j) + ": not finite or out of range");
-    const double expected_start =
-        j == 0 ? 0.0 : intervals[j - 1].s_start + 2.0 / intervals[j - 1].inv_half_width;
-    if (std::abs(iv.s_start - expected_start) > tol ||
-        (j > 0 && iv.segment < intervals[j - 1].segment))
-      return bad("map", "interval " + std::to_string(j) + " does not follow the one before");
-    // t(x) at both ends of the interval lies in its segment.
-    double at_start = 0, at_end = 0, sign = 1;
-    for (std::size_t k = 0; k < iv.coefficients.size(); ++k, sign = -sign) {
-      at_start += sign * iv.coefficients[k];
-      at_end += iv.coefficients[k];
-    }
-    if (!(at_start >= -1e-9 && at_start <= 1 + 1e-9 && at_end >= -1e-9 && at_end <= 1 + 1e-9 &&
-          at_end >= at_start - 1e-9))
-      return bad("map", "interval " + std::to_string(j) + " leaves its segment");
+    for (double& c : iv.coefficients) c = mr.f64();
   }
-  if (!intervals.empty() &&
-      std::abs(intervals.back().s_start + 2.0 / intervals.back().inv_half_width - length) > tol)
-    return bad("map", "the intervals do not end at the length");
-  auto map = std::make_shared<const ArcLengthMap>(path, length, std::move(intervals));
 
-  // TIME: contiguous pieces.
-  Timeline timeline;
   if (table[fpb::kTime].present) {
     Reader tr(table[fpb::kTime].data, table[fpb::kTime].size);
     const std::uint64_t count = tr.u64();
     if (!tr.ok() || count == 0 || count != tr.left() / 56 || tr.left() % 56 != 0)
       return bad("timeline", "bad piece count");
-    std::vector<Timeline::Piece> pieces(static_cast<std::size_t>(count));
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      Timeline::Piece& p = pieces[i];
+    t.pieces.resize(static_cast<std::size_t>(count));
+    for (Timeline::Piece& p : t.pieces) {
       p.t_start = tr.f64();
       p.dt = tr.f64();
-      bool ok = std::isfinite(p.t_start) && std::abs(p.t_start) <= kMaxExtent &&
-                std::isfinite(p.dt) && p.dt >= 1e-12 && p.dt <= kMaxExtent;
-      for (double& c : p.c) {
-        c = tr.f64();
-        ok = ok && std::isfinite(c) && std::abs(c) <= 1e16;
-      }
-      if (!ok) return bad("timeline", "piece " + std::to_string(i) + ": not finite");
-      if (i > 0) {
-        const Timeline::Piece& q = pieces[i - 1];
-        const double end = q.t_start + q.dt;
-        if (std::abs(p.t_start - end) > 1e-9 * std::max(1.0, std::abs(end)))
-          return bad("timeline", "piece " + std::to_string(i) + " does not follow the one before");
-      }
+      for (double& c : p.c) c = tr.f64();
     }
-    timeline = Timeline(std::move(pieces));
   }
 
-  // FRAM: nodes sorted in s within [0, L], unit vectors.
-  FrameTrack frames;
   if (table[fpb::kFrames].present) {
     Reader fr(table[fpb::kFrames].data, table[fpb::kFrames].size);
     const std::uint32_t mode = fr.u32();
     fr.u32();
     const std::uint64_t count = fr.u64();
-    if (!fr.ok() || mode > 4 || count != fr.left() / 128 || fr.left() % 128 != 0)
+    if (!fr.ok() || mode > 4 || count == 0 || count != fr.left() / 128 || fr.left() % 128 != 0)
       return bad("frames", "bad mode or node count");
-    std::vector<FrameTrack::Node> nodes(static_cast<std::size_t>(count));
-    for (std::size_t j = 0; j < nodes.size(); ++j) {
-      FrameTrack::Node& n = nodes[j];
+    t.frame_mode = static_cast<FrameTrack::Mode>(mode);
+    t.frame_nodes.resize(static_cast<std::size_t>(count));
+    for (FrameTrack::Node& n : t.frame_nodes) {
       n.s = fr.f64();
       n.position = read_vec3(fr);
       n.tangent = read_vec3(fr);
@@ -195,60 +281,37 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
       n.twist_slope = fr.f64();
       const double x = fr.f64(), y = fr.f64(), z = fr.f64(), w = fr.f64();
       n.orientation = Eigen::Quaterniond(w, x, y, z);
-      const bool ok =
-          std::isfinite(n.s) && n.s >= 0 && n.s <= length + tol && finite(n.position) &&
-          finite(n.tangent) && finite(n.normal) && std::isfinite(n.twist) &&
-          std::isfinite(n.twist_slope) && n.orientation.coeffs().allFinite() &&
-          std::abs(n.tangent.norm() - 1) < 1e-9 && std::abs(n.normal.norm() - 1) < 1e-9 &&
-          std::abs(n.orientation.norm() - 1) < 1e-9 && (j == 0 || n.s >= nodes[j - 1].s);
-      if (!ok)
-        return bad("frames",
-                   "node " + std::to_string(j) + ": not finite, not unit or out of order");
     }
-    frames = FrameTrack(static_cast<FrameTrack::Mode>(mode), std::move(nodes));
   }
 
-  // KEYS: sorted in s.
   Reader kr(table[fpb::kKeys].data, table[fpb::kKeys].size);
   const std::uint64_t key_count = kr.u64();
   if (!kr.ok() || key_count != kr.left() / 24 || kr.left() % 24 != 0)
     return bad("keys", "bad key count");
-  std::vector<Trajectory::Key> keys(static_cast<std::size_t>(key_count));
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    keys[i].u = kr.f64();
-    keys[i].s = kr.f64();
-    keys[i].time = kr.f64();
-    if (!(std::isfinite(keys[i].u) && std::isfinite(keys[i].s) && std::isfinite(keys[i].time)) ||
-        (i > 0 && keys[i].s < keys[i - 1].s))
-      return bad("keys", "key " + std::to_string(i) + ": not finite or out of order");
+  t.keys.resize(static_cast<std::size_t>(key_count));
+  for (Trajectory::Key& k : t.keys) {
+    k.u = kr.f64();
+    k.s = kr.f64();
+    k.time = kr.f64();
   }
 
-  TrajectoryAsset asset;
   if (table[fpb::kMeta].present) {
     Reader r(table[fpb::kMeta].data, table[fpb::kMeta].size);
     const std::uint32_t name_length = r.u32();
     if (name_length > 64) return bad("meta", "strategy name too long");
-    asset.strategy = r.bytes(name_length);
-    asset.sampling.mode = r.u32();
-    asset.sampling.per_segment = r.u32();
+    t.strategy = r.bytes(name_length);
+    t.sampling.mode = r.u32();
+    t.sampling.per_segment = r.u32();
     const std::uint32_t flags = r.u32();
     r.u32();
     const std::int64_t count = r.i64();
     const double spacing = r.f64(), fps = r.f64();
-    if (!r.ok() || asset.sampling.mode > 2 || asset.sampling.per_segment == 0)
-      return bad("meta", "bad sampling");
-    if (flags & 1) asset.sampling.count = count;
-    if (flags & 2) asset.sampling.spacing = spacing;
-    if (flags & 4) asset.sampling.fps = fps;
-    if ((asset.sampling.count && *asset.sampling.count < 1) ||
-        (asset.sampling.spacing &&
-         !(*asset.sampling.spacing > 0 && std::isfinite(*asset.sampling.spacing))) ||
-        (asset.sampling.fps && !(*asset.sampling.fps > 0 && std::isfinite(*asset.sampling.fps))))
-      return bad("meta", "bad sampling");
+    if (!r.ok()) return bad("meta", "truncated");
+    if (flags & 1) t.sampling.count = count;
+    if (flags & 2) t.sampling.spacing = spacing;
+    if (flags & 4) t.sampling.fps = fps;
   }
-  asset.trajectory = std::make_shared<const Trajectory>(std::move(map), std::move(timeline),
-                                                        std::move(frames), std::move(keys));
-  return asset;
+  return assemble_trajectory_asset(std::move(t));
 }
 
 }  // namespace flightpath

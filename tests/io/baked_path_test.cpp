@@ -52,7 +52,7 @@ TEST(BakedPath, RoundTripsBitExactly) {
 
 TEST(BakedPath, BadDocumentsNameTheirPlace) {
   EXPECT_EQ(load_baked_path("{", "x").error().code, ErrorCode::kSyntax);
-  EXPECT_EQ(load_baked_path("{\"flightpath_baked\": 2}", "x").error().where, "/flightpath_baked");
+  EXPECT_EQ(load_baked_path("{\"flightpath_baked\": 3}", "x").error().where, "/flightpath_baked");
   const std::string bad_interval =
       R"({"flightpath_baked":1,"degree":7,"closed":false,"length":1,"segments":[[[0,0,0],[1,0,0]]],
           "intervals":[[0,2,5,0,1,0,0,0,0,0,0]]})";
@@ -135,7 +135,7 @@ TEST(BakedPath, TheMapsInvariantsAreChecked) {
   EXPECT_EQ(load_baked_path(replaced(good, length, "\"length\":1e6"), "x").error().where,
             "/intervals/" + std::to_string(iv.size() - 1));
   // Segments that do not share end points.
-  EXPECT_EQ(load_baked_path(replaced(good, "\n[[1, 0, 0],", "\n[[1, 0, 0.5],"), "x").error().where,
+  EXPECT_EQ(load_baked_path(replaced(good, "\n[[1,0,0],", "\n[[1,0,0.5],"), "x").error().where,
             "/segments/1/0");
 }
 

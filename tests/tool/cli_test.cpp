@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -205,9 +207,52 @@ TEST(Cli, BakedFormatLoadsBack) {
   const CliRun r = run({"plan", example("closed_loop.json"), "--format", "baked"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
-  EXPECT_EQ(doc["flightpath_baked"], 1);
+  EXPECT_EQ(doc["flightpath_baked"], 2);
   EXPECT_EQ(doc["segments"].size(), 4u);
   EXPECT_GT(doc["intervals"].size(), 4u);
+  EXPECT_EQ(doc["keys"].size(), 5u);  // A closed loop passes its first key again at the end.
+}
+
+// Both asset forms play back in the tool with nothing rebuilt: every output byte equals the
+// built plan's, timed, framed (rmf, up, bank, key roll), open and closed, with overrides too.
+TEST(Cli, BakedAndBinaryAssetsPlayBackBitExactly) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_asset_playback";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"camera_timed.json", "drone_loop_banked.json", "orbit_closed.json",
+                           "closed_loop.json", "seed_piecewise_3.json"}) {
+    const std::string baked = (dir / (std::string(name) + ".baked.json")).string();
+    const std::string binary = (dir / (std::string(name) + ".fpb")).string();
+    ASSERT_EQ(run({"plan", example(name), "--format", "baked", "-o", baked}).code, 0) << name;
+    ASSERT_EQ(run({"plan", example(name), "--format", "fpb", "-o", binary}).code, 0) << name;
+    for (const std::vector<std::string>& extra :
+         {std::vector<std::string>{}, {"--samples", "777"}, {"--format", "csv"}}) {
+      std::vector<std::string> built = {"plan", example(name)}, from_baked = {"plan", baked},
+                               from_binary = {"plan", binary};
+      for (const std::string& a : extra)
+        built.push_back(a), from_baked.push_back(a), from_binary.push_back(a);
+      const CliRun expected = run(built);
+      ASSERT_EQ(expected.code, 0) << name << expected.err;
+      const CliRun b = run(from_baked), f = run(from_binary);
+      ASSERT_EQ(b.code, 0) << name << b.err;
+      ASSERT_EQ(f.code, 0) << name << f.err;
+      EXPECT_TRUE(b.out == expected.out) << name << " from the baked JSON";
+      EXPECT_TRUE(f.out == expected.out) << name << " from the binary asset";
+    }
+  }
+  // A damaged baked document is a clear error naming the member, not a rebuild or a crash.
+  const std::string baked = (dir / "camera_timed.json.baked.json").string();
+  std::string text;
+  {
+    std::ifstream in(baked);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t at = text.find("\"timeline\":[\n[");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 13, "[1],");
+  const CliRun bad = run({"plan", "-"}, text);
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_NE(bad.err.find("/timeline/0"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, CompareShowsWhatTheFaqSays) {

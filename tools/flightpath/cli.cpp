@@ -402,10 +402,14 @@ class Progress {
 constexpr int kLargeSegments = 2000;
 constexpr std::size_t kLargeSamples = 200'000;
 
-// A loaded binary asset as a plan: nothing is built; the asset's sampling is the document's.
+// A loaded asset (binary, or baked JSON) as a plan: nothing is built; the asset's sampling is
+// the document's.
 Result<Plan> plan_from_asset(const std::string& bytes, const Common& c, Document* doc) {
-  Result<TrajectoryAsset> asset = load_trajectory_asset(Span<const unsigned char>(
-      reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
+  Result<TrajectoryAsset> asset =
+      is_baked_document(bytes)
+          ? load_baked_trajectory(bytes, source_name(c.input))
+          : load_trajectory_asset(Span<const unsigned char>(
+                reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
   if (!asset) {
     Error e = asset.error();
     e.where = source_name(c.input) + ": " + e.where;
@@ -439,8 +443,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   limits.max_samples = c.max_samples;
   Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
   if (!text) return report(err, text.error());
-  const bool asset = is_trajectory_asset(Span<const unsigned char>(
-      reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
+  const bool asset =
+      is_trajectory_asset(Span<const unsigned char>(
+          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
+      is_baked_document(text.value());
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, limits);
   if (!doc) return report(err, doc.error());
@@ -493,7 +499,8 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     if (c.report) print_report(err, plan.value().arc_length());
     writing("writing", false);
     Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
-      os << save_baked_path(plan.value().trajectory().map());
+      os << save_baked_trajectory({plan.value().shared_trajectory(), plan.value().strategy(),
+                                   asset_sampling(doc.value().sampling)});
     });
     return written ? kExitOk : fail(written.error());
   }

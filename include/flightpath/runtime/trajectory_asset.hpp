@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "flightpath/runtime/error.hpp"
 #include "flightpath/runtime/span.hpp"
@@ -28,6 +29,32 @@ struct TrajectoryAsset {
     std::optional<double> spacing, fps;
   } sampling;
 };
+
+/// A trajectory as its tables, the form both asset formats (binary fpb and baked JSON) store:
+/// what a loader decodes and assemble_trajectory_asset() checks and turns into a Trajectory.
+struct TrajectoryTables {
+  bool closed = false;
+  std::vector<std::vector<Vec3>> segments;  ///< Control points per segment.
+  double length = 0.0;
+  std::vector<ArcLengthMap::Interval> intervals;
+  std::vector<Timeline::Piece> pieces;  ///< Empty: untimed.
+  FrameTrack::Mode frame_mode = FrameTrack::Mode::kNone;
+  std::vector<FrameTrack::Node> frame_nodes;  ///< Empty: no frames.
+  std::vector<Trajectory::Key> keys;
+  std::string strategy;
+  TrajectoryAsset::Sampling sampling;
+};
+
+/// The tables of an asset (for writers).
+TrajectoryTables tables_of(const TrajectoryAsset& asset);
+
+/// Checks the tables' invariants and assembles the asset: finite numbers within the documented
+/// extents; segments sharing end points (a closed path ending where it starts); intervals in
+/// order covering [0, L], each inside its segment with t running from 0 to 1 over it; timeline
+/// pieces contiguous; frame nodes sorted in [0, L] with unit vectors; keys sorted in s; a valid
+/// sampling. Errors: kInvalidInput with `where` naming the table ("path", "map", "timeline",
+/// "frames", "keys", "meta") and the message the entry.
+Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables tables);
 
 /// True when `bytes` start with the asset's magic number ("FLIGHTPB").
 bool is_trajectory_asset(Span<const unsigned char> bytes) noexcept;
