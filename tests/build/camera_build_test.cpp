@@ -63,7 +63,7 @@ const char* kOrbit =
 
 TEST(CameraBuild, FixedPointIsOnTheViewAxisEverywhereAndTheCameraIsLevel) {
   const Plan plan = plan_of(kOrbit);
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   ASSERT_TRUE(tr.has_aim());
   ASSERT_TRUE(tr.has_frames());
   const Vec3 p(1, 2, 0.5), up(0, 0, 1);
@@ -80,7 +80,7 @@ TEST(CameraBuild, FixedPointIsOnTheViewAxisEverywhereAndTheCameraIsLevel) {
   const Plan still = plan_of(R"({"keyframes": [[10, 0, 2], [0, 10, 4], [-10, 0, 2]],
     "camera": {"look_at": [1, 2, 0.5]}})");
   for (int k = 0; k <= 500; ++k) {
-    const TrajectoryState st = still.trajectory->state_at_distance(still.length * k / 500);
+    const TrajectoryState st = still.trajectory().state_at_distance(still.length() * k / 500);
     EXPECT_LT(miss(st, p), 1e-12) << k;
   }
 }
@@ -91,7 +91,7 @@ TEST(CameraBuild, PerKeyTargetsAreHitAtTheirKeysAndFollowACurveSmoothBetween) {
       {"position": [10, 0, 2], "time": 3, "look_at": [5, -5, 1]},
       {"position": [20, 5, 3], "time": 5, "look_at": [15, 10, 0]},
       {"position": [30, 0, 2], "time": 9, "look_at": [40, 0, 0]}]})");
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   const Vec3 targets[] = {{5, 5, 0}, {5, -5, 1}, {15, 10, 0}, {40, 0, 0}};
   const double times[] = {0, 3, 5, 9};
   for (int k = 0; k < 4; ++k) {
@@ -121,12 +121,12 @@ TEST(CameraBuild, LookAheadLooksAtThePathPointThatMuchLaterClampedAtTheEnd) {
                               "timing": {"duration": 12, "ease": "in-out"})";
   const Plan plan = plan_of("{" + keys + R"(, "camera": {"look_ahead": 1.5}})");
   const Plan bare = plan_of("{" + keys + "}");  // The same path, without a camera.
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   int checked = 0;
   for (int k = 0; k <= 1200; ++k) {
     const double t = 12.0 * k / 1200;
     const TrajectoryState st = tr.state_at_time(t);
-    const Vec3 ahead = bare.trajectory->position_at_time(std::min(t + 1.5, 12.0));
+    const Vec3 ahead = bare.trajectory().position_at_time(std::min(t + 1.5, 12.0));
     EXPECT_LT((st.aim - ahead).norm(), 1e-9) << t;
     EXPECT_TRUE(st.orientation.coeffs().allFinite()) << t;
     if ((ahead - st.position).norm() > 1e-3) {
@@ -141,7 +141,7 @@ TEST(CameraBuild, AimingStraightDownNeverFlipsAndRefinesToContinuity) {
   // A flight over the aim point: the view passes straight down at t = 5.
   const Plan plan = plan_of(R"({"keyframes": [[-10, 0, 5], [10, 0, 5]],
     "timing": {"duration": 10}, "camera": {"look_at": [0, 0, 0]}})");
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   const TrajectoryState over = tr.state_at_time(5.0);
   EXPECT_LT((view_axis(over.orientation) - Vec3(0, 0, -1)).norm(), 1e-9);
   for (int k = 0; k <= 10000; ++k) {
@@ -166,7 +166,7 @@ TEST(CameraBuild, ATargetPassingThroughTheCameraStaysFiniteAndContinuous) {
   const Plan plan = plan_of(R"({"keyframes": [[-10, 0, 0], [10, 0, 0]],
     "timing": {"duration": 10},
     "camera": {"target": {"keyframes": [[10, 0, 0], [-10, 0, 0]]}, "focus_distance": "auto"}})");
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   const auto& holds = tr.camera()->parts().holds;
   ASSERT_EQ(holds.size(), 1u);
   EXPECT_LE(holds[0].x0, 5.0);
@@ -196,7 +196,7 @@ TEST(CameraBuild, FocalLengthsBecomeFieldsOfViewAndKeyLensValuesAreMonotone) {
       {"position": [8, 1, 0], "time": 2, "focal_length": 44.785, "focus_distance": 9},
       {"position": [12, 0, 0], "time": 6, "fov": 10, "focus_distance": 9}],
     "camera": {"sensor": 24}})");
-  const Trajectory& tr = *plan.trajectory;
+  const Trajectory& tr = plan.trajectory();
   ASSERT_TRUE(tr.has_fov() && tr.has_focus());
   EXPECT_FALSE(tr.has_aim());
   const double third = CameraTrack::fov_of_focal_length(44.785, 24);
@@ -227,14 +227,14 @@ TEST(CameraBuild, FocalLengthsBecomeFieldsOfViewAndKeyLensValuesAreMonotone) {
   // One value all along.
   const Plan fixed =
       plan_of(R"({"keyframes": [[0, 0, 0], [1, 0, 0]], "camera": {"focal_length": 50}})");
-  EXPECT_NEAR(fixed.trajectory->state_at_distance(0.5).fov,
+  EXPECT_NEAR(fixed.trajectory().state_at_distance(0.5).fov,
               CameraTrack::fov_of_focal_length(50, 24), 1e-12);
 }
 
 TEST(CameraBuild, WithoutACameraNothingChanges) {
   const Plan plan = plan_of(R"({"keyframes": [[0, 0, 0], [1, 0, 0], [2, 1, 0]]})");
-  EXPECT_FALSE(plan.trajectory->camera());
-  EXPECT_FALSE(plan.trajectory->has_frames());
+  EXPECT_FALSE(plan.trajectory().camera());
+  EXPECT_FALSE(plan.trajectory().has_frames());
   const Samples s = sample_plan(plan, {}, 1000).value();
   EXPECT_TRUE(s.aim.empty() && s.fov.empty() && s.focus_distance.empty());
 }
