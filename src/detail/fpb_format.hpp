@@ -13,6 +13,15 @@
 //   KEYS 5:  u64 count | per key f64 u, s, time
 //   META 6:  u32 strategy length, its bytes | u32 sampling mode | u32 per segment |
 //            u32 flags (1 count, 2 spacing, 4 fps) | u32 0 | i64 count | f64 spacing | f64 fps
+//   CAMR 7:  (version 2; optional) u32 aim | u32 flags (1 timed clock, 2 auto focus) |
+//            f64 world up × 3 | f64 near radius | f64 point × 3 | f64 look-ahead |
+//            u64 count | per node 13 × f64: x, direction, carried, level, twist, quaternion |
+//            u64 count | per hold 8 × f64: x0, x1, d0, d1 |
+//            roll, fov, focus channels: u64 count | per knot f64 x, value, slope |
+//            u32 closed | u32 segment count | per segment u32 degree, (degree + 1) × 3 f64
+//            (the look_at keys' curve; 0 segments otherwise) |
+//            u64 size | a whole version-1 asset of the target's trajectory (0 bytes otherwise)
+// A file without a camera is written as version 1, byte for byte as before.
 #pragma once
 
 #include <cstddef>
@@ -23,9 +32,18 @@
 namespace flightpath::detail::fpb {
 
 constexpr char kMagic[8] = {'F', 'L', 'I', 'G', 'H', 'T', 'P', 'B'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;       ///< The newest: with a camera section.
+constexpr std::uint32_t kPlainVersion = 1;  ///< Without a camera section.
 constexpr std::size_t kHeaderSize = 32, kTableEntrySize = 24;
-enum Section : std::uint32_t { kPath = 1, kMap = 2, kTime = 3, kFrames = 4, kKeys = 5, kMeta = 6 };
+enum Section : std::uint32_t {
+  kPath = 1,
+  kMap = 2,
+  kTime = 3,
+  kFrames = 4,
+  kKeys = 5,
+  kMeta = 6,
+  kCamera = 7
+};
 constexpr std::uint32_t kMaxSections = 16;
 
 /// FNV-1a, 64 bits.

@@ -108,7 +108,7 @@ std::string save_baked_trajectory(const TrajectoryAsset& asset) {
     }
     s += ']';
   }
-  if (tr.has_frames()) {
+  if (!tr.frames().empty()) {
     // Each node: [s, position, tangent, normal, twist, twist_slope, orientation x y z w].
     s += ",\n\"frames\":{\"mode\":\"";
     s += kFrameModes[static_cast<int>(tr.frames().mode())];

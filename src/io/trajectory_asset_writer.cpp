@@ -46,7 +46,7 @@ std::string save_trajectory_asset(const TrajectoryAsset& asset) {
     }
     sections.emplace_back(fpb::kTime, std::move(w.bytes()));
   }
-  if (tr.has_frames()) {
+  if (!tr.frames().empty()) {
     fpb::Writer w;
     w.u32(static_cast<std::uint32_t>(tr.frames().mode()));
     w.u32(0);
@@ -82,6 +82,54 @@ std::string save_trajectory_asset(const TrajectoryAsset& asset) {
     w.f64(s.fps.value_or(0.0));
     sections.emplace_back(fpb::kMeta, std::move(w.bytes()));
   }
+  if (const std::shared_ptr<const CameraTrack>& camera = tr.camera()) {
+    const CameraTrack::Parts& c = camera->parts();
+    fpb::Writer w;
+    const auto vec = [&w](const Vec3& v) { w.f64(v.x()), w.f64(v.y()), w.f64(v.z()); };
+    w.u32(static_cast<std::uint32_t>(c.aim));
+    w.u32((c.timed ? 1u : 0u) | (c.focus_auto ? 2u : 0u));
+    vec(c.world_up);
+    w.f64(c.near_radius);
+    vec(c.point);
+    w.f64(c.look_ahead);
+    w.u64(c.nodes.size());
+    for (const CameraTrack::Node& n : c.nodes) {
+      w.f64(n.x);
+      vec(n.direction);
+      vec(n.carried);
+      w.f64(n.level);
+      w.f64(n.twist);
+      w.f64(n.orientation.x()), w.f64(n.orientation.y()), w.f64(n.orientation.z()),
+          w.f64(n.orientation.w());
+    }
+    w.u64(c.holds.size());
+    for (const CameraTrack::Hold& h : c.holds) {
+      w.f64(h.x0);
+      w.f64(h.x1);
+      vec(h.d0);
+      vec(h.d1);
+    }
+    for (const CameraChannel* ch : {&c.roll, &c.fov, &c.focus}) {
+      w.u64(ch->x.size());
+      for (std::size_t i = 0; i < ch->x.size(); ++i)
+        w.f64(ch->x[i]), w.f64(ch->value[i]), w.f64(ch->slope[i]);
+    }
+    const bool keys = c.aim == CameraTrack::Aim::kKeys && c.key_path;
+    w.u32(keys && c.key_path->closed() ? 1 : 0);
+    w.u32(keys ? static_cast<std::uint32_t>(c.key_path->segment_count()) : 0);
+    for (int i = 0; keys && i < c.key_path->segment_count(); ++i) {
+      const auto& points = c.key_path->segment(i).control_points();
+      w.u32(static_cast<std::uint32_t>(points.size() - 1));
+      for (const Vec3& p : points) vec(p);
+    }
+    // The target: a whole asset of its own (a look-ahead follows this one's own tables).
+    std::string target;
+    if (c.aim == CameraTrack::Aim::kTarget && c.follow)
+      target = save_trajectory_asset({c.follow, "", {}});
+    w.u64(target.size());
+    w.raw(target);
+    sections.emplace_back(fpb::kCamera, std::move(w.bytes()));
+  }
   // Table, then the sections, each at an 8-byte aligned offset.
   fpb::Writer body;
   std::size_t offset = fpb::kHeaderSize + sections.size() * fpb::kTableEntrySize;
@@ -97,7 +145,8 @@ std::string save_trajectory_asset(const TrajectoryAsset& asset) {
   std::string after_header = body.bytes() + payload;
   fpb::Writer header;
   header.raw(std::string(fpb::kMagic, sizeof fpb::kMagic));
-  header.u32(fpb::kVersion);
+  // Without a camera the file is a version-1 file, as every earlier writer made it.
+  header.u32(tr.camera() ? fpb::kVersion : fpb::kPlainVersion);
   header.u32(static_cast<std::uint32_t>(sections.size()));
   header.u64(fpb::kHeaderSize + after_header.size());
   header.u64(fpb::checksum(reinterpret_cast<const unsigned char*>(after_header.data()),

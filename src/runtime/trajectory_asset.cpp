@@ -53,8 +53,65 @@ TrajectoryTables tables_of(const TrajectoryAsset& asset) {
   t.keys = tr.keys();
   t.strategy = asset.strategy;
   t.sampling = asset.sampling;
+  if (tr.camera()) t.camera = tr.camera()->parts();
   return t;
 }
+
+namespace {
+
+bool unit(const Vec3& v) { return v.allFinite() && std::abs(v.norm() - 1) < 1e-9; }
+
+bool channel_ok(const CameraChannel& c) {
+  if (c.value.size() != c.x.size() || c.slope.size() != c.x.size()) return false;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (!(std::isfinite(c.x[i]) && std::abs(c.x[i]) <= kMaxExtent && std::isfinite(c.value[i]) &&
+          std::abs(c.value[i]) <= kMaxExtent && std::isfinite(c.slope[i]) &&
+          std::abs(c.slope[i]) <= 1e18))
+      return false;
+    if (i > 0 && !(c.x[i] > c.x[i - 1])) return false;
+  }
+  return true;
+}
+
+// The camera's invariants: what its queries rely on to stay finite.
+Result<bool> check_camera(CameraTrack::Parts* c, const Path& path, bool timed) {
+  if (static_cast<unsigned>(c->aim) > 4) return bad("camera", "bad aim");
+  if (c->timed != timed) return bad("camera", "the clock does not match the timeline");
+  if (!unit(c->world_up) || !finite(c->point) ||
+      !(std::isfinite(c->near_radius) && c->near_radius >= 0 && c->near_radius <= kMaxExtent) ||
+      !(std::isfinite(c->look_ahead) && c->look_ahead >= 0 && c->look_ahead <= kMaxExtent))
+    return bad("camera", "up, point, radius or look-ahead not finite or out of range");
+  if (c->aim != CameraTrack::Aim::kNone && c->nodes.empty()) return bad("camera", "an aim without a grid");
+  for (std::size_t j = 0; j < c->nodes.size(); ++j) {
+    const CameraTrack::Node& n = c->nodes[j];
+    if (!(std::isfinite(n.x) && std::abs(n.x) <= kMaxExtent && unit(n.direction) &&
+          unit(n.carried) && std::abs(n.carried.dot(n.direction)) < 1e-9 &&
+          std::isfinite(n.level) && std::abs(n.level) <= 1e9 && std::isfinite(n.twist) &&
+          std::abs(n.twist) <= 1e9 && n.orientation.coeffs().allFinite() &&
+          std::abs(n.orientation.norm() - 1) < 1e-9 && (j == 0 || n.x >= c->nodes[j - 1].x)))
+      return bad("camera", "node " + std::to_string(j) + ": not finite, not unit or out of order");
+  }
+  for (std::size_t j = 0; j < c->holds.size(); ++j) {
+    const CameraTrack::Hold& h = c->holds[j];
+    if (!(std::isfinite(h.x0) && std::isfinite(h.x1) && std::abs(h.x0) <= kMaxExtent &&
+          std::abs(h.x1) <= kMaxExtent && h.x0 <= h.x1 && unit(h.d0) && unit(h.d1) &&
+          (j == 0 || h.x0 > c->holds[j - 1].x1)))
+      return bad("camera", "hold " + std::to_string(j) + ": not finite, not unit or out of order");
+  }
+  if (!channel_ok(c->roll) || !channel_ok(c->fov) || !channel_ok(c->focus))
+    return bad("camera", "a channel is not finite or not increasing");
+  for (double f : c->fov.value)
+    if (!(f > 0 && f < 180)) return bad("camera", "a field of view outside (0, 180) degrees");
+  if (c->aim == CameraTrack::Aim::kKeys &&
+      !(c->key_path && c->key_path->segment_count() == path.segment_count()))
+    return bad("camera", "the look_at curve does not match the path's segments");
+  if (c->aim == CameraTrack::Aim::kTarget && !c->follow) return bad("camera", "no target");
+  if ((c->aim == CameraTrack::Aim::kTarget || c->aim == CameraTrack::Aim::kLookAhead) && !timed)
+    return bad("camera", "a target or look-ahead on an untimed path");
+  return true;
+}
+
+}  // namespace
 
 Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
   // Path: segments sharing end points.
@@ -173,15 +230,125 @@ Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
       (sm.fps && !(*sm.fps > 0 && std::isfinite(*sm.fps))))
     return bad("meta", "bad sampling");
 
+  std::shared_ptr<const CameraTrack> camera;
+  if (t.camera) {
+    if (Result<bool> r = check_camera(&*t.camera, *path, !timeline.empty()); !r) return r.error();
+    if (t.camera->aim == CameraTrack::Aim::kLookAhead)
+      t.camera->follow = std::make_shared<const Trajectory>(map, timeline, FrameTrack(),
+                                                            std::vector<Trajectory::Key>{});
+    camera = std::make_shared<const CameraTrack>(std::move(*t.camera));
+  }
+
   TrajectoryAsset asset;
   asset.strategy = std::move(t.strategy);
   asset.sampling = sm;
-  asset.trajectory = std::make_shared<const Trajectory>(std::move(map), std::move(timeline),
-                                                        std::move(frames), std::move(t.keys));
+  asset.trajectory = std::make_shared<const Trajectory>(
+      std::move(map), std::move(timeline), std::move(frames), std::move(t.keys), std::move(camera));
   return asset;
 }
 
+namespace {
+
+// Decodes segments (u32 closed | u32 count | per segment u32 degree, points) from `r`.
+bool read_segments(Reader& r, bool* closed, std::vector<std::vector<Vec3>>* segments,
+                   bool allow_empty) {
+  *closed = r.u32() != 0;
+  const std::uint32_t count = r.u32();
+  if (!r.ok() || (count == 0 && !allow_empty) || count > r.left() / 8) return false;
+  segments->reserve(count);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::uint32_t degree = r.u32();
+    if (!r.ok() || degree > 255 || (std::size_t{degree} + 1) * 24 > r.left()) return false;
+    std::vector<Vec3> points(degree + 1);
+    for (Vec3& p : points) p = read_vec3(r);
+    segments->push_back(std::move(points));
+  }
+  return r.ok();
+}
+
+Result<TrajectoryAsset> load(Span<const unsigned char> bytes, bool allow_camera);
+
+Result<bool> read_camera(Reader& r, CameraTrack::Parts* c) {
+  c->aim = static_cast<CameraTrack::Aim>(r.u32());
+  const std::uint32_t flags = r.u32();
+  c->timed = (flags & 1) != 0;
+  c->focus_auto = (flags & 2) != 0;
+  c->world_up = read_vec3(r);
+  c->near_radius = r.f64();
+  c->point = read_vec3(r);
+  c->look_ahead = r.f64();
+  const std::uint64_t nodes = r.u64();
+  if (!r.ok() || nodes > r.left() / 104) return bad("camera", "bad node count");
+  c->nodes.resize(static_cast<std::size_t>(nodes));
+  for (CameraTrack::Node& n : c->nodes) {
+    n.x = r.f64();
+    n.direction = read_vec3(r);
+    n.carried = read_vec3(r);
+    n.level = r.f64();
+    n.twist = r.f64();
+    const double x = r.f64(), y = r.f64(), z = r.f64(), w = r.f64();
+    n.orientation = Eigen::Quaterniond(w, x, y, z);
+  }
+  const std::uint64_t holds = r.u64();
+  if (!r.ok() || holds > r.left() / 64) return bad("camera", "bad hold count");
+  c->holds.resize(static_cast<std::size_t>(holds));
+  for (CameraTrack::Hold& h : c->holds) {
+    h.x0 = r.f64();
+    h.x1 = r.f64();
+    h.d0 = read_vec3(r);
+    h.d1 = read_vec3(r);
+  }
+  for (CameraChannel* ch : {&c->roll, &c->fov, &c->focus}) {
+    const std::uint64_t knots = r.u64();
+    if (!r.ok() || knots > r.left() / 24) return bad("camera", "bad channel size");
+    ch->x.resize(static_cast<std::size_t>(knots));
+    ch->value.resize(ch->x.size());
+    ch->slope.resize(ch->x.size());
+    for (std::size_t i = 0; i < ch->x.size(); ++i) {
+      ch->x[i] = r.f64();
+      ch->value[i] = r.f64();
+      ch->slope[i] = r.f64();
+    }
+  }
+  bool closed = false;
+  std::vector<std::vector<Vec3>> segments;
+  if (!read_segments(r, &closed, &segments, true)) return bad("camera", "bad look_at curve");
+  if (!segments.empty()) {
+    std::vector<BezierCurve> curves;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      for (const Vec3& p : segments[i])
+        if (!finite(p)) return bad("camera", "a look_at curve point is not finite");
+      if (i > 0 && segments[i].front() != curves.back().control_points().back())
+        return bad("camera", "the look_at curve's segments do not join");
+      curves.emplace_back(std::move(segments[i]));
+    }
+    c->key_path = std::make_shared<const Path>(std::move(curves), closed);
+  }
+  const std::uint64_t nested = r.u64();
+  if (!r.ok() || nested > r.left()) return bad("camera", "bad target size");
+  if (nested > 0) {
+    const std::string target = r.bytes(static_cast<std::size_t>(nested));
+    // The target is a whole asset of its own, without a camera (so nesting stops at one).
+    Result<TrajectoryAsset> loaded =
+        load(Span<const unsigned char>(reinterpret_cast<const unsigned char*>(target.data()),
+                                       target.size()),
+             false);
+    if (!loaded) return bad("camera", "target: " + loaded.error().to_string());
+    c->follow = loaded.value().trajectory;
+  }
+  if (!r.ok() || r.left() != 0) return bad("camera", "wrong size");
+  return true;
+}
+
+}  // namespace
+
 Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
+  return load(bytes, true);
+}
+
+namespace {
+
+Result<TrajectoryAsset> load(Span<const unsigned char> bytes, bool allow_camera) {
   namespace fpb = detail::fpb;
   if (!is_trajectory_asset(bytes))
     return bad("header", "not a flightpath asset (no FLIGHTPB magic)");
@@ -189,8 +356,9 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
   Reader header(bytes.data() + 8, fpb::kHeaderSize - 8);
   const std::uint32_t version = header.u32(), sections = header.u32();
   const std::uint64_t file_size = header.u64(), sum = header.u64();
-  if (version != fpb::kVersion)
+  if (version < fpb::kPlainVersion || version > fpb::kVersion)
     return bad("header", "version " + std::to_string(version) + " is not supported (expected " +
+                             std::to_string(fpb::kPlainVersion) + " to " +
                              std::to_string(fpb::kVersion) + ")");
   if (file_size != bytes.size())
     return bad("header", "the file is " + std::to_string(bytes.size()) +
@@ -207,7 +375,9 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
     const std::uint32_t id = entries.u32();
     entries.u32();
     const std::uint64_t offset = entries.u64(), size = entries.u64();
-    if (id == 0 || id > fpb::kMeta) continue;  // Unknown sections are skipped (newer writers).
+    // Unknown sections are skipped (newer writers); a version-1 file has no camera.
+    const std::uint32_t known = version >= 2 && allow_camera ? fpb::kCamera : fpb::kMeta;
+    if (id == 0 || id > known) continue;
     if (table[id].present) return bad("header", "section " + std::to_string(id) + " twice");
     if (offset > bytes.size() || size > bytes.size() - offset)
       return bad("header", "section " + std::to_string(id) + " out of bounds");
@@ -311,7 +481,15 @@ Result<TrajectoryAsset> load_trajectory_asset(Span<const unsigned char> bytes) {
     if (flags & 2) t.sampling.spacing = spacing;
     if (flags & 4) t.sampling.fps = fps;
   }
+
+  if (table[fpb::kCamera].present) {
+    Reader r(table[fpb::kCamera].data, table[fpb::kCamera].size);
+    t.camera.emplace();
+    if (Result<bool> read = read_camera(r, &*t.camera); !read) return read.error();
+  }
   return assemble_trajectory_asset(std::move(t));
 }
+
+}  // namespace
 
 }  // namespace flightpath

@@ -43,6 +43,9 @@ struct TrajectoryTables {
   std::vector<Trajectory::Key> keys;
   std::string strategy;
   TrajectoryAsset::Sampling sampling;
+  /// The camera rig; absent without one. A look-ahead's `follow` is rebuilt from the tables'
+  /// own map and timeline on assembly.
+  std::optional<CameraTrack::Parts> camera;
 };
 
 /// The tables of an asset (for writers).
@@ -52,8 +55,9 @@ TrajectoryTables tables_of(const TrajectoryAsset& asset);
 /// extents; segments sharing end points (a closed path ending where it starts); intervals in
 /// order covering [0, L], each inside its segment with t running from 0 to 1 over it; timeline
 /// pieces contiguous; frame nodes sorted in [0, L] with unit vectors; keys sorted in s; a valid
-/// sampling. Errors: kInvalidInput with `where` naming the table ("path", "map", "timeline",
-/// "frames", "keys", "meta") and the message the entry.
+/// sampling; a camera's grid sorted with unit vectors, holds sorted, channels strictly
+/// increasing, its aim source present. Errors: kInvalidInput with `where` naming the table
+/// ("path", "map", "timeline", "frames", "keys", "meta", "camera") and the message the entry.
 Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables tables);
 
 /// True when `bytes` start with the asset's magic number ("FLIGHTPB").
