@@ -96,7 +96,7 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
       "760\" font-family=\"sans-serif\" font-size=\"12\">\n"
       "<style>.curve{fill:none;stroke:#1f77b4;stroke-width:1.5}.handle{stroke:#e377c2;"
       "stroke-width:1}.plot{fill:none;stroke:#2ca02c;stroke-width:1.5}.tick{fill:#555;"
-      "font-size:10px}.axis{fill:#333}</style>\n"
+      "font-size:10px}.axis{fill:#333}.aim{stroke:#ff7f0e;stroke-width:1.2}</style>\n"
       "<rect width=\"1100\" height=\"760\" fill=\"white\"/>\n";
   s += "<text x=\"20\" y=\"24\" font-size=\"16\">flightpath preview: " +
        std::to_string(path.segment_count()) + " segments, length " + label(plan.length()) +
@@ -125,6 +125,18 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     for (size_t k = 0; k < samples.size(); k += stride)
       s += "<circle cx=\"" + fmt(p.px(samples.position[k][a])) + "\" cy=\"" +
            fmt(p.py(samples.position[k][b])) + "\" r=\"1.5\" fill=\"#d62728\"/>\n";
+    // The camera's aim, at about 24 samples: a line from the camera toward its aim point, at
+    // most 15% of the panel long (the aim point itself when nearer).
+    const size_t aim_stride = std::max<size_t>(1, samples.aim.size() / 24);
+    for (size_t k = 0; k < samples.aim.size(); k += aim_stride) {
+      const Vec3& from = samples.position[k];
+      const Vec3 to_aim = samples.aim[k] - from;
+      const double reach = std::min(to_aim.norm(), 0.15 * (p.hi_a - p.lo_a));
+      if (!(reach > 0)) continue;
+      const Vec3 to = from + to_aim.normalized() * reach;
+      s += "<line class=\"aim\" x1=\"" + fmt(p.px(from[a])) + "\" y1=\"" + fmt(p.py(from[b])) +
+           "\" x2=\"" + fmt(p.px(to[a])) + "\" y2=\"" + fmt(p.py(to[b])) + "\"/>\n";
+    }
     for (size_t k = 0; k < plan.keyframe_u().size(); k += key_stride) {
       const Vec3 q = path.position(plan.keyframe_u()[k]);
       s += "<circle cx=\"" + fmt(p.px(q[a])) + "\" cy=\"" + fmt(p.py(q[b])) +
@@ -162,8 +174,10 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
       polyline(s, p, pts, "plot");
     }
   }
-  s += "<text x=\"20\" y=\"745\" class=\"tick\">green: keyframes, pink: handles, blue: curve, "
-       "red: samples</text>\n</svg>\n";
+  s += std::string(
+           "<text x=\"20\" y=\"745\" class=\"tick\">green: keyframes, pink: handles, "
+           "blue: curve, red: samples") +
+       (samples.aim.empty() ? "" : ", orange: the camera's aim") + "</text>\n</svg>\n";
   out << s;
 }
 
