@@ -310,10 +310,13 @@ Result<std::shared_ptr<const CameraTrack>> build_camera_track(const Document& do
   std::vector<double> starts = key_x;
   if (starts.empty() || starts.front() > x0) starts.insert(starts.begin(), x0);
   if (starts.back() < x1) starts.push_back(x1);
+  // At most about 65 536 nodes to start, whatever the key count (refinement adds where needed).
+  const int steps = static_cast<int>(std::clamp<std::size_t>(
+      (std::size_t{1} << 16) / std::max<std::size_t>(1, starts.size()), 1, 16));
   for (std::size_t k = 0; k + 1 < starts.size(); ++k)
-    for (int i = 0; i < 16; ++i)
+    for (int i = 0; i < steps; ++i)
       if (starts[k + 1] > starts[k])
-        samples.push_back(probe.at(starts[k] + (starts[k + 1] - starts[k]) * i / 16.0));
+        samples.push_back(probe.at(starts[k] + (starts[k + 1] - starts[k]) * i / steps));
   samples.push_back(probe.at(x1));
   const auto near = [&](const Probe::Sample& s) { return !(s.distance > p.near_radius); };
   // The edges of the near regions are found to 1e-9 of the clock's range, so that a hold

@@ -414,6 +414,16 @@ TEST(Cli, SvgPreviewIsWellFormedWithTheExpectedElements) {
   EXPECT_NE(o.out.find("{ = VECT\n2 8 2\n4 4\n1 1\n"), std::string::npos);
 }
 
+TEST(Cli, BakedJsonRefusesACameraRigThatOnlyTheBinaryAssetHolds) {
+  const CliRun baked = run({"plan", example("camera_orbit_lookat.json"), "--format", "baked"});
+  EXPECT_EQ(baked.code, 3);
+  EXPECT_EQ(baked.err,
+            "flightpath: error: /camera: the baked JSON form does not hold the camera rig; "
+            "--format fpb does\n");
+  const CliRun fpb = run({"plan", example("camera_orbit_lookat.json"), "--format", "fpb"});
+  EXPECT_EQ(fpb.code, 0);
+}
+
 TEST(Cli, ValidateChecksOnly) {
   const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
   EXPECT_EQ(ok.code, 0);

@@ -495,6 +495,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       progress.stage(what, large);
   };
   if (c.format == "baked") {
+    // The baked JSON form has no camera table: refuse rather than drop the rig.
+    if (plan.value().trajectory().camera())
+      return fail(Error{ErrorCode::kInvalidInput, "/camera",
+                        "the baked JSON form does not hold the camera rig; --format fpb does"});
     progress.clear();
     if (c.report) print_report(err, plan.value().arc_length());
     writing("writing", false);
