@@ -36,6 +36,39 @@ Document random_walk() {
 }
 
 // The samples [0, n) fetched in ranges of irregular sizes, as the streaming writers fetch them.
+// Independent references: samples at u = i + k/per_segment with s by quadrature segment by
+// segment (not the map), and samples at given distances through the map's parameter_at alone
+// (not the trajectory's cursor walk).
+Samples reference_by_parameter(const Path& path, int per_segment) {
+  Samples out;
+  for (int i = 0; i < path.segment_count(); ++i)
+    for (int k = 0; k < per_segment; ++k) out.u.push_back(i + static_cast<double>(k) / per_segment);
+  out.u.push_back(path.u_max());
+  double start = 0.0;
+  int current = 0;
+  for (double u : out.u) {
+    int i;
+    double t;
+    path.locate(u, &i, &t);
+    while (current < i) start += segment_arc_length(path, current++);
+    out.s.push_back(start + segment_arc_length(path, i, 0.0, t));
+    out.position.push_back(path.position(u));
+    out.tangent.push_back(path.tangent(u));
+    out.curvature.push_back(path.curvature(u));
+  }
+  return out;
+}
+
+void reference_at_distances(const ArcLengthMap& map, Samples* out) {
+  for (double s : out->s) {
+    const double u = map.parameter_at(s);
+    out->u.push_back(u);
+    out->position.push_back(map.path().position(u));
+    out->tangent.push_back(map.path().tangent(u));
+    out->curvature.push_back(map.path().curvature(u));
+  }
+}
+
 Samples in_ranges(const PlanSampler& sampler) {
   Samples all;
   std::mt19937_64 rng(3);
@@ -74,13 +107,13 @@ void expect_same(const Samples& a, const Samples& b) {
   }
 }
 
-TEST(PlanSampler, ParameterSamplingMatchesTheRuntimeSampler) {
+TEST(PlanSampler, ParameterSamplingMatchesQuadratureAndDirectEvaluation) {
   Document doc = random_walk();
   doc.sampling.per_segment = 7;
   const Plan plan = build_plan(doc).value();
   const PlanSampler sampler = make_plan_sampler(plan, doc.sampling, 1'000'000).value();
-  Samples reference = sample_by_parameter(plan.path(), 7);
-  // The trajectory takes s from the arc-length map (to 1e-12 of L), the runtime sampler from
+  Samples reference = reference_by_parameter(plan.path(), 7);
+  // The trajectory takes s from the arc-length map (to 1e-12 of L), the reference from
   // quadrature; everything else is the same evaluation.
   Samples streamed = in_ranges(sampler);
   for (size_t k = 0; k < reference.size(); ++k) {
@@ -91,7 +124,7 @@ TEST(PlanSampler, ParameterSamplingMatchesTheRuntimeSampler) {
   expect_same(sample_plan(plan, doc.sampling, 1'000'000).value(), reference);
 }
 
-TEST(PlanSampler, ArcLengthCountMatchesFillAtDistancesAndSpacingEndsAtTheLength) {
+TEST(PlanSampler, ArcLengthCountMatchesTheMapAndSpacingEndsAtTheLength) {
   Document doc = random_walk();
   doc.sampling.mode = SamplingOptions::Mode::kArcLength;
   doc.sampling.count = 100'001;  // Above the threshold where sample_plan uses threads.
@@ -102,7 +135,7 @@ TEST(PlanSampler, ArcLengthCountMatchesFillAtDistancesAndSpacingEndsAtTheLength)
   for (long long k = 0; k < *doc.sampling.count; ++k)
     reference.s.push_back(plan.length() * static_cast<double>(k) / 100'000.0);
   reference.s.back() = plan.length();
-  fill_samples_at_distances(*sampler.map(), &reference);
+  reference_at_distances(*sampler.map(), &reference);
   expect_same(in_ranges(sampler), reference);
   expect_same(sample_plan(plan, doc.sampling, 1'000'000).value(), reference);
 

@@ -1,4 +1,5 @@
-// Sampled trajectories (evaluate half): the samples every writer emits.
+// Sampled trajectories (runtime): the samples every writer emits, as structure of arrays.
+// Made by the build's PlanSampler from a Trajectory (or by a TrajectorySamplingJob in an engine).
 #pragma once
 
 #include <cstddef>
@@ -6,9 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "flightpath/runtime/arc_length.hpp"
-#include "flightpath/runtime/path.hpp"
-#include "flightpath/runtime/span.hpp"
+#include "flightpath/runtime/vec3.hpp"
 
 namespace flightpath {
 
@@ -26,24 +25,5 @@ struct Samples {
 
   std::size_t size() const noexcept { return u.size(); }
 };
-
-/// `per_segment` ≥ 1 samples per segment at t = k/per_segment, k = 0..per_segment-1, then the
-/// end of the path once (the seed's "sampled 20 times"): segment_count()·per_segment + 1
-/// samples. Allocates the result.
-Samples sample_by_parameter(const Path& path, int per_segment);
-
-/// Fills every field of `samples` from its `u` (which must be non-decreasing): s by quadrature,
-/// position, tangent, curvature. Allocates the result arrays.
-void fill_samples_at_parameters(const Path& path, Samples* samples);
-
-/// Fills every field of `samples` from its `s` (non-decreasing distances in [0, L]): u through
-/// the map, then position, tangent, curvature. Allocates the result arrays.
-void fill_samples_at_distances(const ArcLengthMap& map, Samples* samples);
-
-/// The allocation-free batch form over spans of equal size, for callers that split the work
-/// (an engine's job system, the plan's worker threads): u through the map for each s (sorted
-/// runs are fastest), then position, tangent and curvature at u.
-void samples_at_distances(const ArcLengthMap& map, Span<const double> s, Span<double> u,
-                          Span<Vec3> position, Span<Vec3> tangent, Span<double> curvature) noexcept;
 
 }  // namespace flightpath
