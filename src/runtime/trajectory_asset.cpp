@@ -81,7 +81,8 @@ Result<bool> check_camera(CameraTrack::Parts* c, const Path& path, bool timed) {
       !(std::isfinite(c->near_radius) && c->near_radius >= 0 && c->near_radius <= kMaxExtent) ||
       !(std::isfinite(c->look_ahead) && c->look_ahead >= 0 && c->look_ahead <= kMaxExtent))
     return bad("camera", "up, point, radius or look-ahead not finite or out of range");
-  if (c->aim != CameraTrack::Aim::kNone && c->nodes.empty()) return bad("camera", "an aim without a grid");
+  if (c->aim != CameraTrack::Aim::kNone && c->nodes.empty())
+    return bad("camera", "an aim without a grid");
   for (std::size_t j = 0; j < c->nodes.size(); ++j) {
     const CameraTrack::Node& n = c->nodes[j];
     if (!(std::isfinite(n.x) && std::abs(n.x) <= kMaxExtent && unit(n.direction) &&

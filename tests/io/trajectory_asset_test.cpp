@@ -82,7 +82,8 @@ TEST(TrajectoryAsset, DamagedBytesAreClearErrors) {
             "header: not a flightpath asset (no FLIGHTPB magic)");
   std::string future = bytes;
   future[8] = 9;  // Version 9.
-  EXPECT_EQ(load(future).error().to_string(), "header: version 9 is not supported (expected 1 to 2)");
+  EXPECT_EQ(load(future).error().to_string(),
+            "header: version 9 is not supported (expected 1 to 2)");
 }
 
 // A well-formed file whose tables break the invariants (recomputed checksum): refused.
