@@ -34,20 +34,6 @@ Vec3 CubicSegment::derivative_bernstein(double t, int order) const noexcept {
   }
 }
 
-double CubicSegment::extent() const noexcept {
-  double e = 0.0;
-  for (int k = 1; k < 4; ++k) e = std::max(e, (points_[k] - points_[0]).norm());
-  return e;
-}
-
-bool CubicSegment::derivative_vanishes(const Vec3& d, int order) const noexcept {
-  // 3!/(3 - order)!: the factor the order-th hodograph carries over the control polygon.
-  static constexpr double kFactor[4] = {1.0, 3.0, 6.0, 6.0};
-  const double n = d.norm();
-  if (n == 0.0) return true;
-  return !(n > 1e-12 * extent() * kFactor[std::clamp(order, 0, 3)]);
-}
-
 double CubicSegment::curvature(double t) const noexcept {
   const Vec3 d1 = derivative_bernstein(t, 1);
   if (derivative_vanishes(d1, 1)) return 0.0;

@@ -111,7 +111,44 @@ Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& 
   if (nodes_.size() == 1) return nodes_[0].orientation;
   const std::size_t j = node_index(s, hint ? *hint : 0);
   if (hint) *hint = j;
-  return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
+  const Node& a = nodes_[j];
+  // The same frame as up_at() and frame_quaternion() give, composed as quaternions: the double
+  // reflection H2·H1 is the rotation n2·n1 (pure unit quaternions n1, n2: a reflection across
+  // the plane with normal n is v ↦ −n v n), applied to the node's frame, then the twist gained
+  // since the node about t. Where a reflection is skipped (a vector at the level of rounding),
+  // the lone reflection is not a rotation: that rare case takes the general route.
+  const Vec3 v1 = x - a.position;
+  const double c1 = v1.dot(v1);
+  const double scale = 1e-11 * (a.position.lpNorm<Eigen::Infinity>() + x.lpNorm<Eigen::Infinity>());
+  if (!(c1 > scale * scale && c1 > 0.0))
+    return frame_quaternion(t, up_at(j, s, x, t), a.orientation);
+  const Vec3 t_l = a.tangent - (2.0 / c1) * v1.dot(a.tangent) * v1;
+  const Vec3 v2 = t - t_l;
+  const double c2 = v2.dot(v2);
+  if (!(c2 > 1e-20)) return frame_quaternion(t, up_at(j, s, x, t), a.orientation);
+  const double norm = 1.0 / std::sqrt(c1 * c2);
+  const Eigen::Quaterniond reflections(-v2.dot(v1) * norm, 0, 0, 0);
+  Eigen::Quaterniond r = reflections;
+  r.vec() = v2.cross(v1) * norm;
+  double delta = 0.0;
+  if (j + 1 < nodes_.size()) {
+    const Node& b = nodes_[j + 1];
+    const double h = b.s - a.s;
+    if (h > 0.0) {
+      const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
+      delta = detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
+    }
+  }
+  Eigen::Quaterniond q = r * a.orientation;
+  if (delta != 0.0) {
+    double c, sn;
+    cos_sin(0.5 * delta, &c, &sn);
+    Eigen::Quaterniond twist(c, 0, 0, 0);
+    twist.vec() = sn * t;
+    q = twist * q;
+  }
+  if (q.coeffs().dot(a.orientation.coeffs()) < 0.0) q.coeffs() = -q.coeffs();
+  return q;
 }
 
 Vec3 FrameTrack::up(double s, const Vec3& x, const Vec3& t) const noexcept {

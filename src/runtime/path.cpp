@@ -85,14 +85,16 @@ namespace {
 // vanish at the segment's scale (l'Hôpital): if d^k B/dt^k is the first, B'(t + h) ≈ h^(k-1)/
 // (k-1)! · d^k B/dt^k, so the path leaves t along +d^k B and arrives at t along (−1)^(k−1)·d^k B.
 // `arriving` picks the one-sided limit from below t (used at the path's very end). False when
-// every derivative vanishes (a segment of zero length).
+// every derivative vanishes (a segment of zero length). `vanishes` judges a derivative by its
+// norm, which then normalizes it (one square root a query).
 template <typename Derivative, typename Vanishes>
 bool limit_direction(int degree, bool arriving, Derivative derivative, Vanishes vanishes,
                      Vec3* direction) {
   for (int order = 1; order <= degree; ++order) {
     const Vec3 d = derivative(order);
-    if (vanishes(d, order) || !d.allFinite()) continue;
-    const Vec3 dir = d.normalized();
+    const double norm = d.norm();
+    if (norm == 0.0 || vanishes(norm, order) || !std::isfinite(norm)) continue;
+    const Vec3 dir = d / norm;
     *direction = arriving && order % 2 == 0 ? Vec3(-dir) : dir;
     return true;
   }
@@ -106,7 +108,7 @@ bool Path::segment_direction(int i, double t, bool arriving, Vec3* direction) co
     const CubicSegment& c = cubic_[static_cast<size_t>(i)];
     return limit_direction(
         3, arriving, [&](int order) { return c.derivative_bernstein(t, order); },
-        [&](const Vec3& d, int order) { return c.derivative_vanishes(d, order); }, direction);
+        [&](double norm, int order) { return c.norm_vanishes(norm, order); }, direction);
   }
   // Any degree: de Casteljau on the hodograph is exact at the ends as well.
   const BezierCurve& g = segments_[static_cast<size_t>(i)];
@@ -116,11 +118,10 @@ bool Path::segment_direction(int i, double t, bool arriving, Vec3* direction) co
   const int n = g.degree();
   return limit_direction(
       n, arriving, [&](int order) { return g.derivative(t, order); },
-      [&](const Vec3& d, int order) {
+      [&](double norm, int order) {
         double factor = 1.0;  // n!/(n - order)!, the order-th hodograph's factor.
         for (int r = 0; r < order; ++r) factor *= n - r;
-        const double norm = d.norm();
-        return norm == 0.0 || !(norm > 1e-12 * extent * factor);
+        return !(norm > 1e-12 * extent * factor);
       },
       direction);
 }

@@ -3,6 +3,7 @@
 // from the seed note "Piecewise Cubic Bézier Curves" (Bourke 2000), evaluated by Horner.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "flightpath/runtime/vec3.hpp"
@@ -18,7 +19,8 @@ class CubicSegment {
       : points_{p0, p1, p2, p3},
         c_(3.0 * (p1 - p0)),
         b_(3.0 * (p2 - p1) - c_),
-        a_(p3 - p0 - c_ - b_) {}
+        a_(p3 - p0 - c_ - b_),
+        extent_(std::max({(p1 - p0).norm(), (p2 - p0).norm(), (p3 - p0).norm()})) {}
 
   const std::array<Vec3, 4>& control_points() const noexcept { return points_; }
   /// The power-basis coefficients a (t³), b (t²), c (t).
@@ -46,10 +48,18 @@ class CubicSegment {
   Vec3 derivative_bernstein(double t, int order) const noexcept;
   /// The size of the segment, max_k |p_k − p_0| in world units: the scale against which a
   /// derivative counts as vanishing (see derivative_vanishes).
-  double extent() const noexcept;
+  double extent() const noexcept { return extent_; }
   /// True when the order-th derivative d (from derivative_bernstein) is zero up to rounding at
   /// this segment's scale: |d| ≤ 1e-12 · extent() · 3!/(3 − order)!.
-  bool derivative_vanishes(const Vec3& d, int order) const noexcept;
+  bool derivative_vanishes(const Vec3& d, int order) const noexcept {
+    return norm_vanishes(d.norm(), order);
+  }
+  /// The same test given |d|.
+  bool norm_vanishes(double norm, int order) const noexcept {
+    // 3!/(3 - order)!: the factor the order-th hodograph carries over the control polygon.
+    static constexpr double kFactor[4] = {1.0, 3.0, 6.0, 6.0};
+    return norm == 0.0 || !(norm > 1e-12 * extent_ * kFactor[std::clamp(order, 0, 3)]);
+  }
   /// |p'(t)| in world units per unit t.
   double speed(double t) const noexcept { return first_derivative(t).norm(); }
   /// Curvature |p' × p''| / |p'|³ in 1/world units, from the Bernstein-form derivatives. Where
@@ -60,6 +70,7 @@ class CubicSegment {
  private:
   std::array<Vec3, 4> points_;
   Vec3 c_, b_, a_;
+  double extent_;  // Kept: every tangent and curvature query compares against it.
 };
 
 }  // namespace flightpath
