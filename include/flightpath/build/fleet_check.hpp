@@ -1,0 +1,100 @@
+// The safety check of a fleet (build half): the certified minimum centre-to-centre distance
+// over all pairs and all times, every pair that comes within the separation distance with the
+// time intervals it spends there, and each path's peak speeds, acceleration, altitudes and
+// geofence exits, all on the built polynomials. README "Fleets" explains the bound.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flightpath/build/fleet.hpp"
+#include "flightpath/runtime/error.hpp"
+#include "flightpath/runtime/vec3.hpp"
+
+namespace flightpath {
+
+/// The limits a fleet is checked against. Defaults follow Skybrush Studio's safety check
+/// (proximity 3 m, horizontal speed 10 m/s, vertical 2 m/s, acceleration 4 m/s², altitude up to
+/// 150 m); z is up. Unset optional limits are not checked.
+struct SafetyOptions {
+  double separation = 3.0;             ///< Smallest allowed centre-to-centre distance, m.
+  double tolerance = 1e-6;             ///< Of `separation`: bound and attained value this close.
+  double max_speed_horizontal = 10.0;  ///< m/s.
+  double max_speed_up = 2.0;           ///< m/s.
+  double max_speed_down = 2.0;         ///< m/s (a positive number).
+  double max_accel = 4.0;              ///< Magnitude of the acceleration vector, m/s².
+  std::optional<double> min_altitude;  ///< m; the ground is usually below it, so off by default.
+  double max_altitude = 150.0;         ///< m.
+  /// An axis-aligned box every path must stay inside.
+  struct Box {
+    Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  };
+  std::optional<Box> geofence;
+};
+
+/// The closest approach of a pair (or of the whole fleet): `value` is the distance at `time`
+/// (attained), `lower_bound` ≤ the distance at every time of the fleet's clock, and
+/// value − lower_bound ≤ the tolerance unless `certified` is false (a work limit was reached).
+struct Approach {
+  double lower_bound = 0.0, value = 0.0, time = 0.0;
+  std::size_t a = 0, b = 0;  ///< Path indices, a < b.
+  std::array<Vec3, 2> positions{Vec3::Zero(), Vec3::Zero()};
+  bool certified = true;
+};
+
+/// A pair that comes closer than the separation: its closest approach and the time intervals
+/// during which it is closer, each end bracketed to the time the pair takes to close the
+/// distance tolerance.
+struct PairWithin {
+  Approach closest;
+  std::vector<std::array<double, 2>> intervals;
+};
+
+/// A limit one path exceeds: the peak and when, and the first and last times it is exceeded.
+struct Violation {
+  std::string kind;  ///< "speed_horizontal", "speed_up", "speed_down", "accel", "min_altitude",
+                     ///< "max_altitude", "geofence".
+  double limit = 0.0, value = 0.0, time = 0.0;
+  double first = 0.0, last = 0.0;
+};
+
+/// One path's peaks, from the exact polynomials.
+struct PathReport {
+  double peak_speed_horizontal = 0.0, peak_speed_up = 0.0, peak_speed_down = 0.0;
+  double peak_accel = 0.0, min_altitude = 0.0, max_altitude = 0.0;
+  std::vector<Violation> violations;
+};
+
+/// Counters of the check's work (to compare sizes without timing them).
+struct CheckWork {
+  std::size_t windows = 0;           ///< Broad-phase time windows.
+  std::size_t candidates = 0;        ///< Pair windows the broad phase could not clear.
+  std::size_t pair_intervals = 0;    ///< Pair intervals bounded in the narrow phase.
+  std::size_t path_evaluations = 0;  ///< Per-path bounds on a time interval.
+};
+
+struct FleetReport {
+  Approach min_separation;
+  std::vector<PairWithin> pairs_within;
+  std::vector<PathReport> paths;  ///< One per path, in the fleet's order.
+  CheckWork work;
+  /// True when some limit is violated (a pair within the separation, a path's limit).
+  bool violated() const noexcept;
+};
+
+/// Checks `fleet` against `safety` on `workers` threads (0: detail::worker_count()); the report
+/// does not depend on the thread count. Errors: kInvalidInput for options out of range
+/// (Location::option("safety.NAME")) or a fleet of fewer than two paths' worth of pairs is
+/// fine (min_separation is then not certified, lower_bound infinite).
+Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
+                                unsigned workers = 0);
+
+/// The plain reference: the smallest distance over all pairs at the times
+/// start + k/fps (k = 0, 1, ... up to the end, the end included), all pairs at every frame.
+/// What a frame-based check sees; it gives no guarantee between frames.
+Approach frame_check(const Fleet& fleet, double fps);
+
+}  // namespace flightpath

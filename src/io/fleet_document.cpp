@@ -1,0 +1,326 @@
+// The fleet reader: strict_json parses the whole fleet once; each path, with the defaults
+// merged in, goes through read_document() (the one reader of path fields), and its error
+// pointer is prefixed with the path's place in the fleet (or the default's, when the field
+// came from there).
+#include "flightpath/io/fleet_document.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <unordered_map>
+
+#include "detail/number_format.hpp"
+#include "flightpath/build/limits.hpp"
+#include "io/strict_json.hpp"
+
+namespace flightpath {
+namespace {
+
+using io_detail::pointer_token;
+using io_detail::quote;
+using nlohmann::json;
+
+// The keys a fleet document is made of: the object's own, then each member's.
+const std::vector<std::string> kRootKeys = {"fleet"};
+const std::vector<std::string> kFleetKeys = {"defaults", "paths", "safety", "sampling"};
+const std::vector<std::string> kSafetyKeys = {
+    "separation", "tolerance",    "max_speed_horizontal", "max_speed_up", "max_speed_down",
+    "max_accel",  "min_altitude", "max_altitude",         "geofence"};
+const std::vector<std::string> kGeofenceKeys = {"min", "max"};
+// Fields that belong to one path only: never a default.
+const std::vector<std::string> kOwnKeys = {"keyframes", "segments", "surface", "id"};
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+Error invalid(std::string where, std::string message) {
+  return Error{ErrorCode::kInvalidInput, std::move(where), std::move(message)};
+}
+
+// The first key of `v` not in `keys`, as an error; none when all are known.
+std::optional<Error> unknown_key(const json& v, const std::vector<std::string>& keys,
+                                 const std::string& at) {
+  for (const auto& item : v.items()) {
+    const std::string& key = item.key();
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    std::string message = "unknown key " + quote(key);
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const std::string& k : keys) {
+      const std::size_t d = edit_distance(key.substr(0, 64), k);
+      if (d < best_distance) best_distance = d, best = k;
+    }
+    if (!best.empty()) {
+      message += " (did you mean \"" + best + "\"?)";
+    } else {
+      message += "; expected one of";
+      for (const std::string& k : keys) message += " \"" + k + "\"";
+    }
+    return invalid(at + "/" + pointer_token(key), message);
+  }
+  return std::nullopt;
+}
+
+std::string describe(const json& v) {
+  if (v.is_number()) return format_number(v.get<double>());
+  if (v.is_string()) return "the string " + quote(v.get_ref<const std::string&>());
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return "null";
+}
+
+std::optional<Error> read_number(const json& v, const std::string& at, bool positive, double* out) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    return invalid(at, "expected a finite number, got " + describe(v));
+  const double d = v.get<double>();
+  if (positive && !(d > 0.0)) return invalid(at, "expected a number > 0, got " + describe(v));
+  if (std::fabs(d) > kMaxCoordinate)
+    return invalid(at, "expected a number from -1e15 to 1e15, got " + describe(v));
+  *out = d;
+  return std::nullopt;
+}
+
+std::optional<Error> read_vec(const json& v, const std::string& at, Vec3* out) {
+  if (!v.is_array() || v.size() != 3)
+    return invalid(at, "expected an array of 3 numbers [x, y, z], got " + describe(v));
+  for (std::size_t k = 0; k < 3; ++k)
+    if (auto e =
+            read_number(v[k], at + "/" + std::to_string(k), false, &(*out)[static_cast<int>(k)]))
+      return e;
+  return std::nullopt;
+}
+
+std::optional<Error> read_safety(const json& v, SafetyOptions* s) {
+  const std::string at = "/fleet/safety";
+  if (!v.is_object()) return invalid(at, "expected an object, got " + describe(v));
+  if (auto e = unknown_key(v, kSafetyKeys, at)) return e;
+  const std::pair<const char*, double*> positive[] = {
+      {"separation", &s->separation},
+      {"max_speed_horizontal", &s->max_speed_horizontal},
+      {"max_speed_up", &s->max_speed_up},
+      {"max_speed_down", &s->max_speed_down},
+      {"max_accel", &s->max_accel}};
+  for (const auto& [key, field] : positive)
+    if (v.contains(key))
+      if (auto e = read_number(v[key], at + "/" + key, true, field)) return e;
+  if (v.contains("tolerance")) {
+    if (auto e = read_number(v["tolerance"], at + "/tolerance", true, &s->tolerance)) return e;
+    if (s->tolerance < 1e-12 || s->tolerance > 0.5)
+      return invalid(at + "/tolerance",
+                     "expected a number from 1e-12 to 0.5 (of the separation), got " +
+                         describe(v["tolerance"]));
+  }
+  if (v.contains("max_altitude"))
+    if (auto e = read_number(v["max_altitude"], at + "/max_altitude", false, &s->max_altitude))
+      return e;
+  if (v.contains("min_altitude")) {
+    double low = 0.0;
+    if (auto e = read_number(v["min_altitude"], at + "/min_altitude", false, &low)) return e;
+    if (!(low < s->max_altitude))
+      return invalid(at + "/min_altitude", "expected a number below max_altitude (" +
+                                               format_number(s->max_altitude) + "), got " +
+                                               format_number(low));
+    s->min_altitude = low;
+  }
+  if (v.contains("geofence")) {
+    const json& g = v["geofence"];
+    const std::string gat = at + "/geofence";
+    if (!g.is_object())
+      return invalid(gat, "expected an object {\"min\", \"max\"}, got " + describe(g));
+    if (auto e = unknown_key(g, kGeofenceKeys, gat)) return e;
+    for (const char* key : {"min", "max"})
+      if (!g.contains(key))
+        return invalid(gat, std::string("missing required key \"") + key + "\"");
+    SafetyOptions::Box box;
+    if (auto e = read_vec(g["min"], gat + "/min", &box.min)) return e;
+    if (auto e = read_vec(g["max"], gat + "/max", &box.max)) return e;
+    for (int k = 0; k < 3; ++k)
+      if (!(box.min[k] < box.max[k]))
+        return invalid(gat + "/max/" + std::to_string(k),
+                       "expected a number above min's (" + format_number(box.min[k]) + "), got " +
+                           format_number(box.max[k]));
+    s->geofence = box;
+  }
+  return std::nullopt;
+}
+
+// `where` of a path's own error, a pointer in the merged path document, placed in the fleet.
+Error place(Error e, std::size_t path, const std::vector<std::string>& inherited) {
+  std::string inner = e.where;
+  if (inner == "/") inner.clear();
+  std::string first = inner.size() > 1 ? inner.substr(1, inner.find('/', 1) - 1) : "";
+  const bool from_defaults =
+      !first.empty() && std::find(inherited.begin(), inherited.end(), first) != inherited.end();
+  if (from_defaults) {
+    e.where = (first == "sampling" && inherited.back() == "#fleet-sampling" ? "/fleet"
+                                                                            : "/fleet/defaults") +
+              inner;
+    e.message += " (inherited by path " + std::to_string(path) + ")";
+  } else {
+    e.where = "/fleet/paths/" + std::to_string(path) + inner;
+  }
+  return e;
+}
+
+Result<FleetDocument> read(std::string_view text, std::string_view source_name,
+                           const ReadLimits& limits) {
+  json root;
+  Error error;
+  if (!io_detail::parse_strict(text, source_name, &root, &error)) return error;
+  if (!root.is_object())
+    return invalid("/", "expected an object {\"fleet\": ...}, got " + describe(root));
+  if (auto e = unknown_key(root, kRootKeys, "")) return *e;
+  if (!root.contains("fleet")) return invalid("/", "missing required key \"fleet\"");
+  const json& fleet = root["fleet"];
+  if (!fleet.is_object()) return invalid("/fleet", "expected an object, got " + describe(fleet));
+  if (auto e = unknown_key(fleet, kFleetKeys, "/fleet")) return *e;
+  if (!fleet.contains("paths")) return invalid("/fleet", "missing required key \"paths\"");
+  FleetDocument doc;
+  if (fleet.contains("safety"))
+    if (auto e = read_safety(fleet["safety"], &doc.safety)) return *e;
+  json defaults = json::object();
+  if (fleet.contains("defaults")) {
+    defaults = fleet["defaults"];
+    if (!defaults.is_object())
+      return invalid("/fleet/defaults", "expected an object, got " + describe(defaults));
+    for (const auto& item : defaults.items())
+      if (std::find(kOwnKeys.begin(), kOwnKeys.end(), item.key()) != kOwnKeys.end())
+        return invalid("/fleet/defaults/" + pointer_token(item.key()),
+                       "a path's own field, not a default");
+    if (fleet.contains("sampling") && defaults.contains("sampling"))
+      return invalid("/fleet/defaults/sampling",
+                     "conflicts with the fleet's sampling (/fleet/sampling)");
+    // The defaults alone, on a one-key probe document: unknown keys and bad values are found
+    // here, with the reader's own messages, before any path inherits them.
+    json probe = defaults;
+    probe["keyframes"] = json::array({json::array({0, 0, 0})});
+    Result<Document> checked = read_document(probe.dump(), source_name, limits);
+    if (!checked) {
+      Error e = checked.error();
+      e.where = "/fleet/defaults" + (e.where == "/" ? std::string() : e.where);
+      return e;
+    }
+  }
+  bool fleet_sampling = false;
+  if (fleet.contains("sampling")) {
+    defaults["sampling"] = fleet["sampling"];
+    fleet_sampling = true;
+    json probe = json::object(
+        {{"keyframes", json::array({json::array({0, 0, 0})})}, {"sampling", fleet["sampling"]}});
+    Result<Document> checked = read_document(probe.dump(), source_name, limits);
+    if (!checked) {
+      Error e = checked.error();
+      e.where = "/fleet" + e.where;
+      return e;
+    }
+  }
+  const json& paths = fleet["paths"];
+  if (!paths.is_array() || paths.empty())
+    return invalid("/fleet/paths", "expected an array of at least 1 path, got " + describe(paths));
+  std::unordered_map<std::string, std::size_t> ids;
+  doc.spec.paths.reserve(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string at = "/fleet/paths/" + std::to_string(i);
+    const json& p = paths[i];
+    if (!p.is_object())
+      return invalid(at, "expected a path object {\"id\", ...}, got " + describe(p));
+    if (!p.contains("id")) return invalid(at, "missing required key \"id\"");
+    const json& id = p["id"];
+    if (!id.is_string() || id.get_ref<const std::string&>().empty())
+      return invalid(at + "/id", "expected a non-empty string, got " + describe(id));
+    const std::string& name = id.get_ref<const std::string&>();
+    const auto [it, fresh] = ids.emplace(name, i);
+    if (!fresh)
+      return invalid(at + "/id", "duplicate id " + quote(name) + " (also /fleet/paths/" +
+                                     std::to_string(it->second) + "/id)");
+    json merged = p;
+    merged.erase("id");
+    std::vector<std::string> inherited;
+    for (const auto& item : defaults.items())
+      if (!merged.contains(item.key())) {
+        merged[item.key()] = item.value();
+        inherited.push_back(item.key());
+      }
+    if (fleet_sampling &&
+        std::find(inherited.begin(), inherited.end(), "sampling") != inherited.end())
+      inherited.push_back("#fleet-sampling");
+    Result<Document> read_path = read_document(merged.dump(), source_name, limits);
+    if (!read_path) {
+      Error e = read_path.error();
+      if (e.code == ErrorCode::kSyntax) return e;
+      return place(std::move(e), i, inherited);
+    }
+    if (read_path.value().kind == DocumentKind::kSurface)
+      return invalid(at + "/surface", "a fleet's paths are keyframes or segments documents");
+    if (Result<bool> r = check_extents(read_path.value()); !r)
+      return place(locate(r.error(), read_path.value()), i, inherited);
+    doc.spec.paths.push_back(FleetPathSpec{name, std::move(read_path).value()});
+    doc.inherited.push_back(std::move(inherited));
+  }
+  return doc;
+}
+
+}  // namespace
+
+bool looks_like_fleet(std::string_view text) noexcept {
+  std::size_t i = 0;
+  const auto skip = [&] {
+    while (i < text.size() &&
+           (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
+      ++i;
+  };
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
+  skip();
+  if (i >= text.size() || text[i] != '{') return false;
+  ++i;
+  skip();
+  return text.substr(i, 7) == "\"fleet\"";
+}
+
+Result<FleetDocument> read_fleet_document(std::string_view text, std::string_view source_name,
+                                          const ReadLimits& limits) {
+  try {
+    return read(text, source_name, limits);
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::kLimitExceeded, std::string(source_name),
+                 "the document needs more memory than is available"};
+  } catch (const std::exception& e) {
+    return Error{ErrorCode::kInternal, std::string(source_name),
+                 std::string("reading the fleet failed: ") + e.what()};
+  }
+}
+
+Error locate_fleet_error(Error error, const FleetDocument& document, std::size_t path) {
+  if (!error.where.empty()) return error;
+  if (error.location.kind == Location::Kind::kOption &&
+      error.location.name.rfind("safety.", 0) == 0) {
+    error.where = "/fleet/safety/" + error.location.name.substr(7);
+    return error;
+  }
+  if (path >= document.spec.paths.size()) {
+    error.where = "/fleet/paths";
+    return error;
+  }
+  if (error.location.kind == Location::Kind::kOption && error.location.name == "id") {
+    error.where = "/fleet/paths/" + std::to_string(path) + "/id";
+    return error;
+  }
+  Error located = locate(error, document.spec.paths[path].document);
+  if (located.where.empty()) located.where = "/";
+  return place(std::move(located), path, document.inherited[path]);
+}
+
+}  // namespace flightpath
