@@ -1,0 +1,260 @@
+// The fleet check against closed forms (straight crossing paths, a near miss between frames,
+// parallel translated paths, hand-computed peaks of speed, acceleration and altitude) and,
+// on random small fleets, against a brute-force minimum over 10^5 time samples per pair.
+#include "flightpath/build/fleet_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+#include "flightpath/build/fleet.hpp"
+
+namespace flightpath {
+namespace {
+
+// A straight path from a to b at constant speed, starting at t = 0.
+Document straight(const Vec3& a, const Vec3& b, double speed) {
+  Document doc;
+  Keyframe k0, k1;
+  k0.position = a, k1.position = b;
+  doc.keyframes = {k0, k1};
+  doc.timed = true;
+  doc.timing.speed = speed;
+  return doc;
+}
+
+Fleet build(std::vector<Document> docs, unsigned workers = 0) {
+  FleetSpec spec;
+  for (std::size_t i = 0; i < docs.size(); ++i)
+    spec.paths.push_back({"p" + std::to_string(i), std::move(docs[i])});
+  Result<Fleet> fleet = build_fleet(spec, workers);
+  EXPECT_TRUE(fleet) << (fleet ? "" : fleet.error().to_string());
+  return std::move(fleet).value();
+}
+
+// Limits loose enough that only the separation is judged.
+SafetyOptions loose() {
+  SafetyOptions s;
+  s.max_speed_horizontal = s.max_speed_up = s.max_speed_down = 1e6;
+  s.max_accel = 1e9;
+  s.max_altitude = 1e6;
+  return s;
+}
+
+TEST(FleetCheck, StraightCrossingPathsMatchTheClosedForm) {
+  // A(t) = (−10 + 10t, 0, 5), B(t) = (1, −12 + 10t, 6): Δ = (10t − 11, 12 − 10t, −1), closest
+  // at t = 1.15 where Δ = (0.5, 0.5, −1), d = √1.5; |Δ|² < 9 for 10t ∈ 11.5 ± √60/4.
+  const Fleet fleet = build({straight({-10, 0, 5}, {10, 0, 5}, 10),
+                             straight({1, -12, 6}, {1, 8, 6}, 10)});
+  for (double t : {0.3, 1.15, 1.9}) {  // The premise: both move as the formulas say.
+    EXPECT_NEAR((fleet.trajectories[0]->position_at_time(t) - Vec3(-10 + 10 * t, 0, 5)).norm(), 0,
+                1e-9);
+    EXPECT_NEAR((fleet.trajectories[1]->position_at_time(t) - Vec3(1, -12 + 10 * t, 6)).norm(), 0,
+                1e-9);
+  }
+  const SafetyOptions safety = loose();
+  const double tol = safety.tolerance * safety.separation;
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report) << report.error().to_string();
+  const Approach& m = report.value().min_separation;
+  const double exact = std::sqrt(1.5);
+  EXPECT_TRUE(m.certified);
+  EXPECT_LE(m.lower_bound, exact + 1e-9);
+  EXPECT_GE(m.value, exact - 1e-9);
+  EXPECT_LE(m.value - m.lower_bound, tol);
+  EXPECT_NEAR(m.time, 1.15, 1e-3);
+  EXPECT_EQ(m.a, 0u);
+  EXPECT_EQ(m.b, 1u);
+  EXPECT_NEAR((m.positions[0] - m.positions[1]).norm(), m.value, 1e-12);
+  ASSERT_EQ(report.value().pairs_within.size(), 1u);
+  const PairWithin& p = report.value().pairs_within[0];
+  ASSERT_EQ(p.intervals.size(), 1u);
+  const double half = std::sqrt(60.0) / 4;
+  EXPECT_NEAR(p.intervals[0][0], (11.5 - half) / 10, 1e-5);
+  EXPECT_NEAR(p.intervals[0][1], (11.5 + half) / 10, 1e-5);
+  EXPECT_TRUE(report.value().violated());
+}
+
+TEST(FleetCheck, NearMissBetweenFramesIsFoundWhereA24FpsCheckSeesNone) {
+  // Head-on at 10 m/s each, 2.98 m apart sideways, meeting at t* = 5 + 1/48 s: halfway between
+  // two frames at 24 fps, where the pair is already 0.42 m apart along x (d ≥ 3.009).
+  const double meet = 5 + 1.0 / 48;
+  const Fleet fleet = build({straight({-50, 0, 10}, {50, 0, 10}, 10),
+                             straight({-50 + 20 * meet, 2.98, 10}, {-60, 2.98, 10}, 10)});
+  const Approach frames = frame_check(fleet, 24);
+  EXPECT_GT(frames.value, 3.0);
+  Result<FleetReport> report = check_fleet(fleet, loose());
+  ASSERT_TRUE(report);
+  const Approach& m = report.value().min_separation;
+  EXPECT_NEAR(m.value, 2.98, 3e-6);
+  EXPECT_LE(m.lower_bound, 2.98 + 1e-9);
+  EXPECT_NEAR(m.time, meet, 1e-3);
+  ASSERT_EQ(report.value().pairs_within.size(), 1u);
+  EXPECT_TRUE(report.value().violated());
+}
+
+// A wavy timed path through `keys` offset by `offset`.
+Document wavy(const Vec3& offset, double t0) {
+  Document doc;
+  const Vec3 keys[] = {{0, 0, 5}, {6, 3, 7}, {12, -2, 6}, {20, 4, 9}, {26, 0, 5}};
+  for (int k = 0; k < 5; ++k) {
+    Keyframe key;
+    key.position = keys[k] + offset;
+    key.time = t0 + 3.0 * k;
+    doc.keyframes.push_back(key);
+  }
+  return doc;
+}
+
+TEST(FleetCheck, ParallelCurvedPathsFarApartRaiseNoAlarm) {
+  // Sixteen copies of one curved timed path, translated on a 6 m grid: every pair keeps its
+  // offset, so the minimum over all pairs and times is exactly 6.
+  std::vector<Document> docs;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) docs.push_back(wavy({0, 6.0 * i, 6.0 * j}, 0));
+  const Fleet fleet = build(docs);
+  SafetyOptions safety = loose();
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report);
+  const Approach& m = report.value().min_separation;
+  const double tol = safety.tolerance * safety.separation;
+  EXPECT_TRUE(m.certified);
+  EXPECT_NEAR(m.value, 6.0, 1e-9);
+  EXPECT_GE(m.lower_bound, 6.0 - tol - 1e-9);
+  EXPECT_TRUE(report.value().pairs_within.empty());
+  EXPECT_FALSE(report.value().violated());
+}
+
+TEST(FleetCheck, PeaksMatchHandComputedValues) {
+  // 0: a climb from z = 0 to 30 at 3 m/s (t 0..10); the geofence tops out at z = 15 (t = 5).
+  // 1: level at z = 10 along x at 12 m/s, ramping at a constant 5 m/s² from and to rest.
+  Document climb = straight({0, 0, 0}, {0, 0, 30}, 3);
+  Document level = straight({0, 50, 10}, {300, 50, 10}, 12);
+  level.timing.max_accel = 5;
+  const Fleet fleet = build({climb, level});
+  SafetyOptions safety;
+  safety.min_altitude = 2.5;
+  safety.geofence = SafetyOptions::Box{Vec3(-100, -100, -1), Vec3(400, 100, 15)};
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report);
+  const PathReport& c = report.value().paths[0];
+  EXPECT_NEAR(c.peak_speed_up, 3.0, 1e-9);
+  EXPECT_NEAR(c.peak_speed_down, 0.0, 1e-9);
+  EXPECT_NEAR(c.peak_speed_horizontal, 0.0, 1e-9);
+  EXPECT_NEAR(c.min_altitude, 0.0, 1e-9);
+  EXPECT_NEAR(c.max_altitude, 30.0, 1e-9);
+  std::map<std::string, Violation> cv;
+  for (const Violation& v : c.violations) cv[v.kind] = v;
+  ASSERT_EQ(cv.count("speed_up"), 1u);
+  EXPECT_NEAR(cv["speed_up"].value, 3.0, 1e-9);
+  ASSERT_EQ(cv.count("min_altitude"), 1u);
+  EXPECT_NEAR(cv["min_altitude"].last, 2.5 / 3, 1e-6);  // Below 2.5 m until z = 2.5.
+  ASSERT_EQ(cv.count("geofence"), 1u);
+  EXPECT_NEAR(cv["geofence"].first, 5.0, 1e-6);
+  EXPECT_NEAR(cv["geofence"].value, 15.0, 1e-9);
+  EXPECT_EQ(cv.count("max_altitude"), 0u);
+  EXPECT_EQ(cv.count("accel"), 0u);
+  const PathReport& l = report.value().paths[1];
+  EXPECT_NEAR(l.peak_speed_horizontal, 12.0, 1e-9);
+  EXPECT_NEAR(l.peak_accel, 5.0, 1e-9);
+  EXPECT_NEAR(l.min_altitude, 10.0, 1e-9);
+  std::map<std::string, Violation> lv;
+  for (const Violation& v : l.violations) lv[v.kind] = v;
+  ASSERT_EQ(lv.count("speed_horizontal"), 1u);
+  // The speed reaches 10 m/s after 2 s of the 5 m/s² ramp.
+  EXPECT_NEAR(lv["speed_horizontal"].first, fleet.trajectories[1]->start_time() + 2.0, 1e-6);
+  ASSERT_EQ(lv.count("accel"), 1u);
+  EXPECT_NEAR(lv["accel"].value, 5.0, 1e-9);
+  EXPECT_EQ(lv.count("speed_up"), 0u);
+}
+
+TEST(FleetCheck, ReportDoesNotDependOnTheThreadCount) {
+  std::vector<Document> docs;
+  for (int i = 0; i < 6; ++i) docs.push_back(wavy({1.3 * i, 0.7 * (i % 3), 0}, 0.5 * i));
+  const Fleet one = build(docs, 1), two = build(docs, 2);
+  for (std::size_t i = 0; i < docs.size(); ++i)
+    EXPECT_EQ(one.trajectories[i]->position_at_time(4.321),
+              two.trajectories[i]->position_at_time(4.321));
+  Result<FleetReport> a = check_fleet(one, SafetyOptions{}, 1), b = check_fleet(two, SafetyOptions{}, 2);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a.value().min_separation.value, b.value().min_separation.value);
+  EXPECT_EQ(a.value().min_separation.lower_bound, b.value().min_separation.lower_bound);
+  EXPECT_EQ(a.value().min_separation.time, b.value().min_separation.time);
+  ASSERT_EQ(a.value().pairs_within.size(), b.value().pairs_within.size());
+  for (std::size_t k = 0; k < a.value().pairs_within.size(); ++k)
+    EXPECT_EQ(a.value().pairs_within[k].intervals, b.value().pairs_within[k].intervals);
+}
+
+TEST(FleetCheck, CertifiedBoundHoldsAgainstBruteForceOnRandomFleets) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> coord(-6, 6), gap(0.5, 3), start(0, 4);
+  const SafetyOptions safety = loose();
+  const double tol = safety.tolerance * safety.separation;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<Document> docs;
+    for (int i = 0; i < 4; ++i) {
+      Document doc;
+      double t = start(rng);
+      const int keys = 3 + static_cast<int>(rng() % 4);
+      for (int k = 0; k < keys; ++k) {
+        Keyframe key;
+        key.position = Vec3(coord(rng), coord(rng), coord(rng) + 10);
+        key.time = t;
+        t += gap(rng);
+        doc.keyframes.push_back(key);
+      }
+      docs.push_back(doc);
+    }
+    const Fleet fleet = build(docs);
+    Result<FleetReport> report = check_fleet(fleet, safety);
+    ASSERT_TRUE(report);
+    const Approach& m = report.value().min_separation;
+    double brute = std::numeric_limits<double>::infinity();
+    constexpr int kSamples = 100000;
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = i + 1; j < 4; ++j)
+        for (int k = 0; k <= kSamples; ++k) {
+          const double t = fleet.start_time + (fleet.end_time - fleet.start_time) * k / kSamples;
+          brute = std::min(brute, (fleet.trajectories[i]->position_at_time(t) -
+                                   fleet.trajectories[j]->position_at_time(t))
+                                      .norm());
+        }
+    EXPECT_TRUE(m.certified) << trial;
+    EXPECT_LE(m.lower_bound, brute) << trial;
+    EXPECT_GE(m.value, brute - tol) << trial;
+    EXPECT_LE(m.value, brute + tol) << trial;
+    EXPECT_LE(m.value - m.lower_bound, tol) << trial;
+  }
+}
+
+TEST(FleetCheck, OptionsOutOfRangeAreErrorsAtTheirName) {
+  const Fleet fleet = build({straight({0, 0, 5}, {10, 0, 5}, 2)});
+  SafetyOptions s;
+  s.separation = -1;
+  Result<FleetReport> r = check_fleet(fleet, s);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().location.name, "safety.separation");
+}
+
+TEST(FleetBuild, DuplicateIdsAndUntimedPathsAreRefusedNamingThePath) {
+  FleetSpec spec;
+  spec.paths.push_back({"a", straight({0, 0, 0}, {1, 0, 0}, 1)});
+  spec.paths.push_back({"a", straight({0, 5, 0}, {1, 5, 0}, 1)});
+  std::size_t failed = 99;
+  Result<Fleet> r = build_fleet(spec, 0, &failed);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(failed, 1u);
+  EXPECT_NE(r.error().message.find("duplicate id"), std::string::npos);
+  spec.paths[1].id = "b";
+  spec.paths[1].document.timed = false;
+  spec.paths[1].document.timing = TimingOptions{};
+  r = build_fleet(spec, 0, &failed);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(failed, 1u);
+}
+
+}  // namespace
+}  // namespace flightpath
