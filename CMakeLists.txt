@@ -94,7 +94,8 @@ target_link_libraries(flightpath_flightpath INTERFACE flightpath_io)
 if(FLIGHTPATH_BUILD_TOOL)
   find_package(CLI11 2.0 REQUIRED)
   # The CLI lives in a library so that the tests can call run_cli() in-process.
-  add_library(flightpath_cli STATIC tools/flightpath/cli.cpp tools/flightpath/output_file.cpp)
+  add_library(flightpath_cli STATIC tools/flightpath/cli.cpp tools/flightpath/output_file.cpp
+    tools/flightpath/check_command.cpp)
   target_include_directories(flightpath_cli PUBLIC ${PROJECT_SOURCE_DIR}/tools/flightpath)
   target_link_libraries(flightpath_cli PUBLIC flightpath_flightpath PRIVATE CLI11::CLI11)
   target_compile_definitions(flightpath_cli PRIVATE FLIGHTPATH_VERSION="${PROJECT_VERSION}")

@@ -20,12 +20,14 @@
 #include <optional>
 #include <sstream>
 
+#include "check_command.hpp"
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/limits.hpp"
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/quality.hpp"
 #include "flightpath/io/baked_path.hpp"
 #include "flightpath/io/document.hpp"
+#include "flightpath/io/fleet_document.hpp"
 #include "flightpath/io/trajectory_asset_writer.hpp"
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/closest_point.hpp"
@@ -434,6 +436,18 @@ TrajectoryAsset::Sampling asset_sampling(const SamplingOptions& o) {
   return s;
 }
 
+// The tool's input and output for the fleet commands (check_command.hpp).
+CommandIo fleet_io(const std::string& input, const std::string& output, std::istream& in,
+                   std::ostream& out, long long max_input_bytes) {
+  CommandIo io;
+  io.source = source_name(input);
+  io.read = [&in, input, max_input_bytes] { return read_input(input, in, max_input_bytes); };
+  io.write = [&out, output](const std::function<Result<bool>(std::ostream&)>& emit) {
+    return write_output_checked(output, out, emit);
+  };
+  return io;
+}
+
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
   limits.max_samples = c.max_samples;
@@ -441,6 +455,9 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (!text) return report(err, text.error());
   const bool asset = is_trajectory_asset(Span<const unsigned char>(
       reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
+  if (!asset && looks_like_fleet(text.value()))
+    return run_plan_fleet(text.value(), c.format, c.precision,
+                          fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, limits);
   if (!doc) return report(err, doc.error());
@@ -732,7 +749,8 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
   return finish_stdout(out, err);
 }
 
-constexpr const char* kCommands[] = {"plan", "compare", "closest", "surface", "validate", "schema"};
+constexpr const char* kCommands[] = {"plan",     "compare", "closest", "surface",
+                                     "validate", "schema",  "check"};
 
 std::string command_list() {
   std::string list;
@@ -816,7 +834,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   app.set_version_flag("--version", std::string("flightpath ") + FLIGHTPATH_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, 4 I/O error.\n"
+      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, 4 I/O error,\n"
+      "5 a safety limit violated (check).\n"
       "Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
 
   Common plan_opts, surface_opts, validate_opts;
@@ -868,6 +887,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       ->allow_extra_args(false);
   closest->footer("Example: flightpath closest examples/closed_loop.json --point 1,2,0");
 
+  CheckCommand check_opts;
+  CLI::App* check = add_check_command(&app, &check_opts);
+
   CLI::App* schema = app.add_subcommand("schema", "print the input document's JSON Schema");
   schema->footer("Example: flightpath schema > flightpath.schema.json");
 
@@ -915,6 +937,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   if (validate->parsed()) return run_validate(validate_opts, in, out, err);
   if (compare->parsed()) return run_compare(compare_opts, in, out, err);
   if (closest->parsed()) return run_closest(closest_opts, in, out, err);
+  if (check->parsed())
+    return run_check(check_opts,
+                     fleet_io(check_opts.input, check_opts.output, in, out, kDefaultMaxInputBytes),
+                     err);
   if (schema->parsed()) {
     out << input_schema();
     return finish_stdout(out, err);

@@ -14,6 +14,8 @@ enum ExitCode : int {
   kExitUsage = 2,
   kExitInvalidInput = 3,
   kExitIo = 4,
+  kExitViolation = 5,  ///< `check`: a safety limit is violated (the report is written).
+
 };
 
 /// Runs `flightpath args...` (args excludes the program name), reading standard input from

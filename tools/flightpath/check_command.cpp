@@ -1,0 +1,327 @@
+// `flightpath check` (the fleet's safety report, JSON or a table) and the fleet branch of
+// `flightpath plan` (every path's own output, side by side).
+#include "check_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "flightpath/build/fleet.hpp"
+#include "flightpath/build/fleet_check.hpp"
+#include "flightpath/build/limits.hpp"
+#include "flightpath/io/fleet_document.hpp"
+#include "flightpath/io/writers.hpp"
+
+namespace flightpath {
+namespace {
+
+int exit_for(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kSyntax:
+    case ErrorCode::kInvalidInput:
+    case ErrorCode::kLimitExceeded:
+      return kExitInvalidInput;
+    case ErrorCode::kIo:
+      return kExitIo;
+    case ErrorCode::kSolverFailed:
+    case ErrorCode::kInternal:
+      return kExitInternal;
+  }
+  return kExitInternal;
+}
+
+int fail(std::ostream& err, const Error& e) {
+  err << "flightpath: error: " << e.to_string() << '\n';
+  return exit_for(e.code);
+}
+
+// Shortest round-trip text of a finite number.
+std::string num(double v) {
+  char buf[32];
+  if (v == 0.0) v = 0.0;  // No "-0".
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string vec(const Vec3& p) {
+  return "[" + num(p.x()) + "," + num(p.y()) + "," + num(p.z()) + "]";
+}
+
+// A JSON string (ids are arbitrary text).
+std::string str(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\u%04x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+// Reads and builds the fleet; on failure prints the error and returns its exit code in *code.
+struct Loaded {
+  FleetDocument doc;
+  Fleet fleet;
+};
+
+Result<Loaded> load_fleet(const std::string& text, const std::string& source) {
+  Result<FleetDocument> doc = read_fleet_document(text, source);
+  if (!doc) return doc.error();
+  std::size_t failed = 0;
+  Result<Fleet> fleet = build_fleet(doc.value().spec, 0, &failed);
+  if (!fleet) return locate_fleet_error(fleet.error(), doc.value(), failed);
+  return Loaded{std::move(doc).value(), std::move(fleet).value()};
+}
+
+std::string approach_json(const Approach& a, const Fleet& fleet) {
+  return "{\"lower_bound\":" + num(a.lower_bound) + ",\"value\":" + num(a.value) +
+         ",\"time\":" + num(a.time) + ",\"ids\":[" + str(fleet.ids[a.a]) + "," +
+         str(fleet.ids[a.b]) + "],\"positions\":[" + vec(a.positions[0]) + "," +
+         vec(a.positions[1]) + "],\"certified\":" + (a.certified ? "true" : "false") + "}";
+}
+
+void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetReport& r,
+                const std::optional<Approach>& frames, double fps, std::ostream& os) {
+  os << "{\"flightpath_check\":1,\"paths_checked\":" << fleet.ids.size()
+     << ",\"start_time\":" << num(fleet.start_time) << ",\"end_time\":" << num(fleet.end_time)
+     << ",\"safety\":{\"separation\":" << num(safety.separation)
+     << ",\"tolerance\":" << num(safety.tolerance * safety.separation)
+     << ",\"max_speed_horizontal\":" << num(safety.max_speed_horizontal)
+     << ",\"max_speed_up\":" << num(safety.max_speed_up)
+     << ",\"max_speed_down\":" << num(safety.max_speed_down)
+     << ",\"max_accel\":" << num(safety.max_accel);
+  if (safety.min_altitude) os << ",\"min_altitude\":" << num(*safety.min_altitude);
+  os << ",\"max_altitude\":" << num(safety.max_altitude);
+  if (safety.geofence)
+    os << ",\"geofence\":{\"min\":" << vec(safety.geofence->min)
+       << ",\"max\":" << vec(safety.geofence->max) << "}";
+  os << "},\"violated\":" << (r.violated() ? "true" : "false");
+  // With one path there is no pair: the key is left out rather than written as infinity.
+  if (fleet.ids.size() >= 2)
+    os << ",\n\"min_separation\":" << approach_json(r.min_separation, fleet);
+  if (frames)
+    os << ",\n\"frame_check\":{\"fps\":" << num(fps) << ",\"value\":" << num(frames->value)
+       << ",\"time\":" << num(frames->time) << ",\"ids\":[" << str(fleet.ids[frames->a]) << ","
+       << str(fleet.ids[frames->b]) << "]}";
+  os << ",\n\"pairs_within\":[";
+  for (std::size_t k = 0; k < r.pairs_within.size(); ++k) {
+    const PairWithin& p = r.pairs_within[k];
+    os << (k ? ",\n" : "\n") << "{\"ids\":[" << str(fleet.ids[p.closest.a]) << ","
+       << str(fleet.ids[p.closest.b]) << "],\"closest\":" << approach_json(p.closest, fleet)
+       << ",\"intervals\":[";
+    for (std::size_t i = 0; i < p.intervals.size(); ++i)
+      os << (i ? "," : "") << "[" << num(p.intervals[i][0]) << "," << num(p.intervals[i][1]) << "]";
+    os << "]}";
+  }
+  os << "],\n\"paths\":[";
+  for (std::size_t i = 0; i < r.paths.size(); ++i) {
+    const PathReport& p = r.paths[i];
+    os << (i ? ",\n" : "\n") << "{\"id\":" << str(fleet.ids[i])
+       << ",\"peak_speed_horizontal\":" << num(p.peak_speed_horizontal)
+       << ",\"peak_speed_up\":" << num(p.peak_speed_up)
+       << ",\"peak_speed_down\":" << num(p.peak_speed_down)
+       << ",\"peak_accel\":" << num(p.peak_accel) << ",\"min_altitude\":" << num(p.min_altitude)
+       << ",\"max_altitude\":" << num(p.max_altitude) << ",\"violations\":[";
+    for (std::size_t k = 0; k < p.violations.size(); ++k) {
+      const Violation& v = p.violations[k];
+      os << (k ? "," : "") << "{\"kind\":\"" << v.kind << "\",\"limit\":" << num(v.limit)
+         << ",\"value\":" << num(v.value) << ",\"time\":" << num(v.time)
+         << ",\"first\":" << num(v.first) << ",\"last\":" << num(v.last) << "}";
+    }
+    os << "]}";
+  }
+  os << "],\n\"work\":{\"windows\":" << r.work.windows << ",\"candidates\":" << r.work.candidates
+     << ",\"pair_intervals\":" << r.work.pair_intervals << "}}\n";
+}
+
+std::string fixed(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string general(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetReport& r,
+                 const std::optional<Approach>& frames, double fps, std::ostream& os) {
+  os << "fleet: " << fleet.ids.size() << " paths, " << general(fleet.start_time) << " s to "
+     << general(fleet.end_time) << " s\n";
+  if (fleet.ids.size() >= 2) {
+    const Approach& m = r.min_separation;
+    os << "min separation: " << general(m.value) << " m between " << fleet.ids[m.a] << " and "
+       << fleet.ids[m.b] << " at t = " << general(m.time) << " s (certified lower bound "
+       << general(m.lower_bound) << ", tolerance " << general(safety.tolerance * safety.separation)
+       << (m.certified ? "" : "; NOT certified: work limit reached") << ")\n";
+  }
+  if (frames)
+    os << "frame check at " << general(fps)
+       << " fps (no guarantee between frames): " << general(frames->value) << " m between "
+       << fleet.ids[frames->a] << " and " << fleet.ids[frames->b]
+       << " at t = " << general(frames->time) << " s\n";
+  os << "pairs within " << general(safety.separation) << " m: ";
+  if (r.pairs_within.empty()) os << "none";
+  os << '\n';
+  for (const PairWithin& p : r.pairs_within) {
+    os << "  " << fleet.ids[p.closest.a] << " - " << fleet.ids[p.closest.b] << ": "
+       << general(p.closest.value) << " m at t = " << general(p.closest.time) << " s, inside";
+    for (const auto& in : p.intervals)
+      os << " [" << general(in[0]) << ", " << general(in[1]) << "]";
+    os << '\n';
+  }
+  std::size_t width = 4;
+  for (const std::string& id : fleet.ids)
+    width = std::max(width, std::min<std::size_t>(id.size(), 24));
+  const auto pad = [&](std::string s, std::size_t w) {
+    if (s.size() > w) s = s.substr(0, w);
+    return s + std::string(w - s.size() + 1, ' ');
+  };
+  os << pad("path", width)
+     << "h-speed  up-speed  down-speed  accel     alt-min   alt-max   "
+        "violations\n";
+  for (std::size_t i = 0; i < r.paths.size(); ++i) {
+    const PathReport& p = r.paths[i];
+    os << pad(fleet.ids[i], width) << pad(fixed(p.peak_speed_horizontal), 8)
+       << pad(fixed(p.peak_speed_up), 9) << pad(fixed(p.peak_speed_down), 11)
+       << pad(fixed(p.peak_accel), 9) << pad(fixed(p.min_altitude), 9)
+       << pad(fixed(p.max_altitude), 9);
+    if (p.violations.empty()) os << "-";
+    for (std::size_t k = 0; k < p.violations.size(); ++k) {
+      const Violation& v = p.violations[k];
+      os << (k ? "; " : "") << v.kind << " " << general(v.value) << " (limit " << general(v.limit)
+         << ") at " << general(v.time) << " s, " << general(v.first) << "–" << general(v.last)
+         << " s";
+    }
+    os << '\n';
+  }
+  os << (r.violated() ? "VIOLATED\n" : "ok: every limit holds\n");
+}
+
+}  // namespace
+
+CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
+  CLI::App* cmd = app->add_subcommand(
+      "check", "certified safety check of a fleet: separation, speeds, acceleration, altitude");
+  cmd->add_option("input", c->input, "fleet document (JSON); '-' or absent reads standard input");
+  cmd->add_option("-o,--output", c->output, "output file (written atomically); default stdout");
+  cmd->add_option("--format", c->format, "output format: table or json")
+      ->check(CLI::IsMember({"table", "json"}));
+  cmd->add_option("--frame-check", c->frame_check_fps,
+                  "also report the plain all-pairs minimum at F frames per second")
+      ->check(CLI::Range(1e-3, 1e4));
+  cmd->footer(
+      "Exit codes: 0 every limit holds, 5 a limit is violated (the report is written).\n"
+      "Example: flightpath check examples/show/show.json --format json");
+  return cmd;
+}
+
+int run_check(const CheckCommand& c, const CommandIo& io, std::ostream& err) {
+  Result<std::string> text = io.read();
+  if (!text) return fail(err, text.error());
+  if (!looks_like_fleet(text.value()))
+    return fail(err, Error{ErrorCode::kInvalidInput, "/",
+                           "expected a fleet document {\"fleet\": {\"paths\": [...]}}"});
+  Result<Loaded> loaded = load_fleet(text.value(), io.source);
+  if (!loaded) return fail(err, loaded.error());
+  const Fleet& fleet = loaded.value().fleet;
+  const SafetyOptions& safety = loaded.value().doc.safety;
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  if (!report)
+    return fail(err, locate_fleet_error(report.error(), loaded.value().doc, fleet.ids.size()));
+  std::optional<Approach> frames;
+  if (c.frame_check_fps > 0 && fleet.ids.size() >= 2)
+    frames = frame_check(fleet, c.frame_check_fps);
+  Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
+    if (c.format == "json")
+      write_json(fleet, safety, report.value(), frames, c.frame_check_fps, os);
+    else
+      write_table(fleet, safety, report.value(), frames, c.frame_check_fps, os);
+    return true;
+  });
+  if (!written) return fail(err, written.error());
+  return report.value().violated() ? kExitViolation : kExitOk;
+}
+
+int run_plan_fleet(const std::string& text, const std::string& format, int precision,
+                   const CommandIo& io, std::ostream& err) {
+  if (format != "json" && format != "csv")
+    return fail(err,
+                Error{ErrorCode::kInvalidInput, "--format",
+                      "a fleet is written as json or csv (one path at a time for the others)"});
+  Result<Loaded> loaded = load_fleet(text, io.source);
+  if (!loaded) return fail(err, loaded.error());
+  const Fleet& fleet = loaded.value().fleet;
+  const FleetDocument& doc = loaded.value().doc;
+  // Every path's samples are checked against the limits before the first byte is written.
+  std::vector<PlanSampler> samplers;
+  for (std::size_t i = 0; i < fleet.plans.size(); ++i) {
+    const SamplingOptions& sampling = doc.spec.paths[i].document.sampling;
+    Result<PlanSampler> s = make_plan_sampler(fleet.plans[i], sampling, 10'000'000);
+    if (!s) return fail(err, locate_fleet_error(s.error(), doc, i));
+    samplers.push_back(std::move(s).value());
+  }
+  const WriteOptions options{precision};
+  Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
+    if (format == "json") {
+      os << "{\"flightpath_fleet\":1,\"paths\":[";
+      for (std::size_t i = 0; i < fleet.plans.size(); ++i) {
+        os << (i ? ",\n" : "\n") << "{\"id\":" << str(fleet.ids[i]) << ",\"plan\":";
+        std::ostringstream one;
+        Result<bool> r = write_plan_json(fleet.plans[i], samplers[i], options, one);
+        if (!r) return r;
+        std::string body = one.str();
+        while (!body.empty() && (body.back() == '\n' || body.back() == ' ')) body.pop_back();
+        os << body << "}";
+      }
+      os << "\n]}\n";
+      return true;
+    }
+    std::string header;
+    for (std::size_t i = 0; i < fleet.plans.size(); ++i) {
+      std::ostringstream one;
+      Result<bool> r = write_plan_csv(samplers[i], options, one);
+      if (!r) return r;
+      const std::string body = one.str();
+      const std::size_t eol = body.find('\n');
+      const std::string head = body.substr(0, eol);
+      if (i == 0) {
+        header = head;
+        os << "id," << head << '\n';
+      } else if (head != header) {
+        return Error{ErrorCode::kInvalidInput, "/fleet/paths/" + std::to_string(i),
+                     "the path's CSV columns differ from path 0's (frames or timing): write "
+                     "the fleet as json"};
+      }
+      const std::string id = fleet.ids[i].find_first_of(",\"\n") == std::string::npos
+                                 ? fleet.ids[i]
+                                 : str(fleet.ids[i]);
+      std::size_t at = eol == std::string::npos ? body.size() : eol + 1;
+      while (at < body.size()) {
+        std::size_t end = body.find('\n', at);
+        if (end == std::string::npos) end = body.size();
+        os << id << ',';
+        os.write(body.data() + at, static_cast<std::streamsize>(end - at));
+        os << '\n';
+        at = end + 1;
+      }
+    }
+    return true;
+  });
+  if (!written) return fail(err, written.error());
+  return kExitOk;
+}
+
+}  // namespace flightpath

@@ -1,0 +1,45 @@
+// The fleet commands of the tool: `flightpath check` and the fleet branch of `flightpath plan`.
+// The tool's own input and output (bounded reads, atomic writes) come in as functions, so these
+// files add commands without a second copy of them.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "flightpath/runtime/error.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace flightpath {
+
+/// How the tool reads the whole input and writes the whole output.
+struct CommandIo {
+  std::string source;                         ///< The input's name in messages.
+  std::function<Result<std::string>()> read;  ///< The whole input.
+  /// Writes through `emit` to the output (standard output or the -o file, atomically).
+  std::function<Result<bool>(const std::function<Result<bool>(std::ostream&)>&)> write;
+};
+
+struct CheckCommand {
+  std::string input, output;
+  std::string format = "table";
+  double frame_check_fps = 0.0;  ///< > 0: also the plain all-pairs check at these frames.
+};
+
+/// Adds `check` to `app`, its options stored in `*options`.
+CLI::App* add_check_command(CLI::App* app, CheckCommand* options);
+
+/// Runs `flightpath check`: 0 when every limit holds, 5 when one is violated (the report is
+/// written in full), 3 for invalid input, 4 for I/O.
+int run_check(const CheckCommand& options, const CommandIo& io, std::ostream& err);
+
+/// `flightpath plan` on a fleet document `text`: JSON with one entry per path (each the
+/// single-path output document) or CSV with an id column. `format` is "json" or "csv";
+/// `precision` as for the single-path writers.
+int run_plan_fleet(const std::string& text, const std::string& format, int precision,
+                   const CommandIo& io, std::ostream& err);
+
+}  // namespace flightpath
