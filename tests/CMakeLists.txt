@@ -34,10 +34,12 @@ target_include_directories(document_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(io baked_path_test)
 flightpath_test(io trajectory_asset_test)
 flightpath_test(io block_writer_test)
+flightpath_test(io fleet_document_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(tool cli_test)
 flightpath_test(tool bad_input_test)
 flightpath_test(tool hostile_input_test)
+flightpath_test(tool check_command_test)
 
 # Each public header compiles on its own, against its own layer only: runtime headers see Eigen
 # and nothing else, build headers runtime, io headers build.
@@ -110,3 +112,8 @@ flightpath_set_warnings(asset_fuzz_replay)
 add_test(NAME asset_fuzz_replay
   COMMAND asset_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/asset_corpus
           ${PROJECT_SOURCE_DIR}/examples)
+
+# The example show is what its generator writes (examples/show/generate_show.py).
+add_test(NAME example_show_is_generated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_show_generated.sh
+    ${PROJECT_SOURCE_DIR})

@@ -47,8 +47,8 @@ SafetyOptions loose() {
 TEST(FleetCheck, StraightCrossingPathsMatchTheClosedForm) {
   // A(t) = (−10 + 10t, 0, 5), B(t) = (1, −12 + 10t, 6): Δ = (10t − 11, 12 − 10t, −1), closest
   // at t = 1.15 where Δ = (0.5, 0.5, −1), d = √1.5; |Δ|² < 9 for 10t ∈ 11.5 ± √60/4.
-  const Fleet fleet = build({straight({-10, 0, 5}, {10, 0, 5}, 10),
-                             straight({1, -12, 6}, {1, 8, 6}, 10)});
+  const Fleet fleet =
+      build({straight({-10, 0, 5}, {10, 0, 5}, 10), straight({1, -12, 6}, {1, 8, 6}, 10)});
   for (double t : {0.3, 1.15, 1.9}) {  // The premise: both move as the formulas say.
     EXPECT_NEAR((fleet.trajectories[0]->position_at_time(t) - Vec3(-10 + 10 * t, 0, 5)).norm(), 0,
                 1e-9);
@@ -178,7 +178,8 @@ TEST(FleetCheck, ReportDoesNotDependOnTheThreadCount) {
   for (std::size_t i = 0; i < docs.size(); ++i)
     EXPECT_EQ(one.trajectories[i]->position_at_time(4.321),
               two.trajectories[i]->position_at_time(4.321));
-  Result<FleetReport> a = check_fleet(one, SafetyOptions{}, 1), b = check_fleet(two, SafetyOptions{}, 2);
+  Result<FleetReport> a = check_fleet(one, SafetyOptions{}, 1),
+                      b = check_fleet(two, SafetyOptions{}, 2);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a.value().min_separation.value, b.value().min_separation.value);
   EXPECT_EQ(a.value().min_separation.lower_bound, b.value().min_separation.lower_bound);

@@ -74,9 +74,13 @@ struct Loaded {
   Fleet fleet;
 };
 
-Result<Loaded> load_fleet(const std::string& text, const std::string& source) {
+Result<Loaded> load_fleet(const std::string& text, const std::string& source,
+                          const std::function<Result<bool>(Document*)>& overrides = {}) {
   Result<FleetDocument> doc = read_fleet_document(text, source);
   if (!doc) return doc.error();
+  if (overrides)
+    for (FleetPathSpec& p : doc.value().spec.paths)
+      if (Result<bool> o = overrides(&p.document); !o) return o.error();
   std::size_t failed = 0;
   Result<Fleet> fleet = build_fleet(doc.value().spec, 0, &failed);
   if (!fleet) return locate_fleet_error(fleet.error(), doc.value(), failed);
@@ -146,6 +150,7 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
 
 std::string fixed(double v, int digits = 3) {
   char buf[64];
+  if (std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;  // No "-0.000".
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
@@ -173,7 +178,10 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
        << fleet.ids[frames->a] << " and " << fleet.ids[frames->b]
        << " at t = " << general(frames->time) << " s\n";
   os << "pairs within " << general(safety.separation) << " m: ";
-  if (r.pairs_within.empty()) os << "none";
+  if (r.pairs_within.empty())
+    os << "none";
+  else
+    os << r.pairs_within.size();
   os << '\n';
   for (const PairWithin& p : r.pairs_within) {
     os << "  " << fleet.ids[p.closest.a] << " - " << fleet.ids[p.closest.b] << ": "
@@ -256,12 +264,13 @@ int run_check(const CheckCommand& c, const CommandIo& io, std::ostream& err) {
 }
 
 int run_plan_fleet(const std::string& text, const std::string& format, int precision,
-                   const CommandIo& io, std::ostream& err) {
+                   const std::function<Result<bool>(Document*)>& overrides, const CommandIo& io,
+                   std::ostream& err) {
   if (format != "json" && format != "csv")
     return fail(err,
                 Error{ErrorCode::kInvalidInput, "--format",
                       "a fleet is written as json or csv (one path at a time for the others)"});
-  Result<Loaded> loaded = load_fleet(text, io.source);
+  Result<Loaded> loaded = load_fleet(text, io.source, overrides);
   if (!loaded) return fail(err, loaded.error());
   const Fleet& fleet = loaded.value().fleet;
   const FleetDocument& doc = loaded.value().doc;

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "flightpath/build/document_spec.hpp"
 #include "flightpath/runtime/error.hpp"
 
 namespace CLI {
@@ -38,8 +39,10 @@ int run_check(const CheckCommand& options, const CommandIo& io, std::ostream& er
 
 /// `flightpath plan` on a fleet document `text`: JSON with one entry per path (each the
 /// single-path output document) or CSV with an id column. `format` is "json" or "csv";
-/// `precision` as for the single-path writers.
+/// `precision` as for the single-path writers; `overrides` (the command line's sampling,
+/// strategy and closed flags) is applied to every path before it is built.
 int run_plan_fleet(const std::string& text, const std::string& format, int precision,
-                   const CommandIo& io, std::ostream& err);
+                   const std::function<Result<bool>(Document*)>& overrides, const CommandIo& io,
+                   std::ostream& err);
 
 }  // namespace flightpath

@@ -456,8 +456,9 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   const bool asset = is_trajectory_asset(Span<const unsigned char>(
       reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
   if (!asset && looks_like_fleet(text.value()))
-    return run_plan_fleet(text.value(), c.format, c.precision,
-                          fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
+    return run_plan_fleet(
+        text.value(), c.format, c.precision, [&c](Document* d) { return apply_overrides(c, d); },
+        fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, limits);
   if (!doc) return report(err, doc.error());
