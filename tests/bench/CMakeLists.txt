@@ -13,3 +13,7 @@ add_executable(read_document_bench read_document_bench.cpp)
 target_link_libraries(read_document_bench PRIVATE flightpath_flightpath benchmark::benchmark)
 target_include_directories(read_document_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_set_warnings(read_document_bench)
+# Plan + certified check of fleets of 100 to 5000 paths against a plain 24 fps all-pairs check.
+add_executable(fleet_bench fleet_bench.cpp)
+target_link_libraries(fleet_bench PRIVATE flightpath_flightpath)
+flightpath_set_warnings(fleet_bench)
