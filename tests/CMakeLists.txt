@@ -117,3 +117,7 @@ add_test(NAME asset_fuzz_replay
 add_test(NAME example_show_is_generated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_show_generated.sh
     ${PROJECT_SOURCE_DIR})
+add_test(NAME fleet_gltf_validates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/fleet_gltf_test.sh $<TARGET_FILE:flightpath_tool>
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(fleet_gltf_validates PROPERTIES SKIP_RETURN_CODE 77)

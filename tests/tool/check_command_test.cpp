@@ -3,6 +3,7 @@
 // line each at a pointer into the fleet, and plan writes one entry per path.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
@@ -75,6 +76,29 @@ TEST(CheckCommand, PlanWritesEveryPathOfAFleet) {
   std::size_t lines = 0;
   for (char ch : c.out) lines += ch == '\n';
   EXPECT_EQ(lines, 1u + 2u * 21u);  // The default 20 samples a segment, both ends.
+}
+
+TEST(CheckCommand, PlanSplitsAFleetIntoOneCsvAPathAndDrawsItAsSvg) {
+  const std::string dir = testing::TempDir() + "fleet_split";
+  std::filesystem::create_directories(dir);
+  const test::CliRun r = test::run({"plan", "-", "--fps", "2", "--split", dir}, kTwo);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  const std::string b = test::read_file(dir + "/b.csv");
+  // Times 0, 0.5, ..., 10 s in milliseconds: 21 rows after the header.
+  EXPECT_EQ(b.rfind("time_ms,x,y,z\n0,0,9,5\n500,", 0), 0u) << b;
+  EXPECT_NE(b.find("\n10000,10,9,5\n"), std::string::npos) << b;
+  std::size_t lines = 0;
+  for (char ch : b) lines += ch == '\n';
+  EXPECT_EQ(lines, 22u);
+  const test::CliRun bad =
+      test::run({"plan", test::source_path("examples/camera_timed.json"), "--split", dir});
+  EXPECT_EQ(bad.code, 3);
+  const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, kTwo);
+  ASSERT_EQ(svg.code, 0) << svg.err;
+  EXPECT_EQ(svg.out.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.out.find("closest: a and b, 9 m"), std::string::npos);
+  EXPECT_NE(svg.out.find("<title>b</title>"), std::string::npos);
 }
 
 // Each bad fleet: exit 3 and exactly this one error line.

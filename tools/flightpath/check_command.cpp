@@ -13,7 +13,9 @@
 #include "flightpath/build/fleet_check.hpp"
 #include "flightpath/build/limits.hpp"
 #include "flightpath/io/fleet_document.hpp"
+#include "flightpath/io/fleet_writers.hpp"
 #include "flightpath/io/writers.hpp"
+#include "output_file.hpp"
 
 namespace flightpath {
 namespace {
@@ -264,16 +266,37 @@ int run_check(const CheckCommand& c, const CommandIo& io, std::ostream& err) {
 }
 
 int run_plan_fleet(const std::string& text, const std::string& format, int precision,
+                   const std::string& split_dir,
                    const std::function<Result<bool>(Document*)>& overrides, const CommandIo& io,
                    std::ostream& err) {
-  if (format != "json" && format != "csv")
-    return fail(err,
-                Error{ErrorCode::kInvalidInput, "--format",
-                      "a fleet is written as json or csv (one path at a time for the others)"});
+  if (format != "json" && format != "csv" && format != "svg" && format != "gltf")
+    return fail(err, Error{ErrorCode::kInvalidInput, "--format",
+                           "a fleet is written as json, csv, svg or gltf (plan one path of it "
+                           "for the other formats)"});
   Result<Loaded> loaded = load_fleet(text, io.source, overrides);
   if (!loaded) return fail(err, loaded.error());
   const Fleet& fleet = loaded.value().fleet;
   const FleetDocument& doc = loaded.value().doc;
+  if (format == "gltf" && split_dir.empty()) {
+    // The fleet's clock at the paths' time sampling (24 frames a second unless they ask).
+    const SamplingOptions& sampling = doc.spec.paths[0].document.sampling;
+    const double fps =
+        sampling.mode == SamplingOptions::Mode::kTime && sampling.fps ? *sampling.fps : 24.0;
+    Result<bool> written =
+        io.write([&](std::ostream& os) { return write_fleet_gltf(fleet, fps, 10'000'000, os); });
+    return written ? kExitOk
+                   : fail(err, locate_fleet_error(written.error(), doc, fleet.ids.size()));
+  }
+  if (format == "svg" && split_dir.empty()) {
+    Result<FleetReport> report = check_fleet(fleet, doc.safety);
+    if (!report) return fail(err, locate_fleet_error(report.error(), doc, fleet.ids.size()));
+    const Approach* closest = fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
+    Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
+      write_fleet_svg(fleet, closest, os);
+      return true;
+    });
+    return written ? kExitOk : fail(err, written.error());
+  }
   // Every path's samples are checked against the limits before the first byte is written.
   std::vector<PlanSampler> samplers;
   for (std::size_t i = 0; i < fleet.plans.size(); ++i) {
@@ -283,6 +306,37 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
     samplers.push_back(std::move(s).value());
   }
   const WriteOptions options{precision};
+  if (!split_dir.empty()) {
+    for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
+      const std::string& id = fleet.ids[i];
+      // The id becomes a file name in the folder: nothing that leaves it or hides the file.
+      if (id.find_first_of("/\\") != std::string::npos || id[0] == '.' ||
+          id.find('\0') != std::string::npos)
+        return fail(err,
+                    Error{ErrorCode::kInvalidInput, "/fleet/paths/" + std::to_string(i) + "/id",
+                          "an id written as a file name (--split) has no '/', '\\' or "
+                          "leading '.'"});
+    }
+    for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
+      if (!samplers[i].timed())
+        return fail(err, Error{ErrorCode::kInternal, "/fleet/paths/" + std::to_string(i),
+                               "the path is not timed"});
+      Samples smp;
+      samplers[i].sample(0, samplers[i].size(), &smp);
+      Result<bool> w = write_file_atomically(
+          split_dir + "/" + fleet.ids[i] + ".csv", [&](std::ostream& os) -> Result<bool> {
+            os << "time_ms,x,y,z\n";
+            for (std::size_t k = 0; k < smp.size(); ++k) {
+              const Vec3& p = smp.position[k];
+              os << num(smp.time[k] * 1000.0) << ',' << num(p.x()) << ',' << num(p.y()) << ','
+                 << num(p.z()) << '\n';
+            }
+            return true;
+          });
+      if (!w) return fail(err, w.error());
+    }
+    return kExitOk;
+  }
   Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
     if (format == "json") {
       os << "{\"flightpath_fleet\":1,\"paths\":[";

@@ -40,8 +40,10 @@ int run_check(const CheckCommand& options, const CommandIo& io, std::ostream& er
 /// `flightpath plan` on a fleet document `text`: JSON with one entry per path (each the
 /// single-path output document) or CSV with an id column. `format` is "json" or "csv";
 /// `precision` as for the single-path writers; `overrides` (the command line's sampling,
-/// strategy and closed flags) is applied to every path before it is built.
+/// strategy and closed flags) is applied to every path before it is built. A non-empty
+/// `split_dir` writes one CSV per path instead, `split_dir/ID.csv` with time_ms,x,y,z.
 int run_plan_fleet(const std::string& text, const std::string& format, int precision,
+                   const std::string& split_dir,
                    const std::function<Result<bool>(Document*)>& overrides, const CommandIo& io,
                    std::ostream& err);
 

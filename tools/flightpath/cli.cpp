@@ -207,6 +207,7 @@ struct Common {
   std::optional<double> fps;
   bool report = false;
   std::vector<std::string> points;
+  std::string split;  // plan on a fleet: one CSV per path into this folder.
 };
 
 // Applies the command-line overrides to a document.
@@ -457,8 +458,12 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
   if (!asset && looks_like_fleet(text.value()))
     return run_plan_fleet(
-        text.value(), c.format, c.precision, [&c](Document* d) { return apply_overrides(c, d); },
+        text.value(), c.format, c.precision, c.split,
+        [&c](Document* d) { return apply_overrides(c, d); },
         fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
+  if (!c.split.empty())
+    return report(err, Error{ErrorCode::kInvalidInput, "--split",
+                             "one CSV per path is written for fleet documents only"});
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, limits);
   if (!doc) return report(err, doc.error());
@@ -857,6 +862,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       ->check(kFinitePositive);
   plan->add_option("--fps", plan_opts.fps, "time sampling at F frames per second (timed paths)")
       ->check(kFinitePositive);
+  plan->add_option("--split", plan_opts.split,
+                   "fleet documents: one CSV per path (time_ms,x,y,z) into this folder");
   plan->add_flag("--report", plan_opts.report,
                  "print the arc-length solver report on standard error");
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
