@@ -64,7 +64,7 @@ Result<Fleet> build_fleet(const FleetSpec& spec, unsigned workers, std::size_t* 
       failed = i;
       return r.error();
     }
-    std::shared_ptr<const Trajectory> trajectory = r.value().trajectory;
+    std::shared_ptr<const Trajectory> trajectory = r.value().shared_trajectory();
     if (!trajectory->timed()) {
       failed = i;
       return Error::at(ErrorCode::kInvalidInput, Location::option("timing"),

@@ -312,7 +312,7 @@ Result<bool> check_before_building(const Document& doc, const Common& c) {
 // What plan and validate both check after building: the sampling request and its cost, and the
 // request only a timed path can answer.
 Result<bool> check_request(const Plan& plan, const Document& doc, const Common& c) {
-  if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timeline)
+  if (doc.sampling.mode == SamplingOptions::Mode::kTime && !plan.timed())
     return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
                      "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
   Result<bool> work = check_plan_work(plan, doc.sampling, work_limits(c));
@@ -327,7 +327,7 @@ constexpr long long kClosestCubicWork = 64;
 constexpr long long kClosestWorkPerDegree = 8192;
 
 Result<bool> check_closest_work(const Plan& plan, size_t queries, long long max_work) {
-  const Path& path = *plan.path;
+  const Path& path = plan.path();
   double per_query = 0.0;
   for (int i = 0; i < path.segment_count(); ++i) {
     const int d = path.segment(i).degree();
@@ -405,10 +405,14 @@ class Progress {
 constexpr int kLargeSegments = 2000;
 constexpr std::size_t kLargeSamples = 200'000;
 
-// A loaded binary asset as a plan: nothing is built; the asset's sampling is the document's.
+// A loaded asset (binary, or baked JSON) as a plan: nothing is built; the asset's sampling is
+// the document's.
 Result<Plan> plan_from_asset(const std::string& bytes, const Common& c, Document* doc) {
-  Result<TrajectoryAsset> asset = load_trajectory_asset(Span<const unsigned char>(
-      reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
+  Result<TrajectoryAsset> asset =
+      is_baked_document(bytes)
+          ? load_baked_trajectory(bytes, source_name(c.input))
+          : load_trajectory_asset(Span<const unsigned char>(
+                reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
   if (!asset) {
     Error e = asset.error();
     e.where = source_name(c.input) + ": " + e.where;
@@ -454,8 +458,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   limits.max_samples = c.max_samples;
   Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
   if (!text) return report(err, text.error());
-  const bool asset = is_trajectory_asset(Span<const unsigned char>(
-      reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size()));
+  const bool asset =
+      is_trajectory_asset(Span<const unsigned char>(
+          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
+      is_baked_document(text.value());
   if (!asset && looks_like_fleet(text.value()))
     return run_plan_fleet(
         text.value(), c.format, c.precision, c.split,
@@ -493,14 +499,14 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (Result<bool> r = check_request(plan.value(), doc.value(), c); !r) return fail(r.error());
   if (c.format == "fpb") {
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length);
-    const TrajectoryAsset saved{plan.value().trajectory, plan.value().strategy,
+    if (c.report) print_report(err, plan.value().arc_length());
+    const TrajectoryAsset saved{plan.value().shared_trajectory(), plan.value().strategy(),
                                 asset_sampling(doc.value().sampling)};
     Result<bool> written =
         write_output(c.output, out, [&](std::ostream& os) { os << save_trajectory_asset(saved); });
     return written ? kExitOk : fail(written.error());
   }
-  const bool large_path = plan.value().path->segment_count() >= kLargeSegments;
+  const bool large_path = plan.value().path().segment_count() >= kLargeSegments;
   const bool to_stdout = c.output.empty() || c.output == "-";
   const bool shared = to_stdout && progress.shares_terminal(out);
   // What the writer stage shows; on a terminal shared with the output, the line is cleared
@@ -513,10 +519,11 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   };
   if (c.format == "baked") {
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length);
+    if (c.report) print_report(err, plan.value().arc_length());
     writing("writing", false);
     Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
-      os << save_baked_path(plan.value().trajectory->map());
+      os << save_baked_trajectory({plan.value().shared_trajectory(), plan.value().strategy(),
+                                   asset_sampling(doc.value().sampling)});
     });
     return written ? kExitOk : fail(written.error());
   }
@@ -613,12 +620,12 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   if (!plan) return report(err, plan.error(), doc.value());
   if (Result<bool> w = check_closest_work(plan.value(), queries.size(), c.max_work); !w)
     return report(err, w.error(), doc.value());
-  const ArcLengthMap& map = plan.value().trajectory->map();
+  const ArcLengthMap& map = plan.value().trajectory().map();
   // Every answer first, checked finite, so that a failure writes nothing.
   std::vector<ClosestPoint> found;
   std::vector<double> distance_along;
   for (const Vec3& q : queries) {
-    found.push_back(closest_point(*plan.value().path, q));
+    found.push_back(closest_point(plan.value().path(), q));
     distance_along.push_back(map.distance_at(found.back().u));
     if (!std::isfinite(found.back().u) || !std::isfinite(found.back().distance) ||
         !found.back().position.allFinite() || !std::isfinite(distance_along.back()))
