@@ -109,7 +109,9 @@ struct Bound {
   double kappa = 0.0;                       // Curvature bound (when accel is finite).
 };
 
-Bound bound_path(const PathInfo& info, double t0, double t1) {
+// With `second_order` false only the first-order part (accel stays infinite): what the broad
+// phase needs for every path, the rest being computed for the paths of swept pairs.
+Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order = true) {
   const Trajectory& tr = *info.tr;
   const Timeline& tl = tr.timeline();
   const ArcLengthMap& map = tr.map();
@@ -146,6 +148,7 @@ Bound bound_path(const PathInfo& info, double t0, double t1) {
   }
   smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
   b.rho = std::max(sm - smin, smax - sm) + 2 * info.eps;
+  if (!second_order) return b;
   // The second order: q must be C¹ on the interval and κ bounded on its curve parameters.
   const bool start_inside = t0 < start && start < t1, end_inside = t0 < end && end < t1;
   if ((start_inside && info.jumps_at_start) || (end_inside && info.jumps_at_end)) return b;
@@ -290,7 +293,11 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
                           std::vector<std::uint32_t>* order) {
   const std::size_t n = info.size();
   bounds->resize(n);
-  for (std::size_t i = 0; i < n; ++i) (*bounds)[i] = bound_path(info[i], t0, t1);
+  for (std::size_t i = 0; i < n; ++i) (*bounds)[i] = bound_path(info[i], t0, t1, false);
+  std::vector<char> full(n, 0);
+  const auto complete = [&](std::uint32_t i) {
+    if (!full[i]) (*bounds)[i] = bound_path(info[i], t0, t1), full[i] = 1;
+  };
   // Sweep along the axis of widest spread.
   Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
   for (const Bound& b : *bounds) lo = lo.cwiseMin(b.p), hi = hi.cwiseMax(b.p);
@@ -316,6 +323,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       if (low(j) >= reach) break;
       if ((bi.p - bj.p).norm() - bi.rho - bj.rho >= threshold) continue;
       const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+      complete(i), complete(j);
       const PairBound pb = a == i ? bound_pair(bi, bj, info[a], info[b], h)
                                   : bound_pair(bj, bi, info[a], info[b], h);
       r.best.offer(pb.value, tm, a, b);
@@ -413,8 +421,10 @@ PathReport check_path(const Trajectory& tr, const SafetyOptions& safety) {
   // The quantities of a state, each to be maximized (minima as maxima of the negation).
   enum Q { kHorizontal, kUp, kDown, kAccel, kLow, kHigh, kFence, kCount };
   using Values = std::array<double, kCount>;
+  Trajectory::Cursor cursor;  // The samples come in time order: O(1) lookups.
   const auto values = [&](double t) {
-    const TrajectoryState s = tr.state_at_time(t);
+    TrajectoryState s;
+    tr.fill_state_at_time(t, &cursor, &s);
     const bool moving = t > tr.start_time() && t < tr.end_time();
     const double speed = moving ? s.speed : 0.0;
     Values v;
@@ -523,6 +533,17 @@ PathReport check_path(const Trajectory& tr, const SafetyOptions& safety) {
     }
     r.violations.push_back(viol);
   }
+  // A path that starts or stops at speed changes its velocity in no time (the clock holds it
+  // still before its first key and after its last): no acceleration limit can hold there.
+  const double start_speed = tr.timeline().speed_at(tr.start_time());
+  const double end_speed = tr.timeline().speed_at(tr.end_time());
+  const double still = 1e-9 * std::max(1.0, tr.length() / std::max(tr.duration(), 1e-300));
+  if (start_speed > still)
+    r.violations.push_back(Violation{"start_speed", 0.0, start_speed, tr.start_time(),
+                                     tr.start_time(), tr.start_time()});
+  if (end_speed > still)
+    r.violations.push_back(
+        Violation{"end_speed", 0.0, end_speed, tr.end_time(), tr.end_time(), tr.end_time()});
   return r;
 }
 

@@ -56,14 +56,13 @@ double peak_mib() {
 
 int main(int argc, char** argv) {
   bool frames = true;
+  for (int a = 1; a < argc; ++a)
+    if (std::strcmp(argv[a], "--no-frames") == 0) frames = false;
   std::printf("| paths | plan s | check s | plan + check s | min separation (bound, value) | "
               "pair intervals | 24 fps all-pairs s | 24 fps min | peak MiB |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (int a = 1; a < argc; ++a) {
-    if (std::strcmp(argv[a], "--no-frames") == 0) {
-      frames = false;
-      continue;
-    }
+    if (std::strcmp(argv[a], "--no-frames") == 0) continue;
     const int n = std::atoi(argv[a]);
     const flightpath::FleetSpec spec = make_spec(n, 7);
     auto t0 = std::chrono::steady_clock::now();

@@ -106,6 +106,9 @@ Document wavy(const Vec3& offset, double t0) {
     key.time = t0 + 3.0 * k;
     doc.keyframes.push_back(key);
   }
+  // From rest and back to rest: no step in velocity at either end.
+  doc.timed = true;
+  doc.timing.ease = TimingOptions::Ease::kInOut;
   return doc;
 }
 
@@ -156,6 +159,10 @@ TEST(FleetCheck, PeaksMatchHandComputedValues) {
   EXPECT_NEAR(cv["geofence"].first, 5.0, 1e-6);
   EXPECT_NEAR(cv["geofence"].value, 15.0, 1e-9);
   EXPECT_EQ(cv.count("max_altitude"), 0u);
+  // It starts and stops at 3 m/s: a step in velocity at each end.
+  ASSERT_EQ(cv.count("start_speed"), 1u);
+  EXPECT_NEAR(cv["start_speed"].value, 3.0, 1e-9);
+  EXPECT_EQ(cv["end_speed"].time, fleet.trajectories[0]->end_time());
   EXPECT_EQ(cv.count("accel"), 0u);
   const PathReport& l = report.value().paths[1];
   EXPECT_NEAR(l.peak_speed_horizontal, 12.0, 1e-9);
@@ -169,6 +176,8 @@ TEST(FleetCheck, PeaksMatchHandComputedValues) {
   ASSERT_EQ(lv.count("accel"), 1u);
   EXPECT_NEAR(lv["accel"].value, 5.0, 1e-9);
   EXPECT_EQ(lv.count("speed_up"), 0u);
+  EXPECT_EQ(lv.count("start_speed"), 0u);  // The ramp starts from rest.
+  EXPECT_EQ(lv.count("end_speed"), 0u);
 }
 
 TEST(FleetCheck, ReportDoesNotDependOnTheThreadCount) {

@@ -54,9 +54,11 @@ struct PairWithin {
 };
 
 /// A limit one path exceeds: the peak and when, and the first and last times it is exceeded.
+/// `kind` is "speed_horizontal", "speed_up", "speed_down", "accel", "min_altitude",
+/// "max_altitude", "geofence" (value: the largest distance outside the box), or "start_speed" /
+/// "end_speed" (the path starts or stops moving at `value` m/s: a step in velocity, limit 0).
 struct Violation {
-  std::string kind;  ///< "speed_horizontal", "speed_up", "speed_down", "accel", "min_altitude",
-                     ///< "max_altitude", "geofence".
+  std::string kind;
   double limit = 0.0, value = 0.0, time = 0.0;
   double first = 0.0, last = 0.0;
 };
@@ -86,9 +88,9 @@ struct FleetReport {
 };
 
 /// Checks `fleet` against `safety` on `workers` threads (0: detail::worker_count()); the report
-/// does not depend on the thread count. Errors: kInvalidInput for options out of range
-/// (Location::option("safety.NAME")) or a fleet of fewer than two paths' worth of pairs is
-/// fine (min_separation is then not certified, lower_bound infinite).
+/// does not depend on the thread count. A fleet of one path has no pair: min_separation's
+/// bound and value are then infinite. Errors: kInvalidInput for options out of range
+/// (Location::option("safety.NAME")).
 Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
                                 unsigned workers = 0);
 
