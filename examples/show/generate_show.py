@@ -63,7 +63,8 @@ def formation_drones():
             keys.append(key(ring(angle + TURN * q / steps, zh), 110 + 30 * q / steps))
         end = angle + TURN
         keys += [key(ring(end, zs), 190), key(ring(end, zs), 195),
-                 key((xl, yl, zs), 215), key((xl, yl, BASE), 230), key((xl, yl, 0), 240)]
+                 key((xl, yl, zs), 215), key((xl, yl, BASE), 230), key((xl, yl, 0), 240),
+                 key((xl, yl, 0), 245)]  # Landed: at rest before the clock holds it.
         paths.append({"id": "d%03d" % k, "keyframes": keys})
     return paths
 
@@ -81,7 +82,7 @@ def stunt_pair(offset):
     def pass_keys(x_start, direction, y):
         x = lambda d: x_start + direction * d
         ts = t0 - ramp
-        keys = [key((x(-reach), y, 0), 0), key((x(-reach), y, alt), 30),
+        keys = [key((x(-reach), y, 0), 0), key((x(-reach), y, 0), 2), key((x(-reach), y, alt), 30),
                 key((x(-reach), y, alt), ts)]
         q = 1
         while ts + 0.5 * q < t0:  # The ramp up, ending at t0 at full speed.
@@ -98,7 +99,7 @@ def stunt_pair(offset):
             q += 1
         stop = x(d_end + reach)
         keys += [key((stop, y, alt), te + ramp), key((stop, y, alt), te + ramp + 5),
-                 key((stop, y, 0), te + ramp + 35)]
+                 key((stop, y, 0), te + ramp + 35), key((stop, y, 0), te + ramp + 40)]
         return keys
 
     x0 = -95.0

@@ -133,6 +133,19 @@ TEST(CheckCommand, BadFleetsGiveOneErrorLineAtAPointerIntoTheFleet) {
   }
 }
 
+TEST(CheckCommand, ValidateAcceptsTheShowAndRefusesABadFleet) {
+  const test::CliRun ok = test::run({"validate", show("show.json")});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find(": valid (102 paths)"), std::string::npos);
+  const test::CliRun bad =
+      test::run({"validate", "-"},
+                R"({"fleet": {"paths": [{"id": "a", "keyframes": [[0, 0, 0]], "closd": 1}]}})");
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_EQ(bad.err,
+            "flightpath: error: /fleet/paths/0/closd: unknown key \"closd\" (did you mean "
+            "\"closed\"?)\n");
+}
+
 TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   const test::CliRun r = test::run({"check", test::source_path("examples/camera_timed.json")});
   EXPECT_EQ(r.code, 3);

@@ -387,4 +387,21 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
   return kExitOk;
 }
 
+int run_validate_fleet(const std::string& text, const CommandIo& io, std::ostream& err) {
+  Result<Loaded> loaded = load_fleet(text, io.source);
+  if (!loaded) return fail(err, loaded.error());
+  const Fleet& fleet = loaded.value().fleet;
+  const FleetDocument& doc = loaded.value().doc;
+  for (std::size_t i = 0; i < fleet.plans.size(); ++i) {
+    Result<PlanSampler> s =
+        make_plan_sampler(fleet.plans[i], doc.spec.paths[i].document.sampling, 10'000'000);
+    if (!s) return fail(err, locate_fleet_error(s.error(), doc, i));
+  }
+  Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
+    os << io.source << ": valid (" << fleet.ids.size() << " paths)\n";
+    return true;
+  });
+  return written ? kExitOk : fail(err, written.error());
+}
+
 }  // namespace flightpath

@@ -47,4 +47,8 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
                    const std::function<Result<bool>(Document*)>& overrides, const CommandIo& io,
                    std::ostream& err);
 
+/// `flightpath validate` on a fleet document: what `plan` and `check` would refuse is refused
+/// (every path read, built and its sampling checked); "SOURCE: valid (N paths)" otherwise.
+int run_validate_fleet(const std::string& text, const CommandIo& io, std::ostream& err);
+
 }  // namespace flightpath

@@ -744,7 +744,11 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
 }
 
 int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
-  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
+  Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
+  if (!text) return report(err, text.error());
+  if (looks_like_fleet(text.value()))
+    return run_validate_fleet(text.value(), fleet_io(c.input, "", in, out, c.max_input_bytes), err);
+  Result<Document> doc = read_checked(text.value(), c.input, read_limits(c));
   if (!doc) return report(err, doc.error());
   // What plan (or surface) would refuse before writing, validate refuses: the same checks.
   if (doc.value().kind == DocumentKind::kSurface) {
