@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
   bool frames = true;
   for (int a = 1; a < argc; ++a)
     if (std::strcmp(argv[a], "--no-frames") == 0) frames = false;
-  std::printf("| paths | plan s | check s | plan + check s | min separation (bound, value) | "
-              "pair intervals | 24 fps all-pairs s | 24 fps min | peak MiB |\n");
+  std::printf(
+      "| paths | plan s | check s | plan + check s | min separation (bound, value) | "
+      "pair intervals | 24 fps all-pairs s | 24 fps min | peak MiB |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--no-frames") == 0) continue;
@@ -87,8 +88,7 @@ int main(int argc, char** argv) {
     const auto& m = report.value().min_separation;
     std::printf("| %d | %.2f | %.2f | %.2f | %.6f, %.6f | %zu | %s | %s | %.0f |\n", n, plan_s,
                 check_s, plan_s + check_s, m.lower_bound, m.value,
-                report.value().work.pair_intervals,
-                frames ? std::to_string(frame_s).c_str() : "-",
+                report.value().work.pair_intervals, frames ? std::to_string(frame_s).c_str() : "-",
                 frames ? std::to_string(frame_min).c_str() : "-", mem);
     std::fflush(stdout);
   }
