@@ -78,10 +78,18 @@ Result<bool> check_extents(const Document& doc) {
           std::pair{&key.tangent_out, "tangent_out"}})
       if (*tangent)
         if (Result<bool> r = check_point(**tangent, Location::key(at, name)); !r) return r;
-    if (key.time && !(std::abs(*key.time) <= kMaxTime))
-      return out_of_range(Location::key(at, "time"),
-                          "a time within ±" + format_number(kMaxTime) + " s (the documented limit)",
-                          *key.time);
+    for (const auto& [time, name] :
+         {std::pair{&key.time, "time"}, std::pair{&key.time_min, "time_min"},
+          std::pair{&key.time_max, "time_max"}})
+      if (*time && !(std::abs(**time) <= kMaxTime))
+        return out_of_range(
+            Location::key(at, name),
+            "a time within ±" + format_number(kMaxTime) + " s (the documented limit)", **time);
+    if (key.max_speed && !(*key.max_speed >= kMinPositive && *key.max_speed <= kMaxPositive))
+      return out_of_range(Location::key(at, "max_speed"),
+                          "a number from " + format_number(kMinPositive) + " to " +
+                              format_number(kMaxPositive) + " (the documented limit)",
+                          *key.max_speed);
     if (!(std::abs(key.roll) <= kMaxRollDegrees))
       return out_of_range(
           Location::key(at, "roll"),
@@ -110,7 +118,9 @@ Result<bool> check_extents(const Document& doc) {
   for (const auto& [value, option] :
        {std::pair{&t.speed, "timing.speed"}, std::pair{&t.duration, "timing.duration"},
         std::pair{&t.ease_time, "timing.ease_time"}, std::pair{&t.max_speed, "timing.max_speed"},
-        std::pair{&t.max_accel, "timing.max_accel"}})
+        std::pair{&t.max_accel, "timing.max_accel"},
+        std::pair{&t.max_lateral_accel, "timing.max_lateral_accel"},
+        std::pair{&t.max_jerk, "timing.max_jerk"}})
     if (Result<bool> r = check_positive(*value, option); !r) return r;
   if (Result<bool> r = check_point(doc.frames.up, Location::option("frames.up")); !r) return r;
   if (Result<bool> r = check_positive(doc.frames.gravity, "frames.gravity"); !r) return r;

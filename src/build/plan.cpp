@@ -87,6 +87,17 @@ Result<Plan> build_plan(const Document& doc) {
 
   Timeline timeline;
   std::vector<double> key_time;
+  // Each key's own timing limits; a closed path's last key is its first again, at the same
+  // place (its speed limit) but at the end of the loop (not its window).
+  std::vector<KeyTiming> key_timing;
+  if (doc.kind == DocumentKind::kKeyframes)
+    for (size_t k = 0; k < static_cast<size_t>(keys); ++k) {
+      const Keyframe& key = doc.keyframes[k % doc.keyframes.size()];
+      if (k < doc.keyframes.size())
+        key_timing.push_back({key.max_speed, key.time_min, key.time_max});
+      else
+        key_timing.push_back({key.max_speed, {}, {}});
+    }
   const bool key_times = !doc.keyframes.empty() && doc.keyframes.front().time.has_value();
   if (key_times) {
     if (doc.keyframes.size() < 2)
@@ -99,17 +110,20 @@ Result<Plan> build_plan(const Document& doc) {
                        "a closed path with keyframe times needs a last keyframe that repeats the "
                        "first, with the time the loop closes");
     for (const Keyframe& k : doc.keyframes) key_time.push_back(*k.time);
-    Result<Timeline> tl = build_timeline(L, key_s, key_time, doc.timing);
+    Result<Timeline> tl =
+        build_timeline(*map, key_s, key_time, doc.timing, key_timing, &plan.timing_report);
     if (!tl) return tl.error();
     timeline = std::move(tl).value();
   } else if (doc.timed) {
-    Result<Timeline> tl = build_timeline(L, {}, {}, doc.timing);
+    Result<Timeline> tl =
+        build_timeline(*map, key_s, {}, doc.timing, key_timing, &plan.timing_report);
     if (!tl) return tl.error();
     timeline = std::move(tl).value();
     for (double s : key_s) key_time.push_back(timeline.time_at_distance(s));
   }
 
   plan.frames = doc.frames;
+  plan.timing = doc.timing;
   Result<FrameTrack> frames =
       build_frame_track(*map, timeline, key_s, plan.keyframe_roll, doc.frames);
   if (!frames) return frames.error();
@@ -271,6 +285,8 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
       out->time[i] = state.time;
       out->speed[i] = state.speed;
       out->acceleration[i] = state.acceleration;
+      out->lateral_accel[i] = state.lateral_accel;
+      out->jerk[i] = state.jerk;
     }
     if (framed) out->orientation[i] = state.orientation;
   }
@@ -287,6 +303,8 @@ void resize_samples(Samples* out, size_t n, bool timed, bool framed) {
   out->time.resize(timed ? n : 0);
   out->speed.resize(timed ? n : 0);
   out->acceleration.resize(timed ? n : 0);
+  out->lateral_accel.resize(timed ? n : 0);
+  out->jerk.resize(timed ? n : 0);
   out->orientation.resize(framed ? n : 0);
 }
 

@@ -7,9 +7,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
+#include "build/fastest_timing.hpp"
+#include "build/timing_limits.hpp"
 #include "detail/number_format.hpp"
+#include "detail/numerics.hpp"
 
 namespace flightpath {
 
@@ -30,10 +34,6 @@ Piece ramp_down(double t0, double s0, double v, double T) {
   return {t0, T, {s0, v * T, 0.0, -v * T, 0.5 * v * T}};
 }
 Piece cruise(double t0, double s0, double v, double T) { return {t0, T, {s0, v * T, 0, 0, 0}}; }
-// Constant acceleration a from speed v0 over T.
-Piece accelerate(double t0, double s0, double v0, double a, double T) {
-  return {t0, T, {s0, v0 * T, 0.5 * a * T * T, 0, 0}};
-}
 
 Error timing_error(Location where, const std::string& what) {
   return Error::at(ErrorCode::kInvalidInput, std::move(where), what);
@@ -48,13 +48,13 @@ std::string format_up(double x) {
   return s;
 }
 
-// The exact extremes of a piece of degree ≤ 4 over τ ∈ [0, 1]: the speed is a cubic in τ (its
-// extremes at the ends and at the roots of the quadratic acceleration), the acceleration a
-// quadratic (extremes at the ends and its vertex).
+// The exact extremes of a piece of degree ≤ 4 over τ ∈ [x0, x1] ⊆ [0, 1]: the speed is a cubic
+// in τ (its extremes at the ends and at the roots of the quadratic acceleration), the
+// acceleration a quadratic (extremes at the ends and its vertex), the jerk linear (the ends).
 struct Extremes {
-  double min_speed, max_speed, max_abs_accel;
+  double min_speed, max_speed, max_abs_accel, max_abs_jerk;
 };
-Extremes piece_extremes(const Piece& p) {
+Extremes piece_extremes(const Piece& p, double x0 = 0.0, double x1 = 1.0) {
   const Coeffs& c = p.c;
   const auto speed = [&](double x) {
     return (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt;
@@ -62,7 +62,8 @@ Extremes piece_extremes(const Piece& p) {
   const auto accel = [&](double x) {
     return ((12 * c[4] * x + 6 * c[3]) * x + 2 * c[2]) / (p.dt * p.dt);
   };
-  double xs[4] = {0.0, 1.0, -1.0, -1.0};
+  const auto jerk = [&](double x) { return (24 * c[4] * x + 6 * c[3]) / (p.dt * p.dt * p.dt); };
+  double xs[4] = {x0, x1, -1.0, -1.0};
   // Roots of 12 c4 x² + 6 c3 x + 2 c2 (numerically stable form).
   const double qa = 12 * c[4], qb = 6 * c[3], qc = 2 * c[2];
   if (qa == 0.0) {
@@ -79,52 +80,142 @@ Extremes piece_extremes(const Piece& p) {
       }
     }
   }
-  Extremes e{1e300, -1e300, 0.0};
+  Extremes e{1e300, -1e300, 0.0, 0.0};
   for (double x : xs) {
-    if (!(x >= 0.0 && x <= 1.0)) continue;
+    if (!(x >= x0 && x <= x1)) continue;
     e.min_speed = std::min(e.min_speed, speed(x));
     e.max_speed = std::max(e.max_speed, speed(x));
   }
-  e.max_abs_accel = std::max(std::abs(accel(0.0)), std::abs(accel(1.0)));
+  e.max_abs_accel = std::max(std::abs(accel(x0)), std::abs(accel(x1)));
   if (c[4] != 0.0) {
     const double x = -c[3] / (4 * c[4]);
-    if (x > 0.0 && x < 1.0) e.max_abs_accel = std::max(e.max_abs_accel, std::abs(accel(x)));
+    if (x > x0 && x < x1) e.max_abs_accel = std::max(e.max_abs_accel, std::abs(accel(x)));
   }
+  e.max_abs_jerk = std::max(std::abs(jerk(x0)), std::abs(jerk(x1)));
   return e;
+}
+
+// The largest speed of a timeline over [ta, tb] (exact: each piece's extremes on its part).
+double max_speed_between(const Timeline& tl, double ta, double tb) {
+  const auto& pieces = tl.pieces();
+  double best = 0.0;
+  for (std::size_t i = tl.piece_index(ta); i < pieces.size() && pieces[i].t_start <= tb; ++i) {
+    const Piece& p = pieces[i];
+    const double x0 = std::clamp((ta - p.t_start) / p.dt, 0.0, 1.0);
+    const double x1 = std::clamp((tb - p.t_start) / p.dt, 0.0, 1.0);
+    if (x1 < x0) continue;
+    best = std::max(best, piece_extremes(p, x0, x1).max_speed);
+  }
+  return best;
 }
 
 // ---- Without keyframe times: [start ramp] cruise at v [end ramp]. ----
 
 // How one end of the motion meets rest: not at all (it starts or stops at the cruise speed), by
-// a smoothstep ramp of R seconds (easing), or by a constant-acceleration ramp at max_accel
-// (max_accel without easing: a motion that starts or stops at rest within the limit).
-enum class Ramp { kNone, kSmooth, kLinear };
+// a smoothstep ramp of R seconds (easing), or at rest within max_accel A and max_jerk J (either
+// may be infinite): a constant-acceleration ramp, or under a jerk limit the S-curve of
+// constant-jerk phases (Biagiotti & Melchiorri, Trajectory Planning for Automatic Machines and
+// Robots, 2008, §3.4).
+enum class Ramp { kNone, kSmooth, kRest };
+
+struct Limits {
+  double A = std::numeric_limits<double>::infinity(), J = std::numeric_limits<double>::infinity();
+};
 
 struct Profile {
   double v = 0.0, R = 0.0;  // Cruise speed; smooth ramp seconds.
 };
 
-double ramp_time(Ramp r, double v, double R, double A) {
-  return r == Ramp::kSmooth ? R : r == Ramp::kLinear ? v / A : 0.0;
-}
-double ramp_distance(Ramp r, double v, double R, double A) {
-  return r == Ramp::kSmooth ? 0.5 * v * R : r == Ramp::kLinear ? 0.5 * v * v / A : 0.0;
+// The S-curve from rest to v (or back): phases of jerk +J (Tj), acceleration A (Tc), jerk -J
+// (Tj); A is reached only when v ≥ A²/J, else the peak acceleration is sqrt(v·J).
+struct SCurve {
+  double Tj = 0.0, Tc = 0.0;
+  double total() const { return 2 * Tj + Tc; }
+};
+SCurve s_curve(double v, const Limits& l) {
+  if (!std::isfinite(l.J)) return {0.0, v / l.A};
+  if (std::isfinite(l.A) && v * l.J >= l.A * l.A) return {l.A / l.J, v / l.A - l.A / l.J};
+  return {std::sqrt(v / l.J), 0.0};
 }
 
-std::vector<Piece> profile_pieces(double L, const Profile& p, Ramp start, Ramp end, double A) {
+double ramp_time(Ramp r, double v, double R, const Limits& l) {
+  return r == Ramp::kSmooth ? R : r == Ramp::kRest ? s_curve(v, l).total() : 0.0;
+}
+// Both ramps are odd about their middle speed v/2: they cover v·T/2.
+double ramp_distance(Ramp r, double v, double R, const Limits& l) {
+  return 0.5 * v * ramp_time(r, v, R, l);
+}
+
+// A phase of constant jerk j from (s0, v0, a0), T seconds.
+Piece phase(double t0, double s0, double v0, double a0, double j, double T) {
+  return {t0, T, {s0, v0 * T, 0.5 * a0 * T * T, j * T * T * T / 6.0, 0.0}};
+}
+
+// The S-curve from rest to v (up) or from v to rest, starting at (t, s); appends its phases.
+void append_s_curve(std::vector<Piece>* out, double t, double s, double v, bool up,
+                    const Limits& l) {
+  const SCurve c = s_curve(v, l);
+  const double sign = up ? 1.0 : -1.0;
+  double speed = up ? 0.0 : v, accel = 0.0;
+  const double jerk = std::isfinite(l.J) ? l.J : 0.0;
+  const double peak = c.Tj > 0.0 ? jerk * c.Tj : l.A;
+  for (const auto& [j, T] :
+       {std::pair{sign * jerk, c.Tj}, std::pair{0.0, c.Tc}, std::pair{-sign * jerk, c.Tj}}) {
+    if (!(T > 0.0)) continue;
+    const double a0 = j == 0.0 ? sign * peak : accel;
+    out->push_back(phase(t, s, speed, a0, j, T));
+    s += speed * T + 0.5 * a0 * T * T + j * T * T * T / 6.0;
+    speed += a0 * T + 0.5 * j * T * T;
+    accel = a0 + j * T;
+    t += T;
+  }
+}
+
+std::vector<Piece> profile_pieces(double L, const Profile& p, Ramp start, Ramp end,
+                                  const Limits& l) {
   std::vector<Piece> out;
-  const double d_start = ramp_distance(start, p.v, p.R, A), d_end = ramp_distance(end, p.v, p.R, A);
+  const double d_start = ramp_distance(start, p.v, p.R, l), d_end = ramp_distance(end, p.v, p.R, l);
   double t = 0.0;
   if (start == Ramp::kSmooth) out.push_back(ramp_up(0.0, 0.0, p.v, p.R));
-  if (start == Ramp::kLinear) out.push_back(accelerate(0.0, 0.0, 0.0, A, p.v / A));
-  t += ramp_time(start, p.v, p.R, A);
+  if (start == Ramp::kRest) append_s_curve(&out, 0.0, 0.0, p.v, true, l);
+  t += ramp_time(start, p.v, p.R, l);
   const double cruise_distance = L - d_start - d_end;
   if (cruise_distance > 0.0) {
     out.push_back(cruise(t, d_start, p.v, cruise_distance / p.v));
     t += cruise_distance / p.v;
   }
   if (end == Ramp::kSmooth) out.push_back(ramp_down(t, L - d_end, p.v, p.R));
-  if (end == Ramp::kLinear) out.push_back(accelerate(t, L - d_end, p.v, -A, p.v / A));
+  if (end == Ramp::kRest) append_s_curve(&out, t, L - d_end, p.v, false, l);
+  return out;
+}
+
+// The largest x in [0, hi] with f(x) ≤ target for an increasing f (bisection to rounding).
+template <class F>
+double largest_within(F&& f, double target, double hi) {
+  if (f(hi) <= target) return hi;
+  double lo = 0.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-16 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) <= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// The shortest smoothstep ramp to v within the limits: its acceleration peaks at 1.5·v/R, its
+// jerk at 6·v/R².
+double shortest_smooth_ramp(double v, const Limits& l) {
+  return std::max(std::isfinite(l.A) ? 1.5 * v / l.A : 0.0,
+                  std::isfinite(l.J) ? std::sqrt(6.0 * v / l.J) : 0.0);
+}
+bool smooth_within(double v, double R, const Limits& l) {
+  return 1.5 * v / R <= l.A * (1 + kSlack) && 6.0 * v / (R * R) <= l.J * (1 + kSlack);
+}
+
+std::string limits_text(const TimingOptions& o) {
+  std::string out;
+  if (o.max_accel) out += "max_accel " + format_number(*o.max_accel);
+  if (o.max_jerk)
+    out += (out.empty() ? "" : " and ") + std::string("max_jerk ") + format_number(*o.max_jerk);
   return out;
 }
 
@@ -132,31 +223,55 @@ Result<Timeline> profile_timeline(double L, const TimingOptions& o) {
   const bool ease_in = o.ease == TimingOptions::Ease::kIn || o.ease == TimingOptions::Ease::kInOut;
   const bool ease_out =
       o.ease == TimingOptions::Ease::kOut || o.ease == TimingOptions::Ease::kInOut;
-  const bool limited = o.max_accel.has_value();
-  const double A = o.max_accel.value_or(0.0);
-  const Ramp start = ease_in ? Ramp::kSmooth : limited ? Ramp::kLinear : Ramp::kNone;
-  const Ramp end = ease_out ? Ramp::kSmooth : limited ? Ramp::kLinear : Ramp::kNone;
+  const bool limited = o.max_accel.has_value() || o.max_jerk.has_value();
+  Limits lim;
+  if (o.max_accel) lim.A = *o.max_accel;
+  if (o.max_jerk) lim.J = *o.max_jerk;
+  const Ramp start = ease_in ? Ramp::kSmooth : limited ? Ramp::kRest : Ramp::kNone;
+  const Ramp end = ease_out ? Ramp::kSmooth : limited ? Ramp::kRest : Ramp::kNone;
   const int ks = int(start == Ramp::kSmooth) + int(end == Ramp::kSmooth);
-  const int kl = int(start == Ramp::kLinear) + int(end == Ramp::kLinear);
+  const int kl = int(start == Ramp::kRest) + int(end == Ramp::kRest);
   const auto above = [](double x, const std::optional<double>& limit) {
     return limit && x > *limit * (1 + kSlack);
   };
   Profile p;
 
   if (o.duration) {
-    // Cruise speed for a duration D: the ramps take ks·R + kl·v/A seconds and cover
-    // ks·v·R/2 + kl·v²/(2A), so L = v·(D − ks·R/2) − kl·v²/(2A); the smaller root is the
-    // motion with the least peak speed.
+    // Cruise speed for a duration D: the ramps take ks·R + kl·T_r(v) seconds and cover
+    // ks·v·R/2 + kl·v·T_r(v)/2, so L = v·(D − ks·R/2 − kl·T_r(v)/2) = f(v). f is concave (v·T_r
+    // is convex), so its smaller root, the motion with the least peak speed, is found by
+    // bisection below its maximum.
     enum Fail { kOk, kRampsTooLong, kAccel, kSpeed };
     const auto fit = [&](double D, Profile* f) {
       f->R = ks ? o.ease_time.value_or(o.ease_fraction * D) : 0.0;
       if (ks * f->R > D * (1 + kSlack)) return kRampsTooLong;
       const double B = D - 0.5 * ks * f->R;
-      const double disc = B * B - (kl ? 2.0 * kl * L / A : 0.0);
-      if (disc < 0.0 || !(B > 0.0)) return kAccel;
-      f->v = 2.0 * L / (B + std::sqrt(disc));
-      if (D - ks * f->R - (kl ? kl * f->v / A : 0.0) < -kSlack * D) return kAccel;
-      if (limited && ks && 1.5 * f->v / f->R > A * (1 + kSlack)) return kAccel;
+      if (!(B > 0.0)) return kAccel;
+      if (kl == 0) {
+        f->v = L / B;
+      } else if (!std::isfinite(lim.J)) {
+        const double disc = B * B - 2.0 * kl * L / lim.A;
+        if (disc < 0.0) return kAccel;
+        f->v = 2.0 * L / (B + std::sqrt(disc));
+      } else {
+        const auto g = [&](double v) {
+          return v * (B - 0.5 * kl * ramp_time(Ramp::kRest, v, 0, lim));
+        };
+        // The maximum of the concave g: golden-section search on [0, v_hi], v_hi where the
+        // ramps alone take B.
+        double hi = L / B;
+        while (0.5 * kl * ramp_time(Ramp::kRest, hi, 0, lim) < B) hi *= 2.0;
+        double a = 0.0, b = hi;
+        for (int k = 0; k < 200 && b - a > 1e-15 * hi; ++k) {
+          const double m1 = a + 0.381966011250105 * (b - a), m2 = b - 0.381966011250105 * (b - a);
+          (g(m1) < g(m2) ? a : b) = g(m1) < g(m2) ? m1 : m2;
+        }
+        const double top = 0.5 * (a + b);
+        if (g(top) < L * (1 - kSlack)) return kAccel;
+        f->v = largest_within(g, L, top);
+      }
+      if (D - ks * f->R - kl * ramp_time(Ramp::kRest, f->v, 0, lim) < -kSlack * D) return kAccel;
+      if (limited && ks && !smooth_within(f->v, f->R, lim)) return kAccel;
       if (above(f->v, o.max_speed)) return kSpeed;
       return kOk;
     };
@@ -187,10 +302,10 @@ Result<Timeline> profile_timeline(double L, const TimingOptions& o) {
       return timing_error(Location::option("timing.duration"),
                           format_number(D) + " s is too short to " +
                               (ks ? std::string("ease") : std::string("start and stop at rest")) +
-                              " within max_accel " + format_number(A) + " over a length of " +
+                              " within " + limits_text(o) + " over a length of " +
                               format_number(L) + shortest);
     }
-    return Timeline(profile_pieces(L, p, start, end, A));
+    return Timeline(profile_pieces(L, p, start, end, lim));
   }
 
   if (o.speed) {
@@ -199,10 +314,10 @@ Result<Timeline> profile_timeline(double L, const TimingOptions& o) {
       return timing_error(Location::option("timing.speed"),
                           "needs a speed of " + format_number(p.v) + ", above max_speed " +
                               format_number(*o.max_speed));
-    // Default ramp: with max_accel the shortest smoothstep within it (peak 1.5·v/R = A), else
-    // one as long as half the cruise.
-    p.R = ks ? o.ease_time.value_or(limited ? 1.5 * p.v / A : 0.5 * L / p.v) : 0.0;
-    const double ramps = ramp_distance(start, p.v, p.R, A) + ramp_distance(end, p.v, p.R, A);
+    // Default ramp: within the limits the shortest smoothstep within them, else one as long as
+    // half the cruise.
+    p.R = ks ? o.ease_time.value_or(limited ? shortest_smooth_ramp(p.v, lim) : 0.5 * L / p.v) : 0.0;
+    const double ramps = ramp_distance(start, p.v, p.R, lim) + ramp_distance(end, p.v, p.R, lim);
     if (ramps > L * (1 + kSlack)) {
       if (!o.ease_time && !limited) {
         p.R = L / (0.5 * p.v * ks);  // Default ramps shrink to fit; no limit is involved.
@@ -211,44 +326,52 @@ Result<Timeline> profile_timeline(double L, const TimingOptions& o) {
             Location::option(limited ? "timing.speed" : "timing.ease_time"),
             "reaching " + format_number(p.v) + " from rest and stopping again" +
                 (o.ease_time ? " with " + format_number(p.R) + " s ramps" : std::string()) +
-                (limited ? " within max_accel " + format_number(A) : std::string()) +
-                " takes a length of " + format_number(ramps) + ", more than the path's " +
-                format_number(L));
+                (limited ? " within " + limits_text(o) : std::string()) + " takes a length of " +
+                format_number(ramps) + ", more than the path's " + format_number(L));
       }
     }
-    if (limited && ks && 1.5 * p.v / p.R > A * (1 + kSlack))
+    if (limited && ks && !smooth_within(p.v, p.R, lim)) {
+      if (1.5 * p.v / p.R > lim.A * (1 + kSlack))
+        return timing_error(Location::option("timing.ease_time"),
+                            "the easing needs an acceleration of " +
+                                format_number(1.5 * p.v / p.R) + ", above max_accel " +
+                                format_number(lim.A));
       return timing_error(Location::option("timing.ease_time"),
-                          "the easing needs an acceleration of " + format_number(1.5 * p.v / p.R) +
-                              ", above max_accel " + format_number(A));
-    return Timeline(profile_pieces(L, p, start, end, A));
+                          "the easing needs a jerk of " + format_number(6 * p.v / (p.R * p.R)) +
+                              ", above max_jerk " + format_number(lim.J));
+    }
+    return Timeline(profile_pieces(L, p, start, end, lim));
   }
 
   if (!o.max_speed)
     return timing_error(Location::option("timing"),
                         "expected \"speed\", \"duration\" or \"max_speed\"");
   // Limits alone: the fastest motion within them. The peak speed is max_speed unless the
-  // ramps that reach it (within max_accel) do not fit in the path; then the largest speed whose
-  // ramps fit.
+  // ramps that reach it (within the limits) do not fit in the path; then the largest speed whose
+  // ramps fit (the ramps' length grows with the speed).
   p.v = *o.max_speed;
   if (limited) {
     if (ks && o.ease_time) {
       p.R = *o.ease_time;
-      p.v = std::min(p.v, A * p.R / 1.5);
-      // ks·R/2·v + kl/(2A)·v² = L, positive root.
-      const double b = 0.5 * ks * p.R, a = 0.5 * kl / A;
-      if (b * p.v + a * p.v * p.v > L) p.v = 2.0 * L / (b + std::sqrt(b * b + 4.0 * a * L));
+      if (std::isfinite(lim.A)) p.v = std::min(p.v, lim.A * p.R / 1.5);
+      if (std::isfinite(lim.J)) p.v = std::min(p.v, lim.J * p.R * p.R / 6.0);
+      const auto length = [&](double v) {
+        return ks * 0.5 * v * p.R + kl * ramp_distance(Ramp::kRest, v, 0, lim);
+      };
+      p.v = largest_within(length, L, p.v);
     } else {
-      // Ramps at their shortest within A: smooth 1.5·v/A s covering 0.75·v²/A, linear v/A s
-      // covering v²/(2A).
-      const double per_v2 = (0.75 * ks + 0.5 * kl) / A;
-      if (per_v2 * p.v * p.v > L) p.v = std::sqrt(L / per_v2);
-      p.R = 1.5 * p.v / A;
+      const auto length = [&](double v) {
+        return ks * 0.5 * v * shortest_smooth_ramp(v, lim) +
+               kl * ramp_distance(Ramp::kRest, v, 0, lim);
+      };
+      p.v = largest_within(length, L, p.v);
+      p.R = shortest_smooth_ramp(p.v, lim);
     }
   } else if (ks) {
     p.R = o.ease_time.value_or(0.5 * L / p.v);
     if (0.5 * ks * p.v * p.R > L) p.v = L / (0.5 * ks * p.R);
   }
-  return Timeline(profile_pieces(L, p, start, end, A));
+  return Timeline(profile_pieces(L, p, start, end, lim));
 }
 
 // ---- With keyframe times. ----
@@ -380,11 +503,7 @@ Result<Timeline> keyed_timeline(const std::vector<double>& S, const std::vector<
     h[i] = T[i + 1] - T[i];
     d[i] = (S[i + 1] - S[i]) / h[i];
   }
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const double p = (d[i - 1] * h[i] + d[i] * h[i - 1]) / (h[i - 1] + h[i]);
-    const double sign_sum = (d[i - 1] > 0 ? 1.0 : 0.0) + (d[i] > 0 ? 1.0 : 0.0);
-    m[i] = sign_sum * std::min({d[i - 1], d[i], 0.5 * p});
-  }
+  for (size_t i = 1; i + 1 < n; ++i) m[i] = detail::steffen_slope(h[i - 1], h[i], d[i - 1], d[i]);
   const bool ease_in = o.ease == TimingOptions::Ease::kIn || o.ease == TimingOptions::Ease::kInOut;
   const bool ease_out =
       o.ease == TimingOptions::Ease::kOut || o.ease == TimingOptions::Ease::kInOut;
@@ -460,9 +579,220 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
     const double v_scale = std::max(e.max_speed, 1e-300);
     if (e.min_speed < -kSlack * v_scale ||
         (o.max_speed && e.max_speed > *o.max_speed * (1 + 1e-6)) ||
-        (o.max_accel && e.max_abs_accel > *o.max_accel * (1 + 1e-6)))
+        (o.max_accel && e.max_abs_accel > *o.max_accel * (1 + 1e-6)) ||
+        (o.max_jerk && e.max_abs_jerk > *o.max_jerk * (1 + 1e-6)))
       return Error::at(ErrorCode::kInternal, Location::option("timing"),
                        "the timeline breaks a limit it was built to hold; please report it");
+  }
+  return tl;
+}
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Checks a timeline against the grid's limits: within each cell the largest speed (exact, on
+// the pieces over the cell's time span) under the cell's cap, at each key under its cap.
+// Returns the first cell that breaks it, or -1.
+long failing_cell(const Timeline& tl, const timing_detail::SpeedGrid& g) {
+  double ta = tl.start_time();
+  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
+    const double tb = i + 2 == g.s.size() ? tl.end_time() : tl.time_at_distance(g.s[i + 1]);
+    if (max_speed_between(tl, ta, tb) > g.cell_cap[i] * (1 + kSlack)) return long(i);
+    ta = tb;
+  }
+  return -1;
+}
+
+// The key interval holding distance s: the last key at or before it.
+int key_at(const std::vector<double>& S, double s) {
+  const auto it = std::upper_bound(S.begin(), S.end(), s);
+  return std::max(0, static_cast<int>(it - S.begin()) - 1);
+}
+
+Result<Timeline> check_keyed(const ArcLengthMap& map, const std::vector<double>& S,
+                             const std::vector<double>& T, const TimingOptions& o,
+                             const std::vector<double>& key_cap, Timeline tl) {
+  for (std::size_t k = 0; k < key_cap.size() && k < T.size(); ++k) {
+    const double v = tl.speed_at(T[k]);
+    if (v > key_cap[k] * (1 + kSlack))
+      return timing_error(Location::key(static_cast<int>(k), "time"),
+                          "passing this key at " + format_number(T[k]) + " s needs a speed of " +
+                              format_number(v) + ", above the key's max_speed " +
+                              format_number(key_cap[k]));
+  }
+  if (!o.max_lateral_accel) return tl;
+  const timing_detail::SpeedGrid g =
+      timing_detail::speed_grid(&map, map.length(), S, {}, kInfinity, o.max_lateral_accel);
+  const long bad = failing_cell(tl, g);
+  if (bad < 0) return tl;
+  const std::size_t i = static_cast<std::size_t>(bad);
+  const double ta = tl.time_at_distance(g.s[i]), tb = tl.time_at_distance(g.s[i + 1]);
+  const double v = max_speed_between(tl, ta, tb);
+  const int key = std::min(key_at(S, g.s[i]) + 1, static_cast<int>(S.size()) - 1);
+  return timing_error(Location::key(key, "time"),
+                      "reaching this key at " + format_number(T[static_cast<std::size_t>(key)]) +
+                          " s needs a lateral acceleration of " +
+                          format_number(v * v * g.cell_curvature[i]) +
+                          " at s = " + format_number(g.s[i]) + ", above max_lateral_accel " +
+                          format_number(*o.max_lateral_accel));
+}
+
+}  // namespace
+
+Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<double>& S,
+                                const std::vector<double>& T, const TimingOptions& o,
+                                const std::vector<KeyTiming>& keys, TimingReport* report) {
+  if (report) *report = {};
+  const double L = map.length();
+  bool windows = false, key_speeds = false;
+  std::vector<double> key_cap(S.size(), kInfinity);
+  for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+    const KeyTiming& kt = keys[k];
+    const int at = static_cast<int>(k);
+    if (kt.time_min && kt.time_max && *kt.time_min > *kt.time_max)
+      return timing_error(Location::key(at, "time_min"),
+                          "expected at most time_max (" + format_number(*kt.time_max) + "), got " +
+                              format_number(*kt.time_min));
+    if (!T.empty() && (kt.time_min || kt.time_max))
+      return timing_error(Location::key(at, kt.time_min ? "time_min" : "time_max"),
+                          "a window needs timing from limits; this key has a time");
+    windows = windows || kt.time_min || kt.time_max;
+    if (kt.max_speed) key_cap[k] = *kt.max_speed, key_speeds = true;
+  }
+  const bool fastest = o.mode == TimingOptions::Mode::kFastest;
+  if (fastest || windows) {
+    const char* other = !T.empty()                             ? "the keyframe times"
+                        : o.duration                           ? "timing.duration"
+                        : o.speed                              ? "timing.speed"
+                        : o.ease != TimingOptions::Ease::kNone ? "timing.ease"
+                                                               : nullptr;
+    if (other)
+      return timing_error(Location::option(o.duration  ? "timing.duration"
+                                           : o.speed   ? "timing.speed"
+                                           : T.empty() ? "timing.ease"
+                                                       : "timing.mode"),
+                          std::string(fastest ? "mode \"fastest\"" : "key time windows") +
+                              " need timing from limits alone, not " + other);
+  }
+  if (!T.empty()) {
+    if (o.max_jerk)
+      return timing_error(Location::option("timing.max_jerk"),
+                          "not supported with keyframe times (their interpolation steps the "
+                          "acceleration at each key)");
+    Result<Timeline> tl = build_timeline(L, S, T, o);
+    if (!tl) return tl;
+    return check_keyed(map, S, T, o, key_cap, std::move(tl).value());
+  }
+  const bool on_grid = o.max_lateral_accel || key_speeds || windows || fastest;
+  if (!on_grid || !(L > 0.0)) return build_timeline(L, S, T, o);
+  if (o.duration)
+    return timing_error(Location::option("timing.duration"),
+                        "not supported with max_lateral_accel or a key's max_speed (give "
+                        "\"speed\" or \"max_speed\")");
+  if (o.ease != TimingOptions::Ease::kNone)
+    return timing_error(Location::option("timing.ease"),
+                        "not supported with max_lateral_accel or a key's max_speed (max_accel "
+                        "and max_jerk shape the ramps)");
+  const std::optional<double> bound = o.speed ? o.speed : o.max_speed;
+  if (!bound)
+    return timing_error(Location::option("timing"),
+                        "expected \"speed\" or \"max_speed\": the straight parts of the path need "
+                        "a speed bound");
+  if (o.speed && o.max_speed && *o.speed > *o.max_speed * (1 + kSlack))
+    return timing_error(Location::option("timing.speed"),
+                        "needs a speed of " + format_number(*o.speed) + ", above max_speed " +
+                            format_number(*o.max_speed));
+
+  const timing_detail::SpeedGrid g =
+      timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
+  const bool rest = o.max_accel || o.max_jerk;
+  const double A = o.max_accel.value_or(kInfinity);
+  if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());
+  // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
+  // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
+  // Mode fastest: the solved node speeds become the caps of the passes below.
+  timing_detail::SpeedGrid capped = g;
+  if (fastest) {
+    const std::vector<double> warm = timing_detail::forward_backward(g, A, rest, rest, 1.0);
+    if (report) {
+      double t = 0.0;
+      for (const Piece& p : timing_detail::grid_pieces(g, warm, 0.0)) t += p.dt;
+      report->forward_backward_duration = t;
+    }
+    Result<std::vector<double>> solved = fastest_node_speeds(g, S, keys, o, warm, report);
+    if (!solved) return solved.error();
+    for (std::size_t i = 0; i < g.s.size(); ++i)
+      capped.node_cap[i] = std::min(g.node_cap[i], solved.value()[i]);
+  }
+  Timeline tl;
+  bool held = false;
+  for (int attempt = 0; attempt < 80 && !held; ++attempt) {
+    const double scale = std::pow(0.97, attempt);
+    const std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
+    std::vector<Piece> pieces = timing_detail::grid_pieces(g, v, 0.0);
+    if (o.max_jerk) {
+      // A window of w seconds turns each acceleration step into a ramp of jerk at most
+      // (the acceleration's change over any w seconds)/w ≤ 2·max|a|/w: start from that window,
+      // then narrow it to the jerk it measures while the limit holds.
+      double peak = 0.0;
+      for (const Piece& p : pieces) peak = std::max(peak, piece_extremes(p).max_abs_accel);
+      double w = 2.0 * peak / *o.max_jerk;
+      std::vector<Piece> best = timing_detail::average_acceleration(pieces, w);
+      for (int k = 0; k < 4; ++k) {
+        double jerk = 0.0;
+        for (const Piece& p : best) jerk = std::max(jerk, piece_extremes(p).max_abs_jerk);
+        if (!(jerk > 0.0) || jerk < 0.999 * *o.max_jerk) {
+          const double narrower = w * jerk / *o.max_jerk;
+          std::vector<Piece> trial = timing_detail::average_acceleration(pieces, narrower);
+          double trial_jerk = 0.0;
+          for (const Piece& p : trial)
+            trial_jerk = std::max(trial_jerk, piece_extremes(p).max_abs_jerk);
+          if (!(narrower > 0.0) || trial_jerk > *o.max_jerk * (1 + 1e-9)) break;
+          w = narrower;
+          best = std::move(trial);
+        } else {
+          break;
+        }
+      }
+      pieces = std::move(best);
+    }
+    bool ok = true;
+    for (const Piece& p : pieces) {
+      const Extremes e = piece_extremes(p);
+      const double vs = std::max(e.max_speed, 1e-300);
+      ok = ok && e.min_speed >= -kSlack * vs &&
+           (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
+           (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
+    }
+    if (!ok) continue;
+    tl = Timeline(std::move(pieces));
+    held = failing_cell(tl, g) < 0;
+    for (std::size_t k = 0; held && k < S.size(); ++k)
+      held = tl.speed_at(tl.time_at_distance(S[k])) <= key_cap[k] * (1 + kSlack);
+  }
+  if (!held)
+    return Error::at(ErrorCode::kInternal, Location::option("timing"),
+                     "the timeline under the limits breaks a limit it was built to hold; please "
+                     "report it");
+  if (report && !fastest) report->forward_backward_duration = tl.duration();
+  // Windows: each key's time from the motion, checked.
+  for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+    const double t = tl.time_at_distance(S[k]);
+    const int at = static_cast<int>(k);
+    const double slack = 1e-9 * std::max(1.0, std::abs(t));
+    if (keys[k].time_max && t > *keys[k].time_max + slack)
+      return timing_error(Location::key(at, "time_max"),
+                          std::string(fastest ? "the fastest motion" : "the motion") +
+                              " within the limits passes this key at " + format_number(t) +
+                              " s, after time_max " + format_number(*keys[k].time_max));
+    if (keys[k].time_min && t < *keys[k].time_min - slack)
+      return timing_error(Location::key(at, "time_min"),
+                          std::string(fastest ? "the fastest motion that meets the other windows"
+                                              : "the fastest motion within the limits") +
+                              " passes this key at " + format_number(t) + " s, before time_min " +
+                              format_number(*keys[k].time_min) +
+                              (fastest ? "" : " (mode \"fastest\" meets windows by waiting)"));
   }
   return tl;
 }

@@ -40,13 +40,15 @@ inline double hermite_derivative(double y0, double y1, double m0, double m1, dou
   return (6 * f * (f - 1) * (y0 - y1) / h) + (1 - f) * (1 - 3 * f) * m0 + f * (3 * f - 2) * m1;
 }
 
-/// Steffen's slope (1990) at a node between intervals of widths h0, h1 > 0 with secants d0, d1:
-/// the interpolant is monotone between monotone data and has no overshoot.
+/// Steffen's slope (1990, eq. 11) at a node between intervals of widths h0, h1 > 0 with secants
+/// d0, d1: (sign d0 + sign d1)·min(|d0|, |d1|, |p|/2), p the parabola's slope through the three
+/// points. The interpolant is monotone between monotone data and has no overshoot; the slope
+/// never exceeds |p| ≤ max(|d0|, |d1|) nor 2·min(|d0|, |d1|).
 inline double steffen_slope(double h0, double h1, double d0, double d1) noexcept {
   if (d0 * d1 <= 0.0) return 0.0;
   const double p = (d0 * h1 + d1 * h0) / (h0 + h1);
   const double sign = d0 > 0 ? 1.0 : -1.0;
-  return sign * std::min({std::abs(d0), std::abs(d1), 0.5 * std::abs(p)});
+  return 2.0 * sign * std::min({std::abs(d0), std::abs(d1), 0.5 * std::abs(p)});
 }
 
 /// The root of an increasing f on [a, b] (f(a) ≤ 0 ≤ f(b)): Newton steps from x, each kept

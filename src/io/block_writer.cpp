@@ -119,7 +119,8 @@ Result<bool> write_sampled_rows(std::ostream& out, const PlanSampler& sampler, s
           sampler.sample(first, last, &samples);
           if (!finite(samples.u) || !finite(samples.s) || !finite(samples.position) ||
               !finite(samples.tangent) || !finite(samples.curvature) || !finite(samples.time) ||
-              !finite(samples.speed) || !finite(samples.acceleration))
+              !finite(samples.speed) || !finite(samples.acceleration) ||
+              !finite(samples.lateral_accel) || !finite(samples.jerk))
             throw NotFinite{first};
           format(samples, first, text);
         });

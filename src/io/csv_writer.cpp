@@ -11,7 +11,7 @@ namespace {
 
 std::string csv_header(bool timed, bool framed) {
   std::string header = "u,s";
-  if (timed) header += ",time,speed,acceleration";
+  if (timed) header += ",time,speed,acceleration,lateral_accel,jerk";
   header += ",x,y,z,tx,ty,tz,curvature";
   if (framed) header += ",qx,qy,qz,qw";
   header += '\n';
@@ -22,7 +22,7 @@ std::string csv_header(bool timed, bool framed) {
 void format_rows(const Samples& samples, std::size_t first, std::size_t last, int precision,
                  std::string& s) {
   const bool timed = !samples.time.empty(), framed = !samples.orientation.empty();
-  char row[16 * kMaxNumberChars + 64];  // One row in a stack buffer, appended once.
+  char row[24 * kMaxNumberChars + 64];  // One row in a stack buffer, appended once.
   for (size_t k = first; k < last; ++k) {
     char* p = put_number(row, samples.u[k], precision);
     const auto num = [&](double v) {
@@ -34,6 +34,8 @@ void format_rows(const Samples& samples, std::size_t first, std::size_t last, in
       num(samples.time[k]);
       num(samples.speed[k]);
       num(samples.acceleration[k]);
+      num(k < samples.lateral_accel.size() ? samples.lateral_accel[k] : 0.0);
+      num(k < samples.jerk.size() ? samples.jerk[k] : 0.0);
     }
     for (int i = 0; i < 3; ++i) num(samples.position[k][i]);
     for (int i = 0; i < 3; ++i) num(samples.tangent[k][i]);

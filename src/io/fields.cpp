@@ -165,6 +165,18 @@ Node keyframes_node() {
       member("continuity",
              kb(&Keyframe::continuity, "Kochanek–Bartels continuity (non-zero makes a corner).")),
       member("bias", kb(&Keyframe::bias, "Kochanek–Bartels bias (-1 early, 1 late).")),
+      member("max_speed", number(key(&Keyframe::max_speed))
+                              .above(0)
+                              .in_unit("world units per second")
+                              .describe("Timing: the speed limit where the path passes the key.")),
+      member("time_min", number(key(&Keyframe::time_min))
+                             .in_unit("seconds")
+                             .describe("Timing without keyframe times: the key is passed no "
+                                       "earlier than this.")),
+      member("time_max", number(key(&Keyframe::time_max))
+                             .in_unit("seconds")
+                             .describe("Timing without keyframe times: the key is passed no "
+                                       "later than this.")),
   });
   Node keys = array(choice("a keyframe object or a position [x, y, z]",
                            {Node(position).describe("A key given by its position alone."),
@@ -336,6 +348,21 @@ Node timing_node() {
                                        "world units per second", "Speed limit.")),
           member("max_accel", positive(number(ref(&TimingOptions::max_accel)),
                                        "world units per second²", "Acceleration limit.")),
+          member("max_lateral_accel",
+                 positive(number(ref(&TimingOptions::max_lateral_accel)), "world units per second²",
+                          "Lateral (centripetal) acceleration limit: speed ≤ sqrt(a / curvature), "
+                          "slower in tight turns.")),
+          member("max_jerk",
+                 positive(number(ref(&TimingOptions::max_jerk)), "world units per second³",
+                          "Jerk limit: ramps become S-curves, starting and ending "
+                          "at rest.")),
+          member("mode",
+                 enumeration<TimingOptions::Mode>({{"default", TimingOptions::Mode::kDefault},
+                                                   {"fastest", TimingOptions::Mode::kFastest}},
+                                                  ref(&TimingOptions::mode))
+                     .defaults_to("\"default\"")
+                     .describe("default: the rules of the other fields; fastest: the "
+                               "least total time within every limit and key window.")),
       },
       [](Document& d, const Indices&, const Value&) { d.timed = true; });
   timing.conflicts = {{{"speed"}, {"duration"}, "the speed"}};

@@ -55,7 +55,7 @@ class ChunkedWriter {
 // Rows [first, last) of `samples`; `index` is the first row's place in the whole array.
 void format_samples(const Samples& samples, size_t first, size_t last, int precision,
                     std::string& buf, size_t index) {
-  char row[16 * kMaxNumberChars + 256];
+  char row[24 * kMaxNumberChars + 256];
   const auto vec = [precision](char* p, const Vec3& v) {
     *p++ = '[';
     p = put_number(p, v.x(), precision);
@@ -80,6 +80,14 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
       p = put_number(p, samples.speed[k], precision);
       p = put(p, ",\"acceleration\":");
       p = put_number(p, samples.acceleration[k], precision);
+      if (k < samples.lateral_accel.size()) {
+        p = put(p, ",\"lateral_accel\":");
+        p = put_number(p, samples.lateral_accel[k], precision);
+      }
+      if (k < samples.jerk.size()) {
+        p = put(p, ",\"jerk\":");
+        p = put_number(p, samples.jerk[k], precision);
+      }
     }
     p = vec(put(p, ",\"position\":"), samples.position[k]);
     p = vec(put(p, ",\"tangent\":"), samples.tangent[k]);

@@ -3,6 +3,7 @@
 // are drawn (evenly strided beyond), and every pixel coordinate is finite.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 #include "detail/number_format.hpp"
@@ -91,13 +92,18 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     for (const Vec3& c : path.segment(i).control_points()) box.extend(c);
   const bool handles = n <= 4096;
   const size_t key_stride = std::max<size_t>(1, plan.keyframe_u.size() / 2048);
-  std::string s =
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1100\" height=\"760\" viewBox=\"0 0 1100 "
-      "760\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      "<style>.curve{fill:none;stroke:#1f77b4;stroke-width:1.5}.handle{stroke:#e377c2;"
-      "stroke-width:1}.plot{fill:none;stroke:#2ca02c;stroke-width:1.5}.tick{fill:#555;"
-      "font-size:10px}.axis{fill:#333}</style>\n"
-      "<rect width=\"1100\" height=\"760\" fill=\"white\"/>\n";
+  // Timed paths get a third row: acceleration, lateral acceleration and jerk against their limits.
+  const bool timed = !samples.time.empty();
+  const std::string height = timed ? "1010" : "760";
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1100\" height=\"" + height +
+                  "\" viewBox=\"0 0 1100 " + height +
+                  "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+                  "<style>.curve{fill:none;stroke:#1f77b4;stroke-width:1.5}.handle{stroke:#e377c2;"
+                  "stroke-width:1}.plot{fill:none;stroke:#2ca02c;stroke-width:1.5}.tick{fill:#555;"
+                  "font-size:10px}.axis{fill:#333}.limit{stroke:#d62728;stroke-width:1;"
+                  "stroke-dasharray:6 4}</style>\n"
+                  "<rect width=\"1100\" height=\"" +
+                  height + "\" fill=\"white\"/>\n";
   s += "<text x=\"20\" y=\"24\" font-size=\"16\">flightpath preview: " +
        std::to_string(path.segment_count()) + " segments, length " + label(plan.length) +
        (plan.timeline ? ", duration " + label(plan.timeline->duration()) + " s" : "") + ", " +
@@ -153,17 +159,65 @@ void write_plan_svg(const Plan& plan, const Samples& samples, std::ostream& out)
     double hi = 0.0;
     for (const auto& [x, y] : pts) hi = std::max(hi, y);
     p.hi_b = hi > 0 ? std::min(hi * 1.05, 1e300) : 1.0;
+    const bool speed_limit =
+        speed && !pts.empty() && plan.timing.max_speed && *plan.timing.max_speed <= p.hi_b * 1.5;
+    if (speed_limit) p.hi_b = std::max(p.hi_b, *plan.timing.max_speed * 1.05);
     frame(s, p, speed ? "speed along the path" : "curvature along the path", "s (arc length)",
           speed ? "speed (units/s)" : "curvature (1/units)");
     if (pts.empty()) {
       s += "<text x=\"" + fmt(p.x + 20) + "\" y=\"" + fmt(p.y + 110) +
            "\" fill=\"#888\">not timed: no speed</text>\n";
     } else {
+      // The speed limit (dashed) when one is given and within the plot.
+      if (speed_limit) {
+        const double y = p.py(*plan.timing.max_speed);
+        s += "<line class=\"limit\" x1=\"" + fmt(p.x) + "\" y1=\"" + fmt(y) + "\" x2=\"" +
+             fmt(p.x + p.w) + "\" y2=\"" + fmt(y) + "\"/>\n";
+      }
       polyline(s, p, pts, "plot");
     }
   }
-  s += "<text x=\"20\" y=\"745\" class=\"tick\">green: keyframes, pink: handles, blue: curve, "
-       "red: samples</text>\n</svg>\n";
+  // Timed: the motion against its limits, over time: tangential acceleration, lateral
+  // acceleration and jerk, each with its limit (dashed) when one is given.
+  if (timed) {
+    const TimingOptions& o = plan.timing;
+    struct Chart {
+      const char* title;
+      const std::vector<double>* values;
+      std::optional<double> limit;
+      bool symmetric;
+    };
+    const Chart charts[3] = {
+        {"acceleration (units/s²)", &samples.acceleration, o.max_accel, true},
+        {"lateral acceleration (units/s²)", &samples.lateral_accel, o.max_lateral_accel, false},
+        {"jerk (units/s³)", &samples.jerk, o.max_jerk, true},
+    };
+    const double t0 = samples.time.front(), t1 = std::max(samples.time.back(), t0 + 1e-12);
+    for (int c = 0; c < 3; ++c) {
+      const Chart& chart = charts[c];
+      std::vector<std::pair<double, double>> pts;
+      const size_t step = std::max<size_t>(1, samples.size() / kCurvePoints);
+      double hi = chart.limit.value_or(0.0);
+      for (size_t k = 0; k < samples.size() && k < chart.values->size(); k += step) {
+        const double y = (*chart.values)[k];
+        if (!std::isfinite(y)) continue;
+        pts.emplace_back(samples.time[k], y);
+        hi = std::max(hi, std::abs(y));
+      }
+      hi = hi > 0 ? std::min(hi * 1.1, 1e300) : 1.0;
+      Panel p{60.0 + c * 350.0, 780.0, 300.0, 160.0, t0, t1, chart.symmetric ? -hi : 0.0, hi};
+      frame(s, p, chart.title, "time (s)", "");
+      if (chart.limit)
+        for (double y : {*chart.limit, -*chart.limit})
+          if (y >= p.lo_b)
+            s += "<line class=\"limit\" x1=\"" + fmt(p.x) + "\" y1=\"" + fmt(p.py(y)) + "\" x2=\"" +
+                 fmt(p.x + p.w) + "\" y2=\"" + fmt(p.py(y)) + "\"/>\n";
+      polyline(s, p, pts, "plot");
+    }
+  }
+  s += "<text x=\"20\" y=\"" + std::string(timed ? "995" : "745") +
+       "\" class=\"tick\">green: keyframes, pink: handles, blue: curve, red: samples" +
+       (timed ? ", dashed: limits" : "") + "</text>\n</svg>\n";
   out << s;
 }
 

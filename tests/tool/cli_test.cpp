@@ -300,18 +300,21 @@ TEST(Cli, JsonCsvAndGltfCarryTheSameSamples) {
   std::istringstream lines(csv.out);
   std::string header;
   std::getline(lines, header);
-  EXPECT_EQ(header, "u,s,time,speed,acceleration,x,y,z,tx,ty,tz,curvature,qx,qy,qz,qw");
+  EXPECT_EQ(header,
+            "u,s,time,speed,acceleration,lateral_accel,jerk,x,y,z,tx,ty,tz,curvature,qx,qy,qz,qw");
   size_t k = 0;
   for (std::string line; std::getline(lines, line); ++k) {
     std::vector<double> v;
     std::istringstream fields(line);
     for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
-    ASSERT_EQ(v.size(), 16u);
+    ASSERT_EQ(v.size(), 18u);
     const auto& smp = doc["samples"][k];
     EXPECT_EQ(v[0], smp["u"].get<double>());
     EXPECT_EQ(v[2], smp["time"].get<double>());
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(v[5 + i], smp["position"][i].get<double>());
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(v[12 + i], smp["orientation"][i].get<double>());
+    EXPECT_EQ(v[5], smp["lateral_accel"].get<double>());
+    EXPECT_EQ(v[6], smp["jerk"].get<double>());
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(v[7 + i], smp["position"][i].get<double>());
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(v[14 + i], smp["orientation"][i].get<double>());
   }
   EXPECT_EQ(k, doc["samples"].size());
 
@@ -377,7 +380,7 @@ TEST(Cli, ValidateChecksOnly) {
   EXPECT_EQ(bad.err,
             "flightpath: error: /keyframes/0/pos: unknown key \"pos\"; expected one of "
             "\"position\" \"time\" \"roll\" \"tangent\" \"tangent_in\" \"tangent_out\" "
-            "\"tension\" \"continuity\" \"bias\"\n");
+            "\"tension\" \"continuity\" \"bias\" \"max_speed\" \"time_min\" \"time_max\"\n");
 }
 
 }  // namespace

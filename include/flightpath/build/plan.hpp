@@ -36,6 +36,8 @@ struct Plan {
   std::vector<double> keyframe_time;  ///< Absolute seconds, per key, when timed.
   std::vector<double> keyframe_roll;  ///< Degrees, per key (empty when all are 0).
   FrameOptions frames;
+  TimingOptions timing;        ///< The limits the timeline was built within.
+  TimingReport timing_report;  ///< How a timeline under limits was built.
   ArcLengthReport arc_length;  ///< How the arc-length map was built.
 };
 

@@ -22,6 +22,9 @@ struct Keyframe {
   std::optional<Vec3> tangent_in;   ///< Incoming Hermite derivative (overrides tangent).
   std::optional<Vec3> tangent_out;  ///< Outgoing Hermite derivative (overrides tangent).
   double tension = 0.0, continuity = 0.0, bias = 0.0;  ///< Kochanek–Bartels parameters.
+  std::optional<double> max_speed;  ///< Timing: speed limit at the key, units per second.
+  std::optional<double> time_min;   ///< Timing: the key is passed no earlier, seconds.
+  std::optional<double> time_max;   ///< Timing: ... and no later.
 };
 
 enum class TangentStrategy {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "flightpath/runtime/arc_length.hpp"
 #include "flightpath/runtime/error.hpp"
 #include "flightpath/runtime/timeline.hpp"
 
@@ -29,6 +30,33 @@ struct TimingOptions {
   /// end that is not eased ramps at a constant max_accel (with keyframe times, the end key
   /// interval starts or stops at rest).
   std::optional<double> max_accel;
+  /// World units per second²: the speed never exceeds sqrt(max_lateral_accel / κ(s)) (the path
+  /// slows into tight turns). Needs the path's curvature (the build_timeline overload with a
+  /// map) and a speed bound (speed or max_speed).
+  std::optional<double> max_lateral_accel;
+  /// World units per second³. Like max_accel it makes the motion start and end at rest; ramps
+  /// become S-curves (constant-jerk phases, acceleration continuous).
+  std::optional<double> max_jerk;
+  /// kDefault: the rules above; kFastest: the least total time within every limit and window,
+  /// solved with Ceres (needs limits alone: no speed, duration, ease or keyframe times).
+  enum class Mode { kDefault, kFastest };
+  Mode mode = Mode::kDefault;
+};
+
+/// What a key asks of the timing beside the path-wide options (the keyframe's own fields).
+struct KeyTiming {
+  std::optional<double> max_speed;  ///< World units per second at the key.
+  std::optional<double> time_min;   ///< The key is passed no earlier than this, seconds.
+  std::optional<double> time_max;   ///< ... and no later than this.
+};
+
+/// How a timeline under limits was built (the counterpart of ArcLengthReport).
+struct TimingReport {
+  int grid_cells = 0;                    ///< Cells of the grid in s the speed limit is taken on.
+  int iterations = 0;                    ///< Ceres iterations (mode fastest), else 0.
+  double initial_cost = 0;               ///< Ceres cost of the warm start (mode fastest).
+  double final_cost = 0;                 ///< Ceres cost at the end (mode fastest).
+  double forward_backward_duration = 0;  ///< Seconds of the forward–backward pass's motion.
 };
 
 /// Times a path of length L (world units). `key_distance` are the keyframes' distances along the
@@ -44,5 +72,20 @@ struct TimingOptions {
 /// naming the shortest feasible one. Errors: kInvalidInput with a location in timing or a key.
 Result<Timeline> build_timeline(double length, const std::vector<double>& key_distance,
                                 const std::vector<double>& key_time, const TimingOptions& options);
+
+/// The same with the path's curvature (from `map`, whose length is the path's) and per-key
+/// limits (`key_limits` empty, or one per key distance). Without keyframe times, when
+/// max_lateral_accel, a key's max_speed or window, or mode fastest is given, the speed limit
+/// v(s) = min(speed bound, key limits, sqrt(max_lateral_accel/κ)) is taken on a grid in s (κ
+/// sampled densely in each cell, the cell's largest value plus its spread), and a
+/// forward–backward pass within max_accel gives the fastest motion under it (constant
+/// acceleration in each cell); under max_jerk that motion's acceleration is averaged over a
+/// window of (largest acceleration step)/max_jerk seconds, then checked again on the exact
+/// pieces. With keyframe times the limits are checked on the keyed timeline. `report` (may be
+/// null) receives the grid and solver figures.
+Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<double>& key_distance,
+                                const std::vector<double>& key_time, const TimingOptions& options,
+                                const std::vector<KeyTiming>& key_limits,
+                                TimingReport* report = nullptr);
 
 }  // namespace flightpath

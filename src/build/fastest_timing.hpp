@@ -1,0 +1,27 @@
+// Mode "fastest" (build, internal): the least total time through the speed limit grid within
+// max_accel and the key time windows, solved with Ceres from the forward–backward motion.
+#pragma once
+
+#include <vector>
+
+#include "build/timing_limits.hpp"
+#include "flightpath/build/timeline_build.hpp"
+#include "flightpath/runtime/error.hpp"
+
+namespace flightpath {
+
+/// The node speeds of the grid's motion (constant acceleration in each cell) that minimize the
+/// total time with every node under its cap, every cell within max_accel and each windowed key
+/// (at distance key_s[k]) reached within its window. `warm` are the forward–backward speeds (the
+/// fastest motion without windows, where the solve starts). The result satisfies the caps and
+/// max_accel exactly (the solver's speeds are taken as caps of a last forward–backward pass,
+/// which only slows it); windows are met to the solver's tolerance and checked by the caller.
+/// `report` (may be null) receives iterations and costs. Errors: kSolverFailed.
+Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& grid,
+                                                const std::vector<double>& key_s,
+                                                const std::vector<KeyTiming>& keys,
+                                                const TimingOptions& options,
+                                                const std::vector<double>& warm,
+                                                TimingReport* report);
+
+}  // namespace flightpath

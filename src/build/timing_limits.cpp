@@ -1,0 +1,259 @@
+// The speed limit curve on a grid in s, the forward–backward pass under it and the acceleration
+// averaging that makes it jerk-limited (see timing_limits.hpp).
+#include "build/timing_limits.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace flightpath::timing_detail {
+
+namespace {
+
+using Piece = Timeline::Piece;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Curvature samples per cell (both ends included) and the refinement rule: a cell whose samples
+// spread by more than kSpread of their largest value is halved, at most kMaxDepth times.
+constexpr int kSamplesPerCell = 9;
+constexpr int kCellsPerSegment = 8;
+constexpr double kSpread = 0.05;
+constexpr int kMaxDepth = 12;
+
+// One-sided curvature |B' × B''| / |B'|³ of segment i at t ∈ [0, 1]; infinite where the speed
+// vanishes (a clamped end, a cusp) and the direction turns.
+double curvature_on(const Path& path, int i, double t) {
+  const Vec3 d1 = path.derivative_on(i, t, 1), d2 = path.derivative_on(i, t, 2);
+  const double speed = d1.norm();
+  const double cross = d1.cross(d2).norm();
+  if (!(speed > 0.0)) return cross > 0.0 || d2.norm() > 0.0 ? kInf : 0.0;
+  return cross / (speed * speed * speed);
+}
+
+struct CellBound {
+  double kappa = 0.0;   // The bound taken for the cell: largest sample plus the samples' spread.
+  bool refine = false;  // The samples spread too much: halve the cell.
+};
+
+// Samples the curvature of segment `seg` over [s0, s1] (distances inside it).
+CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint) {
+  const Path& path = map.path();
+  double lo = kInf, hi = 0.0;
+  bool singular = false;
+  for (int k = 0; k < kSamplesPerCell; ++k) {
+    const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
+    const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
+    const double kappa = curvature_on(path, seg, t);
+    // Where the speed vanishes the curvature is unbounded at that point alone; the other samples
+    // of the (refined) cell bound it around the point.
+    if (!std::isfinite(kappa)) {
+      singular = true;
+      continue;
+    }
+    lo = std::min(lo, kappa);
+    hi = std::max(hi, kappa);
+  }
+  if (!(hi >= lo)) return {0.0, singular};
+  // The largest value between samples exceeds the largest sample by less than the spread of
+  // the samples where the curvature is smooth at the cell's scale (refined until it spreads by
+  // under kSpread).
+  return {hi + (hi - lo), singular || hi - lo > kSpread * hi};
+}
+
+}  // namespace
+
+double SpeedGrid::min_cell_cap(double s0, double s1) const noexcept {
+  if (cell_cap.empty()) return kInf;
+  // Cells [s_i, s_{i+1}] meeting [s0, s1].
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), s0) - s.begin());
+  i = i == 0 ? 0 : i - 1;
+  double cap = kInf;
+  for (; i < cell_cap.size() && s[i] <= s1; ++i) cap = std::min(cap, cell_cap[i]);
+  return cap;
+}
+
+SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double>& key_s,
+                     const std::vector<double>& key_cap, double bound,
+                     const std::optional<double>& max_lateral_accel) {
+  SpeedGrid g;
+  // Boundaries: segment joins and keys; cells between them, refined where the curvature varies.
+  std::vector<double> cuts = {0.0, L};
+  const int segments = map ? map->path().segment_count() : 0;
+  for (int i = 1; i < segments; ++i) cuts.push_back(map->distance_at(i));
+  for (double s : key_s) cuts.push_back(std::clamp(s, 0.0, L));
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::size_t hint = 0;
+  g.s.push_back(0.0);
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    const double a = cuts[c], b = cuts[c + 1];
+    if (!(b > a)) continue;
+    int seg = 0;
+    if (map) {
+      const double u = map->parameter_at(0.5 * (a + b), &hint);
+      seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
+    }
+    // Depth-first halving: a stack of (start, end, depth), left halves first.
+    struct Cell {
+      double s0, s1;
+      int depth;
+    };
+    std::vector<Cell> stack;
+    for (int k = kCellsPerSegment; k-- > 0;)
+      stack.push_back({a + (b - a) * k / kCellsPerSegment,
+                       k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
+                       0});
+    while (!stack.empty()) {
+      const Cell cell = stack.back();
+      stack.pop_back();
+      CellBound bound_here;
+      if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
+      if (bound_here.refine && cell.depth < kMaxDepth) {
+        const double mid = 0.5 * (cell.s0 + cell.s1);
+        stack.push_back({mid, cell.s1, cell.depth + 1});
+        stack.push_back({cell.s0, mid, cell.depth + 1});
+        continue;
+      }
+      g.s.push_back(cell.s1);
+      g.cell_curvature.push_back(bound_here.kappa);
+      const double cap =
+          bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
+      g.cell_cap.push_back(std::min(cap, bound));
+    }
+  }
+  const std::size_t n = g.s.size();
+  g.node_cap.assign(n, bound);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    g.node_cap[i] = std::min(g.node_cap[i], g.cell_cap[i]);
+    g.node_cap[i + 1] = std::min(g.node_cap[i + 1], g.cell_cap[i]);
+  }
+  for (std::size_t k = 0; k < key_s.size() && k < key_cap.size(); ++k) {
+    const auto it = std::lower_bound(g.s.begin(), g.s.end(), std::clamp(key_s[k], 0.0, L));
+    if (it != g.s.end()) {
+      const std::size_t i = static_cast<std::size_t>(it - g.s.begin());
+      g.node_cap[i] = std::min(g.node_cap[i], key_cap[k]);
+    }
+  }
+  return g;
+}
+
+std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_start, bool rest_end,
+                                     double scale) {
+  const std::size_t n = g.s.size();
+  // In v²: a cell of length Δs changes v² by at most 2·A·Δs (constant acceleration A).
+  std::vector<double> w(n);
+  for (std::size_t i = 0; i < n; ++i) w[i] = std::pow(scale * g.node_cap[i], 2);
+  if (rest_start) w[0] = 0.0;
+  if (rest_end) w[n - 1] = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    w[i + 1] = std::min(w[i + 1], w[i] + 2.0 * A * (g.s[i + 1] - g.s[i]));
+  for (std::size_t i = n - 1; i-- > 0;)
+    w[i] = std::min(w[i], w[i + 1] + 2.0 * A * (g.s[i + 1] - g.s[i]));
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = std::sqrt(w[i]);
+  return v;
+}
+
+std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double t0) {
+  std::vector<Piece> out;
+  out.reserve(g.s.size());
+  double t = t0;
+  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
+    const double ds = g.s[i + 1] - g.s[i];
+    // Constant acceleration from v_i to v_{i+1} over ds: dt = 2·ds/(v_i + v_{i+1}).
+    const double dt = 2.0 * ds / (v[i] + v[i + 1]);
+    out.push_back({t, dt, {g.s[i], v[i] * dt, 0.5 * (v[i + 1] - v[i]) * dt, 0.0, 0.0}});
+    t += dt;
+  }
+  return out;
+}
+
+double largest_acceleration_step(const std::vector<Piece>& pieces) {
+  const auto accel = [](const Piece& p, double x) {
+    return (2 * p.c[2] + 6 * p.c[3] * x + 12 * p.c[4] * x * x) / (p.dt * p.dt);
+  };
+  double step = 0.0, before = 0.0;
+  for (const Piece& p : pieces) {
+    step = std::max(step, std::abs(accel(p, 0.0) - before));
+    before = accel(p, 1.0);
+  }
+  return std::max(step, std::abs(before));
+}
+
+std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double w) {
+  if (pieces.empty() || !(w > 0.0)) return pieces;
+  // The motion extended by rest before and after; S(t) = ∫ s from the extended start, per piece
+  // the integral up to its start (long double: the window's integral is the difference of two
+  // of them) and its own antiderivative in its τ.
+  struct Span {
+    double t0, dt;
+    std::array<double, 5> c;  // s in τ (degree ≤ 3).
+    long double before;       // ∫ s dt from the extended start to t0.
+  };
+  std::vector<Span> spans;
+  spans.reserve(pieces.size() + 2);
+  const double T0 = pieces.front().t_start;
+  const Piece& last = pieces.back();
+  const double T1 = last.t_start + last.dt;
+  const double s_end = last.c[0] + last.c[1] + last.c[2] + last.c[3] + last.c[4];
+  spans.push_back({T0 - w, w, {pieces.front().c[0], 0, 0, 0, 0}, 0.0L});
+  for (const Piece& p : pieces) spans.push_back({p.t_start, p.dt, p.c, 0.0L});
+  spans.push_back({T1, w, {s_end, 0, 0, 0, 0}, 0.0L});
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    const Span& q = spans[i - 1];
+    long double integral = 0.0L;
+    for (int k = 0; k < 5; ++k) integral += static_cast<long double>(q.c[k]) / (k + 1);
+    spans[i].before = q.before + integral * q.dt;
+  }
+  // The antiderivative of span q as a polynomial in τ' where its τ = α + β τ'.
+  const auto antiderivative = [](const Span& q, double alpha, double beta) {
+    std::array<long double, 6> a{};  // ∫_0^τ s dτ · dt, in τ.
+    for (int k = 0; k < 5; ++k) a[k + 1] = static_cast<long double>(q.c[k]) * q.dt / (k + 1);
+    // Horner on polynomials: r = Σ a_k (α + β τ')^k.
+    std::array<long double, 6> r{};
+    for (int k = 5; k >= 0; --k) {
+      std::array<long double, 6> next{};
+      for (int j = 0; j < 5; ++j) {
+        next[j] += r[j] * alpha;
+        next[j + 1] += r[j] * beta;
+      }
+      next[0] += a[k];
+      r = next;
+    }
+    return r;
+  };
+  // Breakpoints of s̄(t) = (S(t) - S(t - w))/w: every piece boundary and every one shifted by w.
+  std::vector<double> breaks;
+  breaks.reserve(2 * spans.size());
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    breaks.push_back(spans[i].t0);
+    breaks.push_back(spans[i].t0 + w);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const double end = T1 + w;
+  std::vector<Piece> out;
+  out.reserve(breaks.size());
+  std::size_t hi = 0, lo = 0;
+  for (std::size_t b = 0; b + 1 < breaks.size() && breaks[b] < end; ++b) {
+    const double b0 = breaks[b], b1 = std::min(breaks[b + 1], end), dt = b1 - b0;
+    if (!(dt > 1e-15 * std::max(1.0, std::abs(b1)))) continue;
+    const double mid = 0.5 * (b0 + b1);
+    while (hi + 1 < spans.size() && spans[hi + 1].t0 <= mid) ++hi;
+    while (lo + 1 < spans.size() && spans[lo + 1].t0 <= mid - w) ++lo;
+    const Span& H = spans[hi];
+    const Span& Lo = spans[lo];
+    const auto qh = antiderivative(H, (b0 - H.t0) / H.dt, dt / H.dt);
+    const auto ql = antiderivative(Lo, (b0 - w - Lo.t0) / Lo.dt, dt / Lo.dt);
+    Piece p{b0, dt, {}};
+    const long double base = H.before - Lo.before;
+    for (int k = 0; k < 5; ++k)
+      p.c[static_cast<std::size_t>(k)] =
+          static_cast<double>(((k == 0 ? base : 0.0L) + qh[k] - ql[k]) / w);
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace flightpath::timing_detail

@@ -1,0 +1,54 @@
+// Timing under path limits (build, internal): the speed limit curve on a grid in s (lateral
+// acceleration over the path's curvature, key speed limits, a speed bound), the forward–backward
+// pass within max_accel that gives the fastest motion under it, its exact timeline pieces, and
+// the jerk filter that turns acceleration steps into constant-jerk ramps.
+#pragma once
+
+#include <vector>
+
+#include "flightpath/build/timeline_build.hpp"
+#include "flightpath/runtime/arc_length.hpp"
+#include "flightpath/runtime/timeline.hpp"
+
+namespace flightpath::timing_detail {
+
+/// Nodes s_0 = 0 < ... < s_N = L (every segment join and key distance among them); cell i is
+/// [s_i, s_{i+1}]. `cell_cap` the largest speed the lateral limit allows anywhere in the cell
+/// (from its curvature bound), `node_cap` the largest speed at each node (the adjacent cells'
+/// caps, the speed bound, a key's max_speed there).
+struct SpeedGrid {
+  std::vector<double> s, node_cap, cell_cap, cell_curvature;
+  /// The smallest cell cap over the cells meeting [s0, s1].
+  double min_cell_cap(double s0, double s1) const noexcept;
+};
+
+/// The grid for a path of length L. `map` may be null (a straight path: no lateral limit).
+/// `key_s` and `key_cap` (infinity where a key has none) give the key speed limits; `bound` is
+/// the speed bound everywhere.
+SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double>& key_s,
+                     const std::vector<double>& key_cap, double bound,
+                     const std::optional<double>& max_lateral_accel);
+
+/// The largest speeds at the nodes, each at most the node's cap times `scale`, reachable within
+/// acceleration A (may be infinite) from the start and to the end, starting and/or ending at rest
+/// when asked: the forward–backward pass of time-optimal path parametrization (v² grows at most
+/// by 2·A·Δs over a cell, both ways).
+std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_start,
+                                     bool rest_end, double scale);
+
+/// The motion through the nodes at speeds v (constant acceleration in each cell), from time t0.
+std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
+                                         double t0);
+
+/// The acceleration of `pieces` (degree ≤ 2, starting and ending at rest or cruising) averaged
+/// over a sliding window of w seconds: each acceleration step becomes a ramp of jerk step/w,
+/// speed and distance are averaged alike (so they stay within the bounds they had over every
+/// window). The result starts at `pieces`' start time and lasts w longer; cubic pieces.
+std::vector<Timeline::Piece> average_acceleration(const std::vector<Timeline::Piece>& pieces,
+                                                  double w);
+
+/// The largest acceleration step between consecutive pieces of degree ≤ 2 (and at both ends,
+/// from and to zero).
+double largest_acceleration_step(const std::vector<Timeline::Piece>& pieces);
+
+}  // namespace flightpath::timing_detail

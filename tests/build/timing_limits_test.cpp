@@ -1,0 +1,417 @@
+// Timing under physical limits: the lateral limit on a circle (sqrt(a·R)), the textbook S-curve
+// under max_accel and max_jerk, a tight turn that never breaks any limit (on the exact pieces
+// and on 10^5 samples), key speed limits and windows, mode fastest against a brute-force
+// dynamic program, and one clear error for each bad request.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "detail/numerics.hpp"
+#include "flightpath/build/arc_length_build.hpp"
+#include "flightpath/build/plan.hpp"
+#include "flightpath/build/tangents.hpp"
+#include "flightpath/build/timeline_build.hpp"
+
+namespace flightpath {
+namespace {
+
+// A path of cubic Hermite arcs along p(a) with derivative d(a), n segments over [a0, a1].
+template <class P, class D>
+std::shared_ptr<const ArcLengthMap> hermite_map(P p, D d, double a0, double a1, int n) {
+  std::vector<BezierCurve> segs;
+  const double h = (a1 - a0) / n;
+  for (int i = 0; i < n; ++i) {
+    const double s = a0 + i * h, e = s + h;
+    segs.emplace_back(std::vector<Vec3>{p(s), p(s) + d(s) * h / 3, p(e) - d(e) * h / 3, p(e)});
+  }
+  return std::make_shared<const ArcLengthMap>(
+      build_arc_length_map(std::make_shared<const Path>(std::move(segs), false)).value());
+}
+
+std::shared_ptr<const ArcLengthMap> keyed_map(const std::vector<Vec3>& points) {
+  std::vector<Keyframe> keys;
+  for (const Vec3& p : points) {
+    keys.emplace_back();
+    keys.back().position = p;
+  }
+  Path path = build_path(keys, false, {}).value();
+  return std::make_shared<const ArcLengthMap>(
+      build_arc_length_map(std::make_shared<const Path>(std::move(path))).value());
+}
+
+std::vector<double> joins(const ArcLengthMap& map) {
+  std::vector<double> s;
+  for (int i = 0; i < map.path().segment_count(); ++i) s.push_back(map.distance_at(i));
+  s.push_back(map.length());
+  return s;
+}
+
+// Speed, acceleration and jerk of a piece at τ (the polynomial's own derivatives).
+double piece_speed(const Timeline::Piece& p, double x) {
+  const auto& c = p.c;
+  return (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt;
+}
+double piece_accel(const Timeline::Piece& p, double x) {
+  const auto& c = p.c;
+  return ((12 * c[4] * x + 6 * c[3]) * x + 2 * c[2]) / (p.dt * p.dt);
+}
+double piece_jerk(const Timeline::Piece& p, double x) {
+  return (24 * p.c[4] * x + 6 * p.c[3]) / (p.dt * p.dt * p.dt);
+}
+
+// Every limit on every piece: speed ≥ 0 and ≤ max_speed, |a| ≤ max_accel, |j| ≤ max_jerk at
+// 65 points a piece (the polynomials are of degree ≤ 3 in their derivatives; the builder checks
+// their exact extremes, this is the independent view), and the lateral acceleration
+// v(t)²·κ(s(t)) from the path's own curvature on `samples` times.
+void expect_within_limits(const Timeline& tl, const ArcLengthMap& map, const TimingOptions& o,
+                          int samples = 100000) {
+  const double slack = 1e-9;
+  for (const Timeline::Piece& p : tl.pieces()) {
+    for (int k = 0; k <= 64; ++k) {
+      const double x = k / 64.0;
+      ASSERT_GE(piece_speed(p, x), -slack * o.max_speed.value_or(1.0));
+      if (o.max_speed) {
+        ASSERT_LE(piece_speed(p, x), *o.max_speed * (1 + slack));
+      }
+      if (o.max_accel) {
+        ASSERT_LE(std::abs(piece_accel(p, x)), *o.max_accel * (1 + slack));
+      }
+      if (o.max_jerk) {
+        ASSERT_LE(std::abs(piece_jerk(p, x)), *o.max_jerk * (1 + slack));
+      }
+    }
+  }
+  if (!o.max_lateral_accel) return;
+  double worst = 0.0;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = tl.start_time() + tl.duration() * k / samples;
+    const double v = tl.speed_at(t), s = tl.distance_at(t);
+    worst = std::max(worst, v * v * map.curvature_at_distance(s));
+  }
+  EXPECT_LE(worst, *o.max_lateral_accel * (1 + 1e-6));
+}
+
+TEST(TimingLimits, CircleMovesAtSqrtOfLateralAccelTimesRadius) {
+  const double R = 10.0, a = 2.0;
+  const auto map = hermite_map([&](double t) { return Vec3(R * std::cos(t), R * std::sin(t), 0); },
+                               [&](double t) { return Vec3(-R * std::sin(t), R * std::cos(t), 0); },
+                               0.0, 2 * M_PI, 256);
+  // The cubic arcs' own curvature departs from 1/R by this much (measured densely).
+  double spread = 0.0;
+  for (int k = 0; k <= 100000; ++k)
+    spread =
+        std::max(spread, std::abs(map->curvature_at_distance(map->length() * k / 1e5) * R - 1));
+  ASSERT_LT(spread, 1e-4);
+  TimingOptions o;
+  o.max_speed = 100.0;
+  o.max_accel = 1.0;
+  o.max_lateral_accel = a;
+  TimingReport report;
+  const Timeline tl = build_timeline(*map, joins(*map), {}, o, {}, &report).value();
+  EXPECT_GT(report.grid_cells, 256 * 8 - 1);
+  const double cruise = std::sqrt(a * R);
+  // Accelerating at 1 to sqrt(aR) takes aR/2 = 10 units; in the middle it cruises.
+  for (double f : {0.3, 0.5, 0.7}) {
+    const double t = tl.time_at_distance(f * map->length());
+    EXPECT_NEAR(tl.speed_at(t), cruise, 2 * spread * cruise) << f;
+    EXPECT_LE(tl.speed_at(t), cruise * (1 + spread));
+  }
+  // Trapezoid: start and stop at rest within max_accel, cruise at sqrt(aR) in between.
+  const double L = map->length();
+  EXPECT_NEAR(tl.duration(), L / cruise + cruise / 1.0, 1e-3 * tl.duration());
+  expect_within_limits(tl, *map, o);
+}
+
+// The double-S (Biagiotti & Melchiorri 2008, §3.4) for a rest-to-rest move of length L under
+// V, A, J: phases jerk (Tj), constant acceleration (Ta − 2Tj), [cruise Tv], mirrored.
+struct DoubleS {
+  double Tj, Ta, Tv;
+};
+DoubleS textbook(double L, double V, double A, double J) {
+  DoubleS d{};
+  if (V * J >= A * A) {
+    d.Tj = A / J;
+    d.Ta = d.Tj + V / A;
+  } else {
+    d.Tj = std::sqrt(V / J);
+    d.Ta = 2 * d.Tj;
+  }
+  d.Tv = L / V - d.Ta;  // Both ramps together cover V·Ta.
+  if (d.Tv < 0) {       // V not reached (eq. 3.27 with v0 = v1 = 0).
+    d.Tv = 0;
+    d.Tj = A / J;
+    const double delta = std::pow(A, 4) / (J * J) + 4 * A * L;
+    d.Ta = (A * A / J + std::sqrt(delta)) / (2 * A);
+    if (d.Ta < 2 * d.Tj) {  // Nor A: the peak acceleration is (J²·L/2)^(1/3).
+      d.Tj = std::cbrt(L / (2 * J));
+      d.Ta = 2 * d.Tj;
+    }
+  }
+  return d;
+}
+
+TEST(TimingLimits, StraightLineFollowsTheTextbookSCurve) {
+  struct Case {
+    double L, V, A, J;
+  };
+  for (const Case c : {Case{100, 10, 5, 20}, Case{100, 10, 5, 1}, Case{10, 10, 5, 20},
+                       Case{1, 10, 5, 20}, Case{0.1, 10, 5, 20}, Case{250, 3, 0.5, 0.1}}) {
+    TimingOptions o;
+    o.max_speed = c.V;
+    o.max_accel = c.A;
+    o.max_jerk = c.J;
+    const Timeline tl = build_timeline(c.L, {}, {}, o).value();
+    const DoubleS d = textbook(c.L, c.V, c.A, c.J);
+    std::vector<double> phases;
+    for (const Timeline::Piece& p : tl.pieces())
+      if (p.dt > 1e-12) phases.push_back(p.dt);
+    std::vector<double> expected;
+    for (double T : {d.Tj, d.Ta - 2 * d.Tj, d.Tj, d.Tv, d.Tj, d.Ta - 2 * d.Tj, d.Tj})
+      if (T > 1e-12) expected.push_back(T);
+    ASSERT_EQ(phases.size(), expected.size()) << c.L << " " << c.J;
+    for (size_t k = 0; k < phases.size(); ++k)
+      EXPECT_NEAR(phases[k], expected[k], 1e-9)
+          << "case L=" << c.L << " J=" << c.J << " phase " << k;
+    EXPECT_NEAR(tl.duration(), 2 * d.Ta + d.Tv, 1e-9);
+    EXPECT_NEAR(tl.length(), c.L, 1e-9 * c.L);
+    // Acceleration is continuous: each piece starts where the last ended.
+    for (size_t k = 1; k < tl.pieces().size(); ++k)
+      EXPECT_NEAR(piece_accel(tl.pieces()[k], 0.0), piece_accel(tl.pieces()[k - 1], 1.0),
+                  1e-9 * c.A);
+    const auto straight = keyed_map({Vec3(0, 0, 0), Vec3(c.L, 0, 0)});
+    expect_within_limits(tl, *straight, o, 1000);
+  }
+}
+
+TEST(TimingLimits, EaseKeepsItsMeaningUnderAJerkLimit) {
+  // A smoothstep ramp's jerk peaks at 6·v/R²: the default ramp is the shortest within both
+  // limits, and an ease_time too short for the jerk is an error naming it.
+  TimingOptions o;
+  o.speed = 4.0;
+  o.max_accel = 10.0;
+  o.max_jerk = 2.0;
+  o.ease = TimingOptions::Ease::kInOut;
+  const Timeline tl = build_timeline(100.0, {}, {}, o).value();
+  EXPECT_NEAR(tl.pieces().front().dt, std::sqrt(6 * 4.0 / 2.0), 1e-12);
+  EXPECT_NEAR(piece_accel(tl.pieces().front(), 0.0), 0.0, 1e-12);
+  o.ease_time = 1.0;
+  const Result<Timeline> bad = build_timeline(100.0, {}, {}, o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().location.to_string(), "option timing.ease_time");
+  EXPECT_NE(bad.error().message.find("max_jerk 2"), std::string::npos) << bad.error().message;
+}
+
+// A straight run into one tight turn and out again.
+std::shared_ptr<const ArcLengthMap> tight_turn() {
+  return keyed_map({Vec3(0, 0, 0), Vec3(15, 0, 0), Vec3(30, 0, 0), Vec3(31, 1, 0), Vec3(31, 16, 0),
+                    Vec3(31, 31, 0)});
+}
+
+TEST(TimingLimits, TightTurnSlowsToTheBoundAndNeverExceedsAnyLimit) {
+  const auto map = tight_turn();
+  double kappa_max = 0.0, s_turn = 0.0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double s = map->length() * k / 2e5, kappa = map->curvature_at_distance(s);
+    if (kappa > kappa_max) kappa_max = kappa, s_turn = s;
+  }
+  for (bool jerk : {false, true}) {
+    TimingOptions o;
+    o.max_speed = 8.0;
+    o.max_accel = 3.0;
+    o.max_lateral_accel = 2.0;
+    if (jerk) o.max_jerk = 4.0;
+    const Timeline tl = build_timeline(*map, joins(*map), {}, o, {}).value();
+    expect_within_limits(tl, *map, o);
+    const double bound = std::sqrt(2.0 / kappa_max);
+    const double at_turn = tl.speed_at(tl.time_at_distance(s_turn));
+    EXPECT_LE(at_turn, bound * (1 + 1e-6));
+    // At the bound without jerk (the grid's margin is its cells' curvature spread, under 5%);
+    // the jerk window rounds the dip.
+    EXPECT_GE(at_turn, bound * (jerk ? 0.7 : 0.95)) << jerk;
+    // And at max_speed on the first straight (the jerk window delays the ramp).
+    if (!jerk) {
+      EXPECT_NEAR(tl.speed_at(tl.time_at_distance(14.0)), 8.0, 1e-9);
+    }
+  }
+}
+
+TEST(TimingLimits, KeySpeedLimitsHoldAtTheirKeys) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(20, 0, 0), Vec3(40, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 6.0;
+  o.max_accel = 1.0;
+  std::vector<KeyTiming> keys(3);
+  keys[1].max_speed = 2.0;
+  const Timeline tl = build_timeline(*map, S, {}, o, keys).value();
+  EXPECT_NEAR(tl.speed_at(tl.time_at_distance(S[1])), 2.0, 1e-9);
+  // The fastest within A: v² = 4 + 2·A·|s − 20| on either side, capped at 6.
+  EXPECT_NEAR(tl.speed_at(tl.time_at_distance(14.0)), std::sqrt(4.0 + 2.0 * 6.0), 1e-9);
+  expect_within_limits(tl, *map, o);
+  // With keyframe times the key's limit is checked.
+  o.max_accel.reset();
+  const Result<Timeline> keyed = build_timeline(*map, S, {0.0, 2.0, 4.0}, o, keys);
+  ASSERT_FALSE(keyed.ok());
+  EXPECT_EQ(keyed.error().location.to_string(), "key 1 time");
+}
+
+TEST(TimingLimits, KeyedTimesAreCheckedAgainstTheLateralLimit) {
+  const auto map = tight_turn();
+  TimingOptions o;
+  o.max_lateral_accel = 0.5;
+  const std::vector<double> S = joins(*map);
+  const Result<Timeline> bad = build_timeline(*map, S, {0.0, 1.5, 3.0, 4.0, 5.5, 7.0}, o, {});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("above max_lateral_accel 0.5"), std::string::npos)
+      << bad.error().message;
+  EXPECT_TRUE(build_timeline(*map, S, {0.0, 30.0, 60.0, 90.0, 120.0, 150.0}, o, {}).ok());
+}
+
+// The brute-force reference for one window: on a fine grid, the fastest motion to key k ending
+// at speed v (a forward pass capped at v there) and from it; the best over v of
+// max(time_min, T1(v)) + T2(v) (arriving early, the motion can always wait by slowing down).
+double brute_force_with_window(double L, double s_key, double V, double A, double time_min) {
+  const int n = 4000;
+  const double ds = L / n;
+  const int k = static_cast<int>(std::lround(s_key / ds));
+  const auto fastest = [&](int first, int last, double v_first, double v_last) {
+    std::vector<double> w(static_cast<size_t>(last - first + 1), V * V);
+    w.front() = v_first * v_first;
+    w.back() = v_last * v_last;
+    for (size_t i = 0; i + 1 < w.size(); ++i) w[i + 1] = std::min(w[i + 1], w[i] + 2 * A * ds);
+    for (size_t i = w.size() - 1; i-- > 0;) w[i] = std::min(w[i], w[i + 1] + 2 * A * ds);
+    double t = 0.0;
+    for (size_t i = 0; i + 1 < w.size(); ++i) t += 2 * ds / (std::sqrt(w[i]) + std::sqrt(w[i + 1]));
+    return t;
+  };
+  double best = 1e300;
+  for (int j = 1; j <= 2000; ++j) {
+    const double v = V * j / 2000.0;
+    best = std::min(best, std::max(time_min, fastest(0, k, 0.0, v)) + fastest(k, n, v, 0.0));
+  }
+  return best;
+}
+
+TEST(TimingLimits, FastestMeetsWindowsAndMatchesABruteForceProgram) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(20, 0, 0), Vec3(50, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 5.0;
+  o.max_accel = 1.0;
+  o.mode = TimingOptions::Mode::kFastest;
+  // Without windows the forward–backward motion is the fastest: the solve keeps it.
+  TimingReport plain;
+  const Result<Timeline> fb_result = build_timeline(*map, S, {}, o, {}, &plain);
+  ASSERT_TRUE(fb_result.ok()) << fb_result.error().message;
+  const Timeline& fb = fb_result.value();
+  EXPECT_NEAR(fb.duration(), plain.forward_backward_duration, 1e-9 * fb.duration());
+  // Key 1 no earlier than 9 s (the fastest motion passes it at about 6.5 s).
+  std::vector<KeyTiming> keys(3);
+  keys[1].time_min = 9.0;
+  TimingReport report;
+  const Result<Timeline> result = build_timeline(*map, S, {}, o, keys, &report);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const Timeline& tl = result.value();
+  EXPECT_GE(tl.time_at_distance(S[1]), 9.0 - 1e-6);
+  EXPECT_GE(tl.duration(), report.forward_backward_duration * (1 - 1e-12));
+  EXPECT_GT(report.iterations, 0);
+  EXPECT_LE(report.final_cost, report.initial_cost * (1 + 1e-9) + 1e3);
+  const double reference = brute_force_with_window(S[2], S[1], 5.0, 1.0, 9.0);
+  EXPECT_NEAR(tl.duration(), reference, 0.01 * reference);
+  expect_within_limits(tl, *map, o, 1000);
+  // A window no motion can meet names the key and the limit.
+  keys[1] = {};
+  keys[1].time_max = 2.0;
+  const Result<Timeline> bad = build_timeline(*map, S, {}, o, keys);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().location.to_string(), "key 1 time_max");
+  // Default mode checks windows and says so.
+  o.mode = TimingOptions::Mode::kDefault;
+  keys[1] = {};
+  keys[1].time_min = 9.0;
+  const Result<Timeline> early = build_timeline(*map, S, {}, o, keys);
+  ASSERT_FALSE(early.ok());
+  EXPECT_EQ(early.error().location.to_string(), "key 1 time_min");
+  keys[1] = {};
+  keys[1].time_max = 100.0;
+  EXPECT_TRUE(build_timeline(*map, S, {}, o, keys).ok());
+}
+
+TEST(TimingLimits, BadRequestsGetOneClearErrorEach) {
+  const auto map = tight_turn();
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 5.0;
+  o.max_lateral_accel = 1.0;
+  std::vector<KeyTiming> keys(S.size());
+  keys[2].time_min = 5.0;
+  keys[2].time_max = 4.0;
+  const auto where = [&](const TimingOptions& opt, const std::vector<double>& T,
+                         const std::vector<KeyTiming>& k) {
+    const Result<Timeline> r = build_timeline(*map, S, T, opt, k);
+    return r.ok() ? std::string("ok") : r.error().location.to_string();
+  };
+  EXPECT_EQ(where(o, {}, keys), "key 2 time_min");
+  keys[2].time_max.reset();
+  EXPECT_EQ(where(o, {0, 1, 2, 3, 4, 5}, keys), "key 2 time_min");  // Windows with key times.
+  TimingOptions dur = o;
+  dur.duration = 10.0;
+  dur.max_speed.reset();
+  EXPECT_EQ(where(dur, {}, {}), "option timing.duration");
+  TimingOptions none;
+  none.max_lateral_accel = 1.0;
+  EXPECT_EQ(where(none, {}, {}), "option timing");
+  TimingOptions fastest = o;
+  fastest.mode = TimingOptions::Mode::kFastest;
+  fastest.speed = 2.0;
+  EXPECT_EQ(where(fastest, {}, {}), "option timing.speed");
+  TimingOptions jerk_keyed;
+  jerk_keyed.max_jerk = 1.0;
+  EXPECT_EQ(where(jerk_keyed, {0, 10, 20, 30, 40, 50}, {}), "option timing.max_jerk");
+}
+
+TEST(TimingLimits, PlanReportsEveryKeyTimeAndSamplesCarryTheLimits) {
+  Document doc;
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(30, 0, 0), Vec3(31, 1, 0), Vec3(31, 31, 0)}) {
+    doc.keyframes.emplace_back();
+    doc.keyframes.back().position = p;
+  }
+  doc.kind = DocumentKind::kKeyframes;
+  doc.timed = true;
+  doc.timing.max_speed = 8.0;
+  doc.timing.max_accel = 3.0;
+  doc.timing.max_lateral_accel = 2.0;
+  doc.timing.max_jerk = 4.0;
+  doc.keyframes[1].max_speed = 3.0;
+  const Plan plan = build_plan(doc).value();
+  ASSERT_EQ(plan.keyframe_time.size(), 4u);
+  for (size_t k = 0; k < 4; ++k)
+    EXPECT_NEAR(plan.keyframe_time[k], plan.timeline->time_at_distance(plan.keyframe_s[k]), 1e-9);
+  SamplingOptions sampling;
+  sampling.mode = SamplingOptions::Mode::kTime;
+  sampling.fps = 100.0;
+  const Samples samples = sample_plan(plan, sampling, 1 << 20).value();
+  ASSERT_EQ(samples.lateral_accel.size(), samples.size());
+  ASSERT_EQ(samples.jerk.size(), samples.size());
+  for (size_t k = 0; k < samples.size(); ++k) {
+    EXPECT_NEAR(samples.lateral_accel[k],
+                samples.speed[k] * samples.speed[k] * samples.curvature[k], 1e-12);
+    EXPECT_LE(samples.lateral_accel[k], 2.0 * (1 + 1e-6));
+    EXPECT_LE(std::abs(samples.jerk[k]), 4.0 * (1 + 1e-9));
+  }
+}
+
+TEST(TimingLimits, SteffenSlopesAreSteffens) {
+  // Steffen (1990) eq. 11: (sign d0 + sign d1)·min(|d0|, |d1|, |p|/2).
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(1, 1, 1, 3), 2.0);   // p = 2: 2·min(1, 3, 1).
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(1, 1, 2, 2), 2.0);   // A line keeps its slope.
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(1, 3, 1, 4), 1.75);  // p = 7/4: 2·min(1, 4, 7/8).
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(1, 1, -1, -3), -2.0);
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(1, 1, 1, -1), 0.0);  // An extremum is flat.
+  EXPECT_DOUBLE_EQ(detail::steffen_slope(2, 1, 0.0, 5.0), 0.0);
+}
+
+}  // namespace
+}  // namespace flightpath
