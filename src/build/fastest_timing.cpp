@@ -7,7 +7,9 @@
 // windowed keys, a penalty on τ_k − τ_j − Σ dt over the cells between them. The penalty weight
 // grows over a few rounds, each warm-started from the last. Without windows the
 // forward–backward speeds are already optimal (the largest speeds within the caps and
-// max_accel, pointwise) and the solve confirms them.
+// max_accel, pointwise) and are returned as they are. Each link's Jacobian row spans every
+// cell between its two keys, so the normal equations are dense over them: the solve suits
+// windows on paths of up to a few thousand cells.
 #include "build/fastest_timing.hpp"
 
 #include <ceres/ceres.h>
@@ -122,6 +124,10 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   }
   std::sort(windows.begin(), windows.end(),
             [](const Window& a, const Window& b) { return a.node < b.node; });
+  // Without windows the forward–backward speeds are the fastest (pointwise the largest within
+  // the caps and max_accel): nothing to solve.
+  if (report) report->iterations = 0;
+  if (windows.empty()) return warm;
   std::vector<double> tau(windows.size());
   for (std::size_t w = 0; w < windows.size(); ++w) {
     tau[w] = motion_time(g.s, v, 0, windows[w].node);
@@ -144,8 +150,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   options.parameter_tolerance = 1e-12;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
-  if (report) report->iterations = 0;
-  const int rounds = windows.empty() ? 1 : 4;
+  const int rounds = 4;
   for (int round = 0; round < rounds; ++round) {
     const double weight = std::pow(10.0, 2.0 + 1.5 * round) / std::sqrt(total);
     ceres::Problem::Options po;

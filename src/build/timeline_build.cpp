@@ -723,45 +723,65 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     Result<std::vector<double>> solved = fastest_node_speeds(g, S, keys, o, warm, report);
     if (!solved) return solved.error();
     for (std::size_t i = 0; i < g.s.size(); ++i)
-      capped.node_cap[i] = std::min(g.node_cap[i], solved.value()[i]);
+      if (i > 0 && i + 1 < g.s.size() && windows)
+        capped.node_cap[i] = std::min(g.node_cap[i], solved.value()[i]);
   }
   Timeline tl;
   bool held = false;
-  for (int attempt = 0; attempt < 80 && !held; ++attempt) {
+  const auto peak_of = [](const std::vector<Piece>& pieces, bool jerk) {
+    double peak = 0.0;
+    for (const Piece& p : pieces) {
+      const Extremes e = piece_extremes(p);
+      peak = std::max(peak, jerk ? e.max_abs_jerk : e.max_abs_accel);
+    }
+    return peak;
+  };
+  for (int attempt = 0; attempt < 20 && !held; ++attempt) {
     const double scale = std::pow(0.97, attempt);
-    const std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
-    std::vector<Piece> pieces = timing_detail::grid_pieces(g, v, 0.0);
+    std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
+    std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, 0.0);
     if (o.max_jerk) {
-      // A window of w seconds turns each acceleration step into a ramp of jerk at most
-      // (the acceleration's change over any w seconds)/w ≤ 2·max|a|/w: start from that window,
-      // then narrow it to the jerk it measures while the limit holds.
-      double peak = 0.0;
-      for (const Piece& p : pieces) peak = std::max(peak, piece_extremes(p).max_abs_accel);
-      double w = 2.0 * peak / *o.max_jerk;
+      // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
+      // acceleration's change over any w seconds)/w ≤ 2·max|a|/w. The motion travels at most
+      // D = bound·w in a window, so it is planned under caps eroded by D (the least cap within
+      // D): its averages then stay under the caps themselves.
+      double w = 2.0 * peak_of(pieces, false) / *o.max_jerk;
+      // The distance a window spans around each node: its speed there times the window, with
+      // room for the speed to grow within it (the check below has the last word).
+      const std::vector<double> v_plain = v;
+      for (int k = 0; k < 6; ++k) {
+        std::vector<double> D(v_plain.size());
+        for (std::size_t i = 0; i < D.size(); ++i)
+          D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
+        // The caps (not the solved speeds, a request to slow down) are eroded.
+        timing_detail::SpeedGrid safe = timing_detail::eroded(g, D);
+        for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
+          safe.node_cap[i] = std::min(safe.node_cap[i], capped.node_cap[i]);
+        v = timing_detail::forward_backward(safe, A, rest, rest, scale);
+        pieces = timing_detail::grid_pieces(safe, v, 0.0);
+        const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
+        if (needed <= w) break;
+        w = needed;
+      }
       std::vector<Piece> best = timing_detail::average_acceleration(pieces, w);
+      // Narrower windows (down to the jerk the averaged motion measures) while the limit holds:
+      // a narrower window moves less, so the eroded caps still cover it.
       for (int k = 0; k < 4; ++k) {
-        double jerk = 0.0;
-        for (const Piece& p : best) jerk = std::max(jerk, piece_extremes(p).max_abs_jerk);
-        if (!(jerk > 0.0) || jerk < 0.999 * *o.max_jerk) {
-          const double narrower = w * jerk / *o.max_jerk;
-          std::vector<Piece> trial = timing_detail::average_acceleration(pieces, narrower);
-          double trial_jerk = 0.0;
-          for (const Piece& p : trial)
-            trial_jerk = std::max(trial_jerk, piece_extremes(p).max_abs_jerk);
-          if (!(narrower > 0.0) || trial_jerk > *o.max_jerk * (1 + 1e-9)) break;
-          w = narrower;
-          best = std::move(trial);
-        } else {
-          break;
-        }
+        const double jerk = peak_of(best, true);
+        if (!(jerk > 0.0) || jerk >= 0.999 * *o.max_jerk) break;
+        const double narrower = w * jerk / *o.max_jerk;
+        std::vector<Piece> trial = timing_detail::average_acceleration(pieces, narrower);
+        if (peak_of(trial, true) > *o.max_jerk * (1 + 1e-9)) break;
+        w = narrower;
+        best = std::move(trial);
       }
       pieces = std::move(best);
     }
     bool ok = true;
     for (const Piece& p : pieces) {
       const Extremes e = piece_extremes(p);
-      const double vs = std::max(e.max_speed, 1e-300);
-      ok = ok && e.min_speed >= -kSlack * vs &&
+      // Averaging rounds a speed at rest to within rounding of the motion's scale.
+      ok = ok && e.min_speed >= -kSlack * *bound &&
            (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
            (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
     }

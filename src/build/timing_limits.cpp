@@ -18,8 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // spread by more than kSpread of their largest value is halved, at most kMaxDepth times.
 constexpr int kSamplesPerCell = 9;
 constexpr int kCellsPerSegment = 8;
-constexpr double kSpread = 0.05;
-constexpr int kMaxDepth = 12;
+constexpr double kSpread = 0.1;
+constexpr int kMaxDepth = 10;
 
 // One-sided curvature |B' × B''| / |B'|³ of segment i at t ∈ [0, 1]; infinite where the speed
 // vanishes (a clamped end, a cusp) and the direction turns.
@@ -155,6 +155,50 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
   return v;
 }
 
+namespace {
+
+// Range minima by a sparse table: level k holds the minima of 2^k consecutive values.
+class RangeMin {
+ public:
+  explicit RangeMin(const std::vector<double>& x) : table_{x} {
+    for (std::size_t span = 2; span <= x.size(); span *= 2) {
+      const std::vector<double>& prev = table_.back();
+      std::vector<double> next(x.size() - span + 1);
+      for (std::size_t i = 0; i < next.size(); ++i) next[i] = std::min(prev[i], prev[i + span / 2]);
+      table_.push_back(std::move(next));
+    }
+  }
+  double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b.
+    std::size_t k = 0;
+    while ((std::size_t{2} << k) <= b - a + 1) ++k;
+    return std::min(table_[k][a], table_[k][b + 1 - (std::size_t{1} << k)]);
+  }
+
+ private:
+  std::vector<std::vector<double>> table_;
+};
+
+}  // namespace
+
+SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
+  SpeedGrid out = g;
+  const std::size_t cells = g.cell_cap.size();
+  if (cells == 0) return out;
+  const RangeMin cell_min(g.cell_cap), node_min(g.node_cap);
+  for (std::size_t i = 0; i < g.s.size(); ++i) {
+    if (!(D[i] > 0.0)) continue;
+    // Nodes in [s_i − D, s_i + D], and the cells meeting it.
+    const std::size_t a = static_cast<std::size_t>(
+        std::lower_bound(g.s.begin(), g.s.end(), g.s[i] - D[i]) - g.s.begin());
+    const std::size_t b = static_cast<std::size_t>(
+        std::upper_bound(g.s.begin(), g.s.end(), g.s[i] + D[i]) - g.s.begin() - 1);
+    const std::size_t first_cell = a == 0 ? 0 : a - 1, last_cell = std::min(b, cells - 1);
+    out.node_cap[i] = std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)),
+                                cell_min(first_cell, std::max(first_cell, last_cell))});
+  }
+  return out;
+}
+
 std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double t0) {
   std::vector<Piece> out;
   out.reserve(g.s.size());
@@ -231,14 +275,22 @@ std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double
     breaks.push_back(spans[i].t0 + w);
   }
   std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  // Breakpoints closer than a billionth of the window are one: a sliver between them would take
+  // its derivatives from differences of nearly equal integrals. The neighbouring piece's
+  // polynomial covers the sliver, off by the jerk step times its length cubed.
+  std::vector<double> merged;
+  merged.reserve(breaks.size());
+  for (double b : breaks)
+    if (merged.empty() || b - merged.back() > 1e-9 * w) merged.push_back(b);
+  merged.back() = std::max(merged.back(), breaks.back());
+  breaks = std::move(merged);
   const double end = T1 + w;
   std::vector<Piece> out;
   out.reserve(breaks.size());
   std::size_t hi = 0, lo = 0;
   for (std::size_t b = 0; b + 1 < breaks.size() && breaks[b] < end; ++b) {
     const double b0 = breaks[b], b1 = std::min(breaks[b + 1], end), dt = b1 - b0;
-    if (!(dt > 1e-15 * std::max(1.0, std::abs(b1)))) continue;
+    if (!(dt > 0.0)) continue;
     const double mid = 0.5 * (b0 + b1);
     while (hi + 1 < spans.size() && spans[hi + 1].t0 <= mid) ++hi;
     while (lo + 1 < spans.size() && spans[lo + 1].t0 <= mid - w) ++lo;

@@ -36,6 +36,12 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_start,
                                      bool rest_end, double scale);
 
+/// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it:
+/// a motion under these caps, averaged over a window in which it travels at most D[i] around
+/// node i, stays under the original caps there (each averaged speed is a mean of speeds whose
+/// places lie within D of the averaged place).
+SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
+
 /// The motion through the nodes at speeds v (constant acceleration in each cell), from time t0.
 std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
                                          double t0);

@@ -13,3 +13,7 @@ add_executable(read_document_bench read_document_bench.cpp)
 target_link_libraries(read_document_bench PRIVATE flightpath_flightpath benchmark::benchmark)
 target_include_directories(read_document_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_set_warnings(read_document_bench)
+# Mode "fastest" with every timing limit on, 10^3 and 10^4 keys.
+add_executable(timing_bench timing_bench.cpp)
+target_link_libraries(timing_bench PRIVATE flightpath_flightpath benchmark::benchmark)
+flightpath_set_warnings(timing_bench)
