@@ -386,9 +386,10 @@ TEST(TimingLimits, PlanReportsEveryKeyTimeAndSamplesCarryTheLimits) {
   doc.timing.max_jerk = 4.0;
   doc.keyframes[1].max_speed = 3.0;
   const Plan plan = build_plan(doc).value();
-  ASSERT_EQ(plan.keyframe_time.size(), 4u);
+  ASSERT_EQ(plan.keyframe_time().size(), 4u);
   for (size_t k = 0; k < 4; ++k)
-    EXPECT_NEAR(plan.keyframe_time[k], plan.timeline->time_at_distance(plan.keyframe_s[k]), 1e-9);
+    EXPECT_NEAR(plan.keyframe_time()[k], plan.timeline().time_at_distance(plan.keyframe_s()[k]),
+                1e-9);
   SamplingOptions sampling;
   sampling.mode = SamplingOptions::Mode::kTime;
   sampling.fps = 100.0;
