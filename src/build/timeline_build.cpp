@@ -668,12 +668,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                         : o.ease != TimingOptions::Ease::kNone ? "timing.ease"
                                                                : nullptr;
     if (other)
-      return timing_error(Location::option(o.duration  ? "timing.duration"
-                                           : o.speed   ? "timing.speed"
-                                           : T.empty() ? "timing.ease"
-                                                       : "timing.mode"),
-                          std::string(fastest ? "mode \"fastest\"" : "key time windows") +
-                              " need timing from limits alone, not " + other);
+      return timing_error(
+          Location::option(o.duration  ? "timing.duration"
+                           : o.speed   ? "timing.speed"
+                           : T.empty() ? "timing.ease"
+                                       : "timing.mode"),
+          std::string(fastest ? "mode \"fastest\" needs" : "key time windows need") +
+              " timing from limits alone, not " + other);
   }
   if (!T.empty()) {
     if (o.max_jerk)

@@ -13,6 +13,7 @@
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/tangents.hpp"
 #include "flightpath/build/timeline_build.hpp"
+#include "flightpath/io/document.hpp"
 
 namespace flightpath {
 namespace {
@@ -402,6 +403,39 @@ TEST(TimingLimits, PlanReportsEveryKeyTimeAndSamplesCarryTheLimits) {
     EXPECT_LE(samples.lateral_accel[k], 2.0 * (1 + 1e-6));
     EXPECT_LE(std::abs(samples.jerk[k]), 4.0 * (1 + 1e-9));
   }
+}
+
+// What a user sees: one line, at the JSON pointer of the field that is wrong.
+std::string plan_error(const std::string& json) {
+  Result<Document> doc = read_document(json, "test.json");
+  if (!doc) return doc.error().where + ": " + doc.error().message;
+  Result<Plan> plan = build_plan(doc.value());
+  if (plan) return "ok";
+  const Error e = locate(plan.error(), doc.value());
+  return e.where + ": " + e.message;
+}
+
+TEST(TimingLimits, BadDocumentsNameThePointer) {
+  const std::string keys =
+      R"("keyframes": [[0, 0, 0], {"position": [20, 0, 0], "time_min": 5, "time_max": 4}, )"
+      R"([50, 0, 0]])";
+  EXPECT_EQ(plan_error("{" + keys + R"(, "timing": {"max_speed": 5}})"),
+            "/keyframes/1/time_min: expected at most time_max (4), got 5");
+  EXPECT_EQ(plan_error(R"({"keyframes": [{"position": [0, 0, 0], "time": 0},
+      {"position": [20, 0, 0], "time": 4, "time_max": 9}, {"position": [50, 0, 0], "time": 8}],
+      "timing": {"max_accel": 10}})"),
+            "/keyframes/1/time_max: a window needs timing from limits; this key has a time");
+  EXPECT_EQ(plan_error(R"({"keyframes": [[0, 0, 0], [20, 0, 0], [50, 5, 0]],
+      "timing": {"duration": 20, "max_lateral_accel": 1}})"),
+            "/timing/duration: not supported with max_lateral_accel or a key's max_speed (give "
+            "\"speed\" or \"max_speed\")");
+  EXPECT_EQ(plan_error(R"({"keyframes": [[0, 0, 0], [20, 0, 0], [50, 5, 0]],
+      "timing": {"speed": 2, "mode": "fastest"}})"),
+            "/timing/speed: mode \"fastest\" needs timing from limits alone, not timing.speed");
+  EXPECT_EQ(plan_error(R"({"keyframes": [{"position": [0, 0, 0], "time": 0},
+      {"position": [20, 0, 0], "time": 4}], "timing": {"max_jerk": 1}})"),
+            "/timing/max_jerk: not supported with keyframe times (their interpolation steps the "
+            "acceleration at each key)");
 }
 
 TEST(TimingLimits, SteffenSlopesAreSteffens) {
