@@ -17,3 +17,7 @@ flightpath_set_warnings(read_document_bench)
 add_executable(fleet_bench fleet_bench.cpp)
 target_link_libraries(fleet_bench PRIVATE flightpath_flightpath)
 flightpath_set_warnings(fleet_bench)
+# Mode "fastest" with every timing limit on, 10^3 and 10^4 keys.
+add_executable(timing_bench timing_bench.cpp)
+target_link_libraries(timing_bench PRIVATE flightpath_flightpath benchmark::benchmark)
+flightpath_set_warnings(timing_bench)

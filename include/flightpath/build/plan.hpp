@@ -57,6 +57,10 @@ class Plan {
   const FrameOptions& frames() const noexcept { return frames_; }
   /// How the arc-length map was built (zeros for a loaded trajectory).
   const ArcLengthReport& arc_length() const noexcept { return arc_length_; }
+  /// The timing options the timeline was built within (defaults for a loaded trajectory).
+  const TimingOptions& timing() const noexcept { return timing_; }
+  /// How a timeline under limits was built (zeros otherwise).
+  const TimingReport& timing_report() const noexcept { return timing_report_; }
 
  private:
   friend Result<Plan> build_plan(const Document&);
@@ -70,6 +74,8 @@ class Plan {
   std::vector<double> keyframe_u_, keyframe_s_, keyframe_time_, keyframe_roll_;
   FrameOptions frames_;
   ArcLengthReport arc_length_;
+  TimingOptions timing_;
+  TimingReport timing_report_;
 };
 
 /// Builds the trajectory of a keyframes or segments document: path, arc-length map, timeline,

@@ -23,6 +23,10 @@ struct Samples {
   std::vector<double> acceleration;  ///< World units per second² (with time).
   std::vector<Eigen::Quaterniond> orientation;  ///< Unit [x, y, z, w] (empty without frames).
 
+  // The motion against its limits, with time.
+  std::vector<double> lateral_accel;  ///< speed²·curvature, world units per second².
+  std::vector<double> jerk;           ///< d³s/dt³, world units per second³.
+
   std::size_t size() const noexcept { return u.size(); }
 };
 
