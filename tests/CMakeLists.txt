@@ -26,20 +26,25 @@ flightpath_test(runtime camera_track_test)
 flightpath_test(build tangents_test)
 flightpath_test(build quality_test)
 flightpath_test(build timeline_test)
+flightpath_test(build timing_limits_test)
+target_include_directories(timing_limits_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(build frames_test)
 flightpath_test(build plan_test)
 flightpath_test(build camera_build_test)
 flightpath_test(build property_test)
+flightpath_test(build fleet_check_test)
 flightpath_test(io document_test)
 target_include_directories(document_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(io baked_path_test)
 flightpath_test(io trajectory_asset_test)
 flightpath_test(io camera_asset_test)
 flightpath_test(io block_writer_test)
+flightpath_test(io fleet_document_test)
 target_include_directories(block_writer_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 flightpath_test(tool cli_test)
 flightpath_test(tool bad_input_test)
 flightpath_test(tool hostile_input_test)
+flightpath_test(tool check_command_test)
 
 # Each public header compiles on its own, against its own layer only: runtime headers see Eigen
 # and nothing else, build headers runtime, io headers build.
@@ -116,3 +121,12 @@ flightpath_set_warnings(asset_fuzz_replay)
 add_test(NAME asset_fuzz_replay
   COMMAND asset_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/asset_corpus
           ${PROJECT_SOURCE_DIR}/examples)
+
+# The example show is what its generator writes (examples/show/generate_show.py).
+add_test(NAME example_show_is_generated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_show_generated.sh
+    ${PROJECT_SOURCE_DIR})
+add_test(NAME fleet_gltf_validates
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/fleet_gltf_test.sh $<TARGET_FILE:flightpath_tool>
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(fleet_gltf_validates PROPERTIES SKIP_RETURN_CODE 77)

@@ -41,6 +41,7 @@ Plan::Plan(std::shared_ptr<const Trajectory> trajectory, std::string strategy,
 Result<Plan> build_plan(const Document& doc) {
   std::string strategy;
   ArcLengthReport arc_length;
+  TimingReport timing_report;
   if (doc.kind == DocumentKind::kSurface)
     return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
                      "a surface is tessellated, not planned");
@@ -83,6 +84,17 @@ Result<Plan> build_plan(const Document& doc) {
 
   Timeline timeline;
   std::vector<double> key_time;
+  // Each key's own timing limits; a closed path's last key is its first again, at the same
+  // place (its speed limit) but at the end of the loop (not its window).
+  std::vector<KeyTiming> key_timing;
+  if (doc.kind == DocumentKind::kKeyframes)
+    for (size_t k = 0; k < static_cast<size_t>(keys); ++k) {
+      const Keyframe& key = doc.keyframes[k % doc.keyframes.size()];
+      if (k < doc.keyframes.size())
+        key_timing.push_back({key.max_speed, key.time_min, key.time_max});
+      else
+        key_timing.push_back({key.max_speed, {}, {}});
+    }
   const bool key_times = !doc.keyframes.empty() && doc.keyframes.front().time.has_value();
   if (key_times) {
     if (doc.keyframes.size() < 2)
@@ -95,11 +107,12 @@ Result<Plan> build_plan(const Document& doc) {
                        "a closed path with keyframe times needs a last keyframe that repeats the "
                        "first, with the time the loop closes");
     for (const Keyframe& k : doc.keyframes) key_time.push_back(*k.time);
-    Result<Timeline> tl = build_timeline(L, key_s, key_time, doc.timing);
+    Result<Timeline> tl =
+        build_timeline(*map, key_s, key_time, doc.timing, key_timing, &timing_report);
     if (!tl) return tl.error();
     timeline = std::move(tl).value();
   } else if (doc.timed) {
-    Result<Timeline> tl = build_timeline(L, {}, {}, doc.timing);
+    Result<Timeline> tl = build_timeline(*map, key_s, {}, doc.timing, key_timing, &timing_report);
     if (!tl) return tl.error();
     timeline = std::move(tl).value();
     for (double s : key_s) key_time.push_back(timeline.time_at_distance(s));
@@ -121,8 +134,11 @@ Result<Plan> build_plan(const Document& doc) {
     trajectory = std::make_shared<const Trajectory>(tr.shared_map(), tr.timeline(), tr.frames(),
                                                     tr.keys(), std::move(camera).value());
   }
-  return Plan(std::move(trajectory), std::move(strategy), std::move(key_roll), doc.frames,
-              arc_length);
+  Plan plan(std::move(trajectory), std::move(strategy), std::move(key_roll), doc.frames,
+            arc_length);
+  plan.timing_ = doc.timing;
+  plan.timing_report_ = timing_report;
+  return plan;
 }
 
 Plan plan_from_trajectory(std::shared_ptr<const Trajectory> trajectory, std::string strategy) {
@@ -271,6 +287,8 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
       out->time[i] = state.time;
       out->speed[i] = state.speed;
       out->acceleration[i] = state.acceleration;
+      out->lateral_accel[i] = state.lateral_accel;
+      out->jerk[i] = state.jerk;
     }
     if (framed) out->orientation[i] = state.orientation;
     if (!out->aim.empty()) out->aim[i] = state.aim;
@@ -293,6 +311,8 @@ void resize_samples(Samples* out, size_t n, bool timed, bool framed, const Traje
   out->time.resize(timed ? n : 0);
   out->speed.resize(timed ? n : 0);
   out->acceleration.resize(timed ? n : 0);
+  out->lateral_accel.resize(timed ? n : 0);
+  out->jerk.resize(timed ? n : 0);
   out->orientation.resize(framed ? n : 0);
 }
 

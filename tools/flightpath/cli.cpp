@@ -20,12 +20,14 @@
 #include <optional>
 #include <sstream>
 
+#include "check_command.hpp"
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/limits.hpp"
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/quality.hpp"
 #include "flightpath/io/baked_path.hpp"
 #include "flightpath/io/document.hpp"
+#include "flightpath/io/fleet_document.hpp"
 #include "flightpath/io/trajectory_asset_writer.hpp"
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/closest_point.hpp"
@@ -205,6 +207,7 @@ struct Common {
   std::optional<double> fps;
   bool report = false;
   std::vector<std::string> points;
+  std::string split;  // plan on a fleet: one CSV per path into this folder.
 };
 
 // Applies the command-line overrides to a document.
@@ -438,6 +441,18 @@ TrajectoryAsset::Sampling asset_sampling(const SamplingOptions& o) {
   return s;
 }
 
+// The tool's input and output for the fleet commands (check_command.hpp).
+CommandIo fleet_io(const std::string& input, const std::string& output, std::istream& in,
+                   std::ostream& out, long long max_input_bytes) {
+  CommandIo io;
+  io.source = source_name(input);
+  io.read = [&in, input, max_input_bytes] { return read_input(input, in, max_input_bytes); };
+  io.write = [&out, output](const std::function<Result<bool>(std::ostream&)>& emit) {
+    return write_output_checked(output, out, emit);
+  };
+  return io;
+}
+
 int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
   ReadLimits limits;
   limits.max_samples = c.max_samples;
@@ -447,6 +462,14 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       is_trajectory_asset(Span<const unsigned char>(
           reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
       is_baked_document(text.value());
+  if (!asset && looks_like_fleet(text.value()))
+    return run_plan_fleet(
+        text.value(), c.format, c.precision, c.split,
+        [&c](Document* d) { return apply_overrides(c, d); },
+        fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
+  if (!c.split.empty())
+    return report(err, Error{ErrorCode::kInvalidInput, "--split",
+                             "one CSV per path is written for fleet documents only"});
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, limits);
   if (!doc) return report(err, doc.error());
@@ -725,7 +748,11 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
 }
 
 int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostream& err) {
-  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
+  Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
+  if (!text) return report(err, text.error());
+  if (looks_like_fleet(text.value()))
+    return run_validate_fleet(text.value(), fleet_io(c.input, "", in, out, c.max_input_bytes), err);
+  Result<Document> doc = read_checked(text.value(), c.input, read_limits(c));
   if (!doc) return report(err, doc.error());
   // What plan (or surface) would refuse before writing, validate refuses: the same checks.
   if (doc.value().kind == DocumentKind::kSurface) {
@@ -743,7 +770,8 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
   return finish_stdout(out, err);
 }
 
-constexpr const char* kCommands[] = {"plan", "compare", "closest", "surface", "validate", "schema"};
+constexpr const char* kCommands[] = {"plan",     "compare", "closest", "surface",
+                                     "validate", "schema",  "check"};
 
 std::string command_list() {
   std::string list;
@@ -827,7 +855,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   app.set_version_flag("--version", std::string("flightpath ") + FLIGHTPATH_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, 4 I/O error.\n"
+      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, 4 I/O error,\n"
+      "5 a safety limit violated (check).\n"
       "Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
 
   Common plan_opts, surface_opts, validate_opts;
@@ -848,6 +877,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       ->check(kFinitePositive);
   plan->add_option("--fps", plan_opts.fps, "time sampling at F frames per second (timed paths)")
       ->check(kFinitePositive);
+  plan->add_option("--split", plan_opts.split,
+                   "fleet documents: one CSV per path (time_ms,x,y,z) into this folder");
   plan->add_flag("--report", plan_opts.report,
                  "print the arc-length solver report on standard error");
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");
@@ -878,6 +909,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       ->required()
       ->allow_extra_args(false);
   closest->footer("Example: flightpath closest examples/closed_loop.json --point 1,2,0");
+
+  CheckCommand check_opts;
+  CLI::App* check = add_check_command(&app, &check_opts);
 
   CLI::App* schema = app.add_subcommand("schema", "print the input document's JSON Schema");
   schema->footer("Example: flightpath schema > flightpath.schema.json");
@@ -926,6 +960,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   if (validate->parsed()) return run_validate(validate_opts, in, out, err);
   if (compare->parsed()) return run_compare(compare_opts, in, out, err);
   if (closest->parsed()) return run_closest(closest_opts, in, out, err);
+  if (check->parsed())
+    return run_check(check_opts,
+                     fleet_io(check_opts.input, check_opts.output, in, out, kDefaultMaxInputBytes),
+                     err);
   if (schema->parsed()) {
     out << input_schema();
     return finish_stdout(out, err);

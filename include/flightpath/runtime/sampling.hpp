@@ -27,6 +27,10 @@ struct Samples {
   std::vector<double> fov;             ///< Vertical field of view, degrees.
   std::vector<double> focus_distance;  ///< World units.
 
+  // The motion against its limits, with time.
+  std::vector<double> lateral_accel;  ///< speed²·curvature, world units per second².
+  std::vector<double> jerk;           ///< d³s/dt³, world units per second³.
+
   std::size_t size() const noexcept { return u.size(); }
 };
 
