@@ -75,6 +75,15 @@ Result<std::shared_ptr<const Trajectory>> build_target(const Document& doc) {
   std::vector<double> key_s;
   for (int k = 0; k < keys; ++k)
     key_s.push_back(k < n ? shared_map->distance_at(k) : shared_map->length());
+  // The target's own per-key timing limits, as the camera's path takes them.
+  std::vector<KeyTiming> key_timing;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(keys); ++k) {
+    const Keyframe& key = t.keyframes[k % t.keyframes.size()];
+    if (k < t.keyframes.size())
+      key_timing.push_back({key.max_speed, key.time_min, key.time_max});
+    else
+      key_timing.push_back({key.max_speed, {}, {}});
+  }
   const bool key_times = t.keyframes.front().time.has_value();
   const bool camera_key_times = !doc.keyframes.empty() && doc.keyframes.front().time.has_value();
   Result<Timeline> timeline = Timeline();
@@ -85,16 +94,16 @@ Result<std::shared_ptr<const Trajectory>> build_target(const Document& doc) {
                      "keyframe that repeats the first");
     std::vector<double> key_time;
     for (const Keyframe& k : t.keyframes) key_time.push_back(*k.time);
-    timeline = build_timeline(shared_map->length(), key_s, key_time, t.timing);
+    timeline = build_timeline(*shared_map, key_s, key_time, t.timing, key_timing);
   } else if (t.timed) {
-    timeline = build_timeline(shared_map->length(), {}, {}, t.timing);
+    timeline = build_timeline(*shared_map, key_s, {}, t.timing, key_timing);
   } else if (camera_key_times) {
     return invalid(Location::option("camera.target"),
                    "needs its own timing (\"timing\" or keyframe times) when the keyframes have "
                    "times");
   } else {
     // The camera's own timing block, on the target's length.
-    timeline = build_timeline(shared_map->length(), {}, {}, doc.timing);
+    timeline = build_timeline(*shared_map, key_s, {}, doc.timing, key_timing);
   }
   if (!timeline) return in_target(timeline.error());
   return std::shared_ptr<const Trajectory>(

@@ -34,9 +34,10 @@ TEST(CameraChannel, HitsItsKnotsAndNeverOvershoots) {
   EXPECT_EQ(c.slope[3], 0.0);
   // Steffen's slope at x = 1 of (0, 10), (1, 20), (2, 20) is 0 (the secants change sign to 0).
   EXPECT_EQ(c.slope[1], 0.0);
-  // And on monotone data it is min(|d0|, |d1|, |p|/2) with p the weighted secant.
+  // And on monotone data it is 2·min(|d0|, |d1|, |p|/2) with p the weighted secant (Steffen
+  // 1990, eq. 11: (sign d0 + sign d1)·min(...)).
   const CameraChannel m = CameraChannel::monotone({0, 1, 3}, {0, 1, 5});
-  EXPECT_DOUBLE_EQ(m.slope[1], std::min({1.0, 2.0, 0.5 * (1.0 * 2 + 2.0 * 1) / 3}));
+  EXPECT_DOUBLE_EQ(m.slope[1], 2 * std::min({1.0, 2.0, 0.5 * (1.0 * 2 + 2.0 * 1) / 3}));
 }
 
 TEST(CameraTrack, FieldOfViewOfAFocalLength) {
