@@ -150,6 +150,14 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   options.parameter_tolerance = 1e-12;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
+  // Interior speeds stay above a millionth of the largest cap: a cell between two stopped
+  // nodes would take forever, and its infinite cost would stop the solve.
+  double top = 0.0;
+  for (double cap : g.node_cap) top = std::max(top, cap);
+  const auto floor_at = [&](std::size_t i) {
+    return i == 0 || i + 1 == n ? 0.0 : std::min(1e-6 * top, g.node_cap[i]);
+  };
+  for (std::size_t i = 0; i < n; ++i) v[i] = std::max(v[i], floor_at(i));
   const int rounds = 4;
   for (int round = 0; round < rounds; ++round) {
     const double weight = std::pow(10.0, 2.0 + 1.5 * round) / std::sqrt(total);
@@ -157,7 +165,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     ceres::Problem problem(po);
     for (std::size_t i = 0; i < n; ++i) {
       problem.AddParameterBlock(&v[i], 1);
-      problem.SetParameterLowerBound(&v[i], 0, 0.0);
+      problem.SetParameterLowerBound(&v[i], 0, floor_at(i));
       problem.SetParameterUpperBound(&v[i], 0, std::max(g.node_cap[i], 1e-300));
     }
     if (rest) {
@@ -178,11 +186,18 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
       problem.AddParameterBlock(&tau[w], 1);
       // The penalty leaves the link off by about total/weight²: the windows are narrowed by a
       // millionth of the motion so that what it leaves stays inside them.
-      const double margin = 1e-6 * total;
+      // (A window narrower than that keeps a quarter of its width on each side.)
+      const KeyTiming& key = *windows[w].key;
+      const double margin = key.time_min && key.time_max
+                                ? std::min(1e-6 * total, 0.25 * (*key.time_max - *key.time_min))
+                                : 1e-6 * total;
       if (windows[w].key->time_min)
         problem.SetParameterLowerBound(&tau[w], 0, *windows[w].key->time_min + margin);
       if (windows[w].key->time_max)
         problem.SetParameterUpperBound(&tau[w], 0, *windows[w].key->time_max - margin);
+      // The start inside the narrowed window (Ceres refuses an infeasible one).
+      if (key.time_min) tau[w] = std::max(tau[w], *key.time_min + margin);
+      if (key.time_max) tau[w] = std::min(tau[w], *key.time_max - margin);
       std::vector<double*> blocks;
       if (w > 0) blocks.push_back(&tau[w - 1]);
       blocks.push_back(&tau[w]);
@@ -200,7 +215,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     }
     if (summary.termination_type == ceres::FAILURE)
       return Error::at(ErrorCode::kSolverFailed, Location::option("timing.mode"),
-                       "the fastest timing's solve failed: " + summary.message);
+                       "the fastest timing's solve did not converge");
     // Met to well within a millionth of the motion: stop early.
     bool met = true;
     for (std::size_t w = 0; w < windows.size(); ++w) {

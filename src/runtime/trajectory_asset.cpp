@@ -215,12 +215,23 @@ Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
   FrameTrack frames =
       t.frame_nodes.empty() ? FrameTrack() : FrameTrack(t.frame_mode, std::move(t.frame_nodes));
 
-  // Keys: sorted in s.
+  // Keys: on the path (u in [0, segments], s in [0, L]), in order along it, and when timed
+  // passed in order within the timeline.
+  const double u_max = static_cast<double>(segment_count);
+  const double t0 = timeline.empty() ? 0.0 : timeline.start_time();
+  const double t1 = timeline.empty() ? 0.0 : timeline.end_time();
+  const double time_tol = 1e-9 * std::max({1.0, std::abs(t0), std::abs(t1)});
   for (std::size_t i = 0; i < t.keys.size(); ++i) {
     const Trajectory::Key& k = t.keys[i];
-    if (!(std::isfinite(k.u) && std::isfinite(k.s) && std::isfinite(k.time)) ||
-        (i > 0 && k.s < t.keys[i - 1].s))
-      return bad("keys", "key " + std::to_string(i) + ": not finite or out of order");
+    const bool on_path = std::isfinite(k.u) && std::isfinite(k.s) && std::isfinite(k.time) &&
+                         k.u >= 0 && k.u <= u_max && k.s >= 0 && k.s <= length + tol;
+    const bool in_order = i == 0 || (k.s >= t.keys[i - 1].s && k.u >= t.keys[i - 1].u &&
+                                     k.time >= t.keys[i - 1].time);
+    const bool in_time =
+        timeline.empty() ? k.time == 0.0 : k.time >= t0 - time_tol && k.time <= t1 + time_tol;
+    if (!on_path || !in_order || !in_time)
+      return bad("keys", "key " + std::to_string(i) +
+                             ": not finite, off the path, outside the timeline or out of order");
   }
 
   // Meta: the strategy's name and the document's sampling.

@@ -100,6 +100,8 @@ TEST(CameraAsset, BrokenCameraTablesAreRefused) {
   EXPECT_EQ(assemble_trajectory_asset(lost).error().to_string(), "camera: an aim without a grid");
   TrajectoryTables untimed = tables;
   untimed.pieces.clear();
+  for (Trajectory::Key& k : untimed.keys)
+    k.time = 0.0;  // Keys untimed too: only the camera's clock is left.
   EXPECT_EQ(assemble_trajectory_asset(untimed).error().to_string(),
             "camera: the clock does not match the timeline");
 }

@@ -253,6 +253,18 @@ TEST(Cli, BakedAndBinaryAssetsPlayBackBitExactly) {
   const CliRun bad = run({"plan", "-"}, text);
   EXPECT_EQ(bad.code, 3);
   EXPECT_NE(bad.err.find("/timeline/0"), std::string::npos) << bad.err;
+  // Keys off the path or out of order are refused like any other broken table.
+  std::string moved;
+  {
+    std::ifstream in(baked);
+    moved.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t keys = moved.find("\"keys\":[\n[");
+  ASSERT_NE(keys, std::string::npos);
+  moved.insert(keys + 9, "[1e15,1e15,1e15],");
+  const CliRun off = run({"plan", "-"}, moved);
+  EXPECT_EQ(off.code, 3);
+  EXPECT_NE(off.err.find("/keys"), std::string::npos) << off.err;
 }
 
 TEST(Cli, CompareShowsWhatTheFaqSays) {

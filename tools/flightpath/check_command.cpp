@@ -195,9 +195,9 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
   std::size_t width = 4;
   for (const std::string& id : fleet.ids)
     width = std::max(width, std::min<std::size_t>(id.size(), 24));
+  // A wider value widens its column rather than losing digits.
   const auto pad = [&](std::string s, std::size_t w) {
-    if (s.size() > w) s = s.substr(0, w);
-    return s + std::string(w - s.size() + 1, ' ');
+    return s + std::string(s.size() < w ? w - s.size() + 1 : 1, ' ');
   };
   os << pad("path", width)
      << "h-speed  up-speed  down-speed  accel     alt-min   alt-max   "
@@ -231,7 +231,17 @@ CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
       ->check(CLI::IsMember({"table", "json"}));
   cmd->add_option("--frame-check", c->frame_check_fps,
                   "also report the plain all-pairs minimum at F frames per second")
-      ->check(CLI::Range(1e-3, 1e4));
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            // CLI11's Range lets NaN through.
+            double v = 0.0;
+            const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+            if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(v >= 1e-3) ||
+                !(v <= 1e4))
+              return "expected a number from 0.001 to 10000, got " + text;
+            return {};
+          },
+          "FPS"));
   cmd->footer(
       "Exit codes: 0 every limit holds, 5 a limit is violated (the report is written).\n"
       "Example: flightpath check examples/show/show.json --format json");
