@@ -326,11 +326,55 @@ Result<bool> parse_version_2(const json& root, TrajectoryTables* t) {
   return true;
 }
 
+// A member name as a JSON pointer token (RFC 6901: ~0 and ~1), cut to 40 characters, bytes
+// outside printable ASCII shown as \xHH, so a hostile name cannot garble the one-line error.
+std::string pointer_token(const std::string& name) {
+  std::string out;
+  for (size_t i = 0; i < name.size() && i < 40; ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else if (c < 0x20 || c >= 0x7f) {
+      static const char kHex[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (name.size() > 40) out += "…";
+  return out;
+}
+
 // Shape and pointers here; the tables' invariants are assemble_trajectory_asset()'s.
 Result<TrajectoryAsset> parse_baked(const json& root) {
   const json& version = member(root, "flightpath_baked");
   if (!root.is_object() || (version != 1 && version != 2))
     return bad("/flightpath_baked", "expected 1 or 2 (a baked flightpath document's version)");
+  // Nothing is silently dropped: a member this version does not define is an error.
+  static const std::vector<std::string> kVersion1 = {"flightpath_baked", "degree",   "closed",
+                                                     "length",           "segments", "intervals"};
+  static const std::vector<std::string> kVersion2 = {
+      "flightpath_baked", "degree", "closed",   "length",  "segments", "intervals", "keys",
+      "timeline",         "frames", "strategy", "sampling"};
+  const auto& known = version == 1 ? kVersion1 : kVersion2;
+  for (const auto& item : root.items())
+    if (std::find(known.begin(), known.end(), item.key()) == known.end())
+      return bad("/" + pointer_token(item.key()),
+                 "not a member of a version " + version.dump() + " baked document");
+  for (const auto& [object, names] :
+       {std::pair<const char*, std::vector<std::string>>{"frames", {"mode", "nodes"}},
+        {"sampling", {"mode", "per_segment", "count", "spacing", "fps"}}}) {
+    const json& o = member(root, object);
+    if (!o.is_object()) continue;  // Its shape is checked where it is read.
+    for (const auto& item : o.items())
+      if (std::find(names.begin(), names.end(), item.key()) == names.end())
+        return bad(std::string("/") + object + "/" + pointer_token(item.key()),
+                   std::string("not a member of ") + object);
+  }
   if (member(root, "degree") != ArcLengthMap::kDegree)
     return bad("/degree", "expected " + std::to_string(ArcLengthMap::kDegree) +
                               " (the map's polynomial degree in this version)");

@@ -171,5 +171,27 @@ TEST(BakedPath, MapsOfEveryShapeLoadBack) {
   }
 }
 
+TEST(BakedPath, UnknownMembersAreErrorsNotDropped) {
+  const std::string good = baked_two_segments();
+  ASSERT_TRUE(load_baked_trajectory(good, "x").ok());
+  // Version 1 defines six members; "keys" is version 2's.
+  const auto extra =
+      load_baked_trajectory(replaced(good, "\"degree\"", "\"keys\":[],\"degree\""), "x");
+  ASSERT_FALSE(extra.ok());
+  EXPECT_EQ(extra.error().where, "/keys");
+  // A hostile name is escaped as a pointer token: ~ and / per RFC 6901, control bytes as \x.
+  const auto odd =
+      load_baked_trajectory(replaced(good, "\"degree\"", "\"a/b~\\n\":1,\"degree\""), "x");
+  ASSERT_FALSE(odd.ok());
+  EXPECT_EQ(odd.error().where, "/a~1b~0\\x0A");
+  TrajectoryAsset asset;
+  const std::string v2 = save_baked_trajectory(asset);
+  ASSERT_TRUE(load_baked_trajectory(v2, "x").ok());
+  const auto nested = load_baked_trajectory(
+      replaced(v2, "\"mode\":\"parameter\"", "\"mode\":\"parameter\",\"fsp\":3"), "x");
+  ASSERT_FALSE(nested.ok());
+  EXPECT_EQ(nested.error().where, "/sampling/fsp");
+}
+
 }  // namespace
 }  // namespace flightpath
