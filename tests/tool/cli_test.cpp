@@ -265,6 +265,15 @@ TEST(Cli, BakedAndBinaryAssetsPlayBackBitExactly) {
   const CliRun off = run({"plan", "-"}, moved);
   EXPECT_EQ(off.code, 3);
   EXPECT_NE(off.err.find("/keys"), std::string::npos) << off.err;
+  // validate reads assets like plan does: valid when they load, the broken one refused alike.
+  const CliRun valid_baked = run({"validate", baked});
+  EXPECT_EQ(valid_baked.code, 0) << valid_baked.err;
+  EXPECT_EQ(valid_baked.out, baked + ": valid\n");
+  const CliRun valid_binary = run({"validate", (dir / "camera_timed.json.fpb").string()});
+  EXPECT_EQ(valid_binary.code, 0) << valid_binary.err;
+  const CliRun invalid = run({"validate", "-"}, moved);
+  EXPECT_EQ(invalid.code, 3);
+  EXPECT_EQ(invalid.err, off.err);
 }
 
 TEST(Cli, CompareShowsWhatTheFaqSays) {

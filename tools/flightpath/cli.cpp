@@ -752,6 +752,19 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
   if (!text) return report(err, text.error());
   if (looks_like_fleet(text.value()))
     return run_validate_fleet(text.value(), fleet_io(c.input, "", in, out, c.max_input_bytes), err);
+  // An asset (binary or baked JSON) is valid when it loads, with the sampling plan would use.
+  if (is_trajectory_asset(Span<const unsigned char>(
+          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
+      is_baked_document(text.value())) {
+    Document asset_doc;
+    Result<Plan> plan = plan_from_asset(text.value(), c, &asset_doc);
+    if (!plan) return report(err, plan.error());
+    if (Result<bool> o = apply_overrides(c, &asset_doc); !o) return report(err, o.error());
+    if (Result<bool> r = check_request(plan.value(), asset_doc, c); !r)
+      return report(err, r.error(), asset_doc);
+    out << source_name(c.input) << ": valid\n";
+    return finish_stdout(out, err);
+  }
   Result<Document> doc = read_checked(text.value(), c.input, read_limits(c));
   if (!doc) return report(err, doc.error());
   // What plan (or surface) would refuse before writing, validate refuses: the same checks.
