@@ -69,20 +69,23 @@ double FrameTrack::twist_at(double s) const noexcept {
   return detail::hermite(a.twist, b.twist, a.twist_slope, b.twist_slope, h, f);
 }
 
+double FrameTrack::twist_since(std::size_t j, double s) const noexcept {
+  // θ(s) − θ(node j): the cubic Hermite of the twist with its value at the node taken out.
+  if (j + 1 >= nodes_.size()) return 0.0;
+  const Node& a = nodes_[j];
+  const Node& b = nodes_[j + 1];
+  const double h = b.s - a.s;
+  if (!(h > 0.0)) return 0.0;
+  const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
+  return detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
+}
+
 Vec3 FrameTrack::up_at(std::size_t j, double s, const Vec3& x, const Vec3& t) const noexcept {
   const Node& a = nodes_[j];
   // Double reflection is a rotation: carrying the node's up equals carrying its RMF normal and
   // turning by the node's twist. What is left is the twist gained between the node and s.
   const Vec3 r = detail::double_reflection(a.position, a.tangent, up_[j], x, t);
-  double delta = 0.0;
-  if (j + 1 < nodes_.size()) {
-    const Node& b = nodes_[j + 1];
-    const double h = b.s - a.s;
-    if (h > 0.0) {
-      const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
-      delta = detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
-    }
-  }
+  const double delta = twist_since(j, s);
   if (delta == 0.0) return r;
   double c, sn;
   cos_sin(delta, &c, &sn);
@@ -130,15 +133,7 @@ Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& 
   const Eigen::Quaterniond reflections(-v2.dot(v1) * norm, 0, 0, 0);
   Eigen::Quaterniond r = reflections;
   r.vec() = v2.cross(v1) * norm;
-  double delta = 0.0;
-  if (j + 1 < nodes_.size()) {
-    const Node& b = nodes_[j + 1];
-    const double h = b.s - a.s;
-    if (h > 0.0) {
-      const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
-      delta = detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
-    }
-  }
+  const double delta = twist_since(j, s);
   Eigen::Quaterniond q = r * a.orientation;
   if (delta != 0.0) {
     double c, sn;

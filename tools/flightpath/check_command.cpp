@@ -20,24 +20,9 @@
 namespace flightpath {
 namespace {
 
-int exit_for(ErrorCode code) {
-  switch (code) {
-    case ErrorCode::kSyntax:
-    case ErrorCode::kInvalidInput:
-    case ErrorCode::kLimitExceeded:
-      return kExitInvalidInput;
-    case ErrorCode::kIo:
-      return kExitIo;
-    case ErrorCode::kSolverFailed:
-    case ErrorCode::kInternal:
-      return kExitInternal;
-  }
-  return kExitInternal;
-}
-
 int fail(std::ostream& err, const Error& e) {
   err << "flightpath: error: " << e.to_string() << '\n';
-  return exit_for(e.code);
+  return exit_code_for(e.code);
 }
 
 // Shortest round-trip text of a finite number.

@@ -35,7 +35,6 @@
 #include "output_file.hpp"
 
 namespace flightpath {
-namespace {
 
 int exit_code_for(ErrorCode code) {
   switch (code) {
@@ -51,6 +50,8 @@ int exit_code_for(ErrorCode code) {
   }
   return kExitInternal;
 }
+
+namespace {
 
 int report(std::ostream& err, const Error& e) {
   err << "flightpath: error: " << e.to_string() << '\n';

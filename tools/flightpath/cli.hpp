@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "flightpath/runtime/error.hpp"
+
 namespace flightpath {
 
 /// Exit codes (README "Commands").
@@ -15,8 +17,10 @@ enum ExitCode : int {
   kExitInvalidInput = 3,
   kExitIo = 4,
   kExitViolation = 5,  ///< `check`: a safety limit is violated (the report is written).
-
 };
+
+/// The exit code of an error (every command maps errors the same way).
+int exit_code_for(ErrorCode code);
 
 /// Runs `flightpath args...` (args excludes the program name), reading standard input from
 /// `in` and writing to `out` and `err`. Returns the exit code. Never throws.

@@ -65,6 +65,7 @@ class FrameTrack {
 
  private:
   Vec3 up_at(std::size_t node, double s, const Vec3& position, const Vec3& tangent) const noexcept;
+  double twist_since(std::size_t node, double s) const noexcept;
   Mode mode_ = Mode::kNone;
   std::vector<Node> nodes_;
   std::vector<double> s_;  // nodes_[j].s, contiguous for the binary search.
