@@ -14,9 +14,6 @@
 
 namespace flightpath {
 namespace io_detail {
-namespace {
-
-using nlohmann::json;
 
 // Levenshtein distance, for "did you mean"; `cap` or more when it is at least that.
 std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap) {
@@ -34,6 +31,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t ca
   }
   return row[b.size()];
 }
+
+namespace {
+
+using nlohmann::json;
 
 // The closest of `names` to `text` when it is within 2 edits: a likely typo. A name that `text`
 // (3 characters or more) begins is an abbreviation, likelier than any typo ("pos": "position").

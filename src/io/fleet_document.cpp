@@ -11,6 +11,7 @@
 
 #include "detail/number_format.hpp"
 #include "flightpath/build/limits.hpp"
+#include "io/document_detail.hpp"
 #include "io/strict_json.hpp"
 
 namespace flightpath {
@@ -30,21 +31,6 @@ const std::vector<std::string> kGeofenceKeys = {"min", "max"};
 // Fields that belong to one path only: never a default.
 const std::vector<std::string> kOwnKeys = {"keyframes", "segments", "surface", "id"};
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 Error invalid(std::string where, std::string message) {
   return Error{ErrorCode::kInvalidInput, std::move(where), std::move(message)};
 }
@@ -59,7 +45,7 @@ std::optional<Error> unknown_key(const json& v, const std::vector<std::string>& 
     std::string best;
     std::size_t best_distance = 3;
     for (const std::string& k : keys) {
-      const std::size_t d = edit_distance(key.substr(0, 64), k);
+      const std::size_t d = io_detail::edit_distance(key.substr(0, 64), k, best_distance);
       if (d < best_distance) best_distance = d, best = k;
     }
     if (!best.empty()) {
