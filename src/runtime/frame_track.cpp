@@ -1,5 +1,6 @@
-// Frame track queries: find the node, carry its RMF normal by one double reflection, turn it by
-// the interpolated twist.
+// Frame track queries: find the node, carry its frame by the least rotation between tangents,
+// turn it by the interpolated twist (which also holds the least rotation's own drift from the
+// RMF).
 #include "flightpath/runtime/frame_track.hpp"
 
 #include <algorithm>
@@ -10,36 +11,111 @@
 
 namespace flightpath {
 
+namespace {
+
+// The least rotation taking unit a to unit b, [1 + a·b, a × b] normalized (half the angle
+// between them); a and b must not be opposite.
+Eigen::Quaterniond least_rotation(const Vec3& a, const Vec3& b) noexcept {
+  const Vec3 axis = a.cross(b);
+  Eigen::Quaterniond q(1.0 + a.dot(b), axis.x(), axis.y(), axis.z());
+  q.normalize();
+  return q;
+}
+
+double wrap_angle(double a) noexcept {
+  constexpr double kPi = 3.14159265358979323846;
+  return a - 2 * kPi * std::round(a / (2 * kPi));
+}
+
+}  // namespace
+
 FrameTrack::FrameTrack(Mode mode, std::vector<Node> nodes)
     : mode_(nodes.empty() ? Mode::kNone : mode), nodes_(std::move(nodes)) {
-  s_.reserve(nodes_.size());
-  up_.reserve(nodes_.size());
-  for (const Node& n : nodes_) {
-    s_.push_back(n.s);
-    up_.push_back(std::cos(n.twist) * n.normal + std::sin(n.twist) * n.tangent.cross(n.normal));
+  const std::size_t n = nodes_.size();
+  s_.reserve(n);
+  up_.reserve(n);
+  carry_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Node& a = nodes_[j];
+    s_.push_back(a.s);
+    up_.push_back(std::cos(a.twist) * a.normal + std::sin(a.twist) * a.tangent.cross(a.normal));
+    Carry& c = carry_[j];
+    double rise = 0.0, m0 = 0.0, m1 = 0.0;
+    c.tangent = a.tangent;
+    c.s = a.s;
+    if (j + 1 < n && nodes_[j + 1].s - a.s > 0.0) {
+      const Node& b = nodes_[j + 1];
+      c.h = b.s - a.s;
+      c.inv_h = 1.0 / c.h;
+      // Tangents nearly opposite at two neighbouring nodes (a hairpin the grid's refinement
+      // could not split): the double reflection carries the frame there.
+      c.least = a.tangent.dot(b.tangent) > -0.9;
+      rise = b.twist - a.twist;
+      m0 = a.twist_slope;
+      m1 = b.twist_slope;
+    }
+    if (c.least && c.h > 0.0) {
+      const Node& b = nodes_[j + 1];
+      // Between the nodes the frame is the node's frame carried by the least rotation from its
+      // tangent to the current one, turned about the tangent by δ(s). The least rotation is not
+      // the RMF: it turns about the tangent relative to the RMF by φ(s), which vanishes with its
+      // first two derivatives at the node (φ ≈ (t × t′)·t″ s³/12), so φ ≈ Φ·f³ with Φ its value
+      // at the next node, measured here from the stored frames. δ = the twist's Hermite plus
+      // Φ·f³ is again a cubic Hermite (end value and end slope raised by Φ and 3Φ/h): the frame
+      // equals both nodes' frames exactly, and its rate about the tangent matches the twist's
+      // at both ends up to the O(h³) remainder of φ.
+      const Eigen::Quaterniond carried = least_rotation(a.tangent, b.tangent) * a.orientation;
+      Eigen::Quaterniond rest = carried.conjugate() * b.orientation;  // About local Z.
+      if (rest.w() < 0.0) rest.coeffs() = -rest.coeffs();
+      const double turn = 2.0 * std::atan2(-rest.z(), rest.w());  // About local −Z.
+      const double phi = wrap_angle(turn - rise);
+      rise += phi;
+      m1 += 3.0 * phi / c.h;
+    }
+    // Queries turn by δ through y = tan(δ/4), itself a cubic Hermite in f = (s − s_j)/h with
+    // the end values and slopes of δ's (dy/dδ = (1 + y²)/4): [1 − y², 2y] is the half-angle
+    // rotation by exactly 4·atan(y) up to scale, with no cosine, sine or square root, and
+    // 4·atan(y) matches δ's values and slopes at both nodes (C1 still).
+    c.y1 = std::tan(0.25 * rise);
+    c.a0 = 0.25 * c.h * m0;
+    c.a1 = 0.25 * c.h * m1 * (1.0 + c.y1 * c.y1);
+    const Eigen::Quaterniond& q = a.orientation;
+    c.q[0] = q.w(), c.q[1] = q.x(), c.q[2] = q.y(), c.q[3] = q.z();
+    c.p[0] = q.z(), c.p[1] = -q.y(), c.p[2] = q.x(), c.p[3] = -q.w();
   }
 }
 
 namespace {
 
 // cos and sin of a small angle by their Taylor series (error below 1e-16 for |a| ≤ 0.25,
-// where the grid keeps the twist gained since a node), else by the library.
-void cos_sin(double a, double* c, double* s) noexcept {
+// where the grid keeps the twist gained since a node), else by the library. The factors are
+// reciprocals, so the series costs multiplications only.
+inline void cos_sin(double a, double* c, double* s) noexcept {
   if (std::abs(a) > 0.25) {
     *c = std::cos(a);
     *s = std::sin(a);
     return;
   }
+  constexpr double k12 = 1.0 / 12, k30 = 1.0 / 30, k56 = 1.0 / 56, k90 = 1.0 / 90, k132 = 1.0 / 132;
+  constexpr double k6 = 1.0 / 6, k20 = 1.0 / 20, k42 = 1.0 / 42, k72 = 1.0 / 72, k110 = 1.0 / 110,
+                   k156 = 1.0 / 156;
   const double a2 = a * a;
-  *c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
-  *s =
-      a * (1 - a2 / 6 *
-                   (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72 * (1 - a2 / 110 * (1 - a2 / 156))))));
+  *c = 1 - a2 * 0.5 *
+               (1 - a2 * k12 * (1 - a2 * k30 * (1 - a2 * k56 * (1 - a2 * k90 * (1 - a2 * k132)))));
+  *s = a * (1 - a2 * k6 *
+                    (1 - a2 * k20 *
+                             (1 - a2 * k42 * (1 - a2 * k72 * (1 - a2 * k110 * (1 - a2 * k156))))));
 }
 
 }  // namespace
 
 std::size_t FrameTrack::node_index(double s, std::size_t hint) const noexcept {
+  bool searched;
+  return find_node(s, hint, &searched);
+}
+
+std::size_t FrameTrack::find_node(double s, std::size_t hint, bool* searched) const noexcept {
+  *searched = false;
   const std::size_t n = s_.size();
   if (n == 0 || !(s > s_[0])) {
     // At s_0 itself a duplicate node (a zero-length first join) is skipped like any other.
@@ -53,6 +129,7 @@ std::size_t FrameTrack::node_index(double s, std::size_t hint) const noexcept {
     for (int steps = 0; steps < 4 && j + 1 < n && s_[j + 1] <= s; ++steps) ++j;
     if (j + 1 >= n || s_[j + 1] > s) return j;
   }
+  *searched = true;
   const auto it = std::upper_bound(s_.begin(), s_.end(), s);
   return static_cast<std::size_t>(it - s_.begin()) - 1;
 }
@@ -69,23 +146,17 @@ double FrameTrack::twist_at(double s) const noexcept {
   return detail::hermite(a.twist, b.twist, a.twist_slope, b.twist_slope, h, f);
 }
 
-double FrameTrack::twist_since(std::size_t j, double s) const noexcept {
-  // θ(s) − θ(node j): the cubic Hermite of the twist with its value at the node taken out.
-  if (j + 1 >= nodes_.size()) return 0.0;
-  const Node& a = nodes_[j];
-  const Node& b = nodes_[j + 1];
-  const double h = b.s - a.s;
-  if (!(h > 0.0)) return 0.0;
-  const double f = std::clamp((s - a.s) / h, 0.0, 1.0);
-  return detail::hermite(0.0, b.twist - a.twist, a.twist_slope, b.twist_slope, h, f);
-}
-
 Vec3 FrameTrack::up_at(std::size_t j, double s, const Vec3& x, const Vec3& t) const noexcept {
   const Node& a = nodes_[j];
   // Double reflection is a rotation: carrying the node's up equals carrying its RMF normal and
-  // turning by the node's twist. What is left is the twist gained between the node and s.
+  // turning by the node's twist. What is left is the twist θ gained between the node and s
+  // (the double reflection follows the RMF itself: no least-rotation drift to add).
   const Vec3 r = detail::double_reflection(a.position, a.tangent, up_[j], x, t);
-  const double delta = twist_since(j, s);
+  const Carry& k = carry_[j];
+  const double f = std::clamp((s - k.s) * k.inv_h, 0.0, 1.0);
+  const double delta = k.h > 0.0 ? detail::hermite(0.0, nodes_[j + 1].twist - a.twist,
+                                                   a.twist_slope, nodes_[j + 1].twist_slope, k.h, f)
+                                 : 0.0;
   if (delta == 0.0) return r;
   double c, sn;
   cos_sin(delta, &c, &sn);
@@ -107,6 +178,36 @@ Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,
   return q;
 }
 
+Eigen::Quaterniond FrameTrack::orientation_from(std::size_t j, double s, const Vec3& x,
+                                                const Vec3& t) const noexcept {
+  const Carry& a = carry_[j];
+  // The node's frame turned by δ about its own tangent (local −Z), cos(δ/2)·q + sin(δ/2)·p up
+  // to scale (from y = tan(δ/4), see the constructor), then the least rotation from the node's
+  // tangent to t, [1 + a·t, a × t], normalized once at the end: one square root and one division. A
+  // tangent opposite the node's (a hairpin inside one grid interval, which the grid's refinement
+  // prevents) takes the general route.
+  const double dot = a.tangent.dot(t);
+  if (!(a.least && dot > -0.9))
+    return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
+  const double rw = 1.0 + dot;
+  const Vec3 rv = a.tangent.cross(t);
+  const double f = std::clamp((s - a.s) * a.inv_h, 0.0, 1.0);
+  const double g = 1.0 - f;
+  const double y = f * g * g * a.a0 + f * f * ((3.0 - 2.0 * f) * a.y1 + (f - 1.0) * a.a1);
+  const double c = 1.0 - y * y, sn = 2.0 * y;
+  double b[4];
+  for (int i = 0; i < 4; ++i) b[i] = c * a.q[i] + sn * a.p[i];
+  const double w = rw * b[0] - rv.x() * b[1] - rv.y() * b[2] - rv.z() * b[3];
+  const double qx = rw * b[1] + rv.x() * b[0] + rv.y() * b[3] - rv.z() * b[2];
+  const double qy = rw * b[2] - rv.x() * b[3] + rv.y() * b[0] + rv.z() * b[1];
+  const double qz = rw * b[3] + rv.x() * b[2] - rv.y() * b[1] + rv.z() * b[0];
+  // Unit length, in the node's hemisphere: consecutive nodes share one, so the sign never
+  // jumps.
+  const double norm = 1.0 / std::sqrt(w * w + qx * qx + qy * qy + qz * qz);
+  const double scale = w * a.q[0] + qx * a.q[1] + qy * a.q[2] + qz * a.q[3] < 0.0 ? -norm : norm;
+  return Eigen::Quaterniond(scale * w, scale * qx, scale * qy, scale * qz);
+}
+
 Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& t,
                                            std::size_t* hint) const noexcept {
   if (nodes_.empty()) return Eigen::Quaterniond::Identity();
@@ -114,41 +215,38 @@ Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& 
   if (nodes_.size() == 1) return nodes_[0].orientation;
   const std::size_t j = node_index(s, hint ? *hint : 0);
   if (hint) *hint = j;
-  const Node& a = nodes_[j];
-  // The same frame as up_at() and frame_quaternion() give, composed as quaternions: the double
-  // reflection H2·H1 is the rotation n2·n1 (pure unit quaternions n1, n2: a reflection across
-  // the plane with normal n is v ↦ −n v n), applied to the node's frame, then the twist gained
-  // since the node about t. Where a reflection is skipped (a vector at the level of rounding),
-  // the lone reflection is not a rotation: that rare case takes the general route.
-  const Vec3 v1 = x - a.position;
-  const double c1 = v1.dot(v1);
-  const double scale = 1e-11 * (a.position.lpNorm<Eigen::Infinity>() + x.lpNorm<Eigen::Infinity>());
-  if (!(c1 > scale * scale && c1 > 0.0))
-    return frame_quaternion(t, up_at(j, s, x, t), a.orientation);
-  const Vec3 t_l = a.tangent - (2.0 / c1) * v1.dot(a.tangent) * v1;
-  const Vec3 v2 = t - t_l;
-  const double c2 = v2.dot(v2);
-  if (!(c2 > 1e-20)) return frame_quaternion(t, up_at(j, s, x, t), a.orientation);
-  const double norm = 1.0 / std::sqrt(c1 * c2);
-  const Eigen::Quaterniond reflections(-v2.dot(v1) * norm, 0, 0, 0);
-  Eigen::Quaterniond r = reflections;
-  r.vec() = v2.cross(v1) * norm;
-  const double delta = twist_since(j, s);
-  Eigen::Quaterniond q = r * a.orientation;
-  if (delta != 0.0) {
-    double c, sn;
-    cos_sin(0.5 * delta, &c, &sn);
-    Eigen::Quaterniond twist(c, 0, 0, 0);
-    twist.vec() = sn * t;
-    q = twist * q;
+  return orientation_from(j, s, x, t);
+}
+
+std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, Span<const Vec3> t,
+                                     std::size_t* hint,
+                                     Span<Eigen::Quaterniond> out) const noexcept {
+  const std::size_t n = std::min({s.size(), x.size(), t.size(), out.size()});
+  if (nodes_.size() < 2) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = orientation(s[k], x[k], t[k]);
+    return 0;
   }
-  if (q.coeffs().dot(a.orientation.coeffs()) < 0.0) q.coeffs() = -q.coeffs();
-  return q;
+  std::size_t searches = 0;
+  const std::size_t nodes = s_.size();
+  std::size_t j = hint && *hint < nodes ? *hint : 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // Most sorted queries stay in their node's interval: node_index() only when they leave it
+    // (it gives the same node where this test holds).
+    const double sk = s[k];
+    if (!(s_[j] <= sk && (j + 1 == nodes || sk < s_[j + 1]))) {
+      bool searched;
+      j = find_node(sk, j, &searched);
+      searches += searched;
+    }
+    out[k] = orientation_from(j, sk, x[k], t[k]);
+  }
+  if (hint) *hint = j;
+  return searches;
 }
 
 Vec3 FrameTrack::up(double s, const Vec3& x, const Vec3& t) const noexcept {
   if (nodes_.empty()) return Vec3::UnitZ();
-  return up_at(node_index(s), s, x, t);
+  return orientation(s, x, t) * Vec3::UnitY();
 }
 
 }  // namespace flightpath

@@ -4,8 +4,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace flightpath {
+namespace {
+
+// The unit tangent the frame is turned to: the path's tangent_on(), but one reciprocal instead
+// of three divisions where the speed does not vanish on a cubic segment (the same direction to
+// an ulp); everywhere else tangent_on() itself, with its limits. Every orientation a Trajectory
+// answers takes its tangent here, so single queries and batches agree bit for bit.
+Vec3 frame_tangent(const Path& path, int segment, double t) noexcept {
+  if (path.is_cubic(segment)) {
+    const CubicSegment& c = path.cubic(segment);
+    const Vec3 d = c.derivative_bernstein(t, 1);
+    const double norm = d.norm();
+    if (!c.norm_vanishes(norm, 1) && norm < std::numeric_limits<double>::infinity())
+      return d * (1.0 / norm);
+  }
+  return path.tangent_on(segment, t);
+}
+
+}  // namespace
 
 Trajectory::Trajectory() : Trajectory(std::make_shared<const ArcLengthMap>(), {}, {}, {}) {}
 
@@ -61,7 +80,8 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
   } else {
     out->time = out->speed = out->acceleration = out->jerk = out->lateral_accel = 0.0;
   }
-  out->orientation = frames_.orientation(s, out->position, out->tangent, &cursor->node);
+  out->orientation =
+      frames_.orientation(s, out->position, frame_tangent(path, segment, t), &cursor->node);
   if (keys_.size() >= 2) {
     std::size_t k = std::min(cursor->key, keys_.size() - 2);
     // Sorted queries walk forward a key or two; anything else searches.
@@ -88,34 +108,73 @@ void Trajectory::fill_state_at_time(double t, Cursor* cursor, TrajectoryState* o
 
 void Trajectory::pose_at_time(double t, Cursor* cursor, Vec3* position,
                               Eigen::Quaterniond* orientation, double* speed) const noexcept {
-  double s = 0.0, v = 0.0;
-  if (timed()) {
-    const double time = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
-    const Timeline::Motion m = timeline_.motion_at(time, &cursor->piece);
-    s = m.s;
-    v = m.speed;
-  }
-  s = std::clamp(s, 0.0, map_->length());
-  const double u = map_->parameter_at(s, &cursor->interval);
-  const Path& path = map_->path();
-  int segment;
-  double local;
-  path.locate(u, &segment, &local);
-  *position = path.position_on(segment, local);
-  if (orientation && has_aim()) {
-    TrajectoryState state;
-    state.u = u;
-    state.s = s;
-    state.time =
-        timed() ? (std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time())) : 0.0;
-    state.position = *position;
-    camera_->apply(&state, &cursor->camera);
-    *orientation = state.orientation;
-  } else if (orientation) {
-    *orientation =
-        frames_.orientation(s, *position, path.tangent_on(segment, local), &cursor->node);
-  }
+  Vec3 x;
+  Eigen::Quaterniond q;
+  double v;
+  poses_at_times(Span<const double>(&t, 1), cursor, Span<Vec3>(&x, 1),
+                 Span<Eigen::Quaterniond>(&q, orientation ? 1 : 0), Span<double>(&v, 1));
+  *position = x;
+  if (orientation) *orientation = q;
   if (speed) *speed = v;
+}
+
+void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<Vec3> positions,
+                                Span<Eigen::Quaterniond> orientations,
+                                Span<double> speeds) const noexcept {
+  // Stage by stage over blocks of samples: each stage's samples are independent, so the
+  // processor overlaps them, where one sample at a time waits on its own chain of divisions
+  // and square roots (timeline → map → path → frame). Every stage calls the same functions as
+  // a single query, so the bits are the same.
+  constexpr std::size_t kBlock = 64;
+  const std::size_t n = times.size();
+  const bool aim = has_aim();
+  const bool framed = !orientations.empty() && !aim && !frames_.empty();
+  const Path& path = map_->path();
+  double s[kBlock], u[kBlock], v[kBlock], clamped[kBlock];
+  Vec3 x[kBlock], tangent[kBlock];
+  for (std::size_t b = 0; b < n; b += kBlock) {
+    const std::size_t m = std::min(kBlock, n - b);
+    for (std::size_t k = 0; k < m; ++k) {
+      s[k] = v[k] = clamped[k] = 0.0;
+      if (timed()) {
+        const double t = times[b + k];
+        clamped[k] = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
+        const Timeline::Motion motion = timeline_.motion_at(clamped[k], &cursor->piece);
+        s[k] = motion.s;
+        v[k] = motion.speed;
+      }
+      s[k] = std::clamp(s[k], 0.0, map_->length());
+    }
+    for (std::size_t k = 0; k < m; ++k) u[k] = map_->parameter_at(s[k], &cursor->interval);
+    for (std::size_t k = 0; k < m; ++k) {
+      int segment;
+      double local;
+      path.locate(u[k], &segment, &local);
+      x[k] = path.position_on(segment, local);
+      if (framed) tangent[k] = frame_tangent(path, segment, local);
+    }
+    if (!positions.empty()) std::copy(x, x + m, positions.begin() + b);
+    if (!speeds.empty()) std::copy(v, v + m, speeds.begin() + b);
+    if (orientations.empty()) continue;
+    Eigen::Quaterniond* q = orientations.begin() + b;
+    if (framed) {
+      cursor->node_searches += frames_.orientations(
+          Span<const double>(s, m), Span<const Vec3>(x, m), Span<const Vec3>(tangent, m),
+          &cursor->node, Span<Eigen::Quaterniond>(q, m));
+    } else if (aim) {
+      for (std::size_t k = 0; k < m; ++k) {
+        TrajectoryState state;
+        state.u = u[k];
+        state.s = s[k];
+        state.time = clamped[k];
+        state.position = x[k];
+        camera_->apply(&state, &cursor->camera);
+        q[k] = state.orientation;
+      }
+    } else {
+      std::fill(q, q + m, Eigen::Quaterniond::Identity());
+    }
+  }
 }
 
 TrajectoryState Trajectory::state_at_distance(double s) const noexcept {
@@ -143,7 +202,7 @@ Eigen::Quaterniond Trajectory::orientation_at_distance(double s) const noexcept 
   int segment;
   double t;
   path().locate(u, &segment, &t);
-  return frames_.orientation(s, path().position_on(segment, t), path().tangent_on(segment, t));
+  return frames_.orientation(s, path().position_on(segment, t), frame_tangent(path(), segment, t));
 }
 
 Eigen::Quaterniond Trajectory::orientation_at_time(double t) const noexcept {
@@ -167,16 +226,7 @@ bool TrajectorySamplingJob::run() const noexcept {
   const std::size_t n = by_time ? times.size() : distances.size();
   Trajectory::Cursor cursor;
   if (by_time && states.empty()) {  // The player's fast path: pose and speed only.
-    Vec3 position;
-    Eigen::Quaterniond orientation;
-    double speed;
-    for (std::size_t k = 0; k < n; ++k) {
-      tr.pose_at_time(times[k], &cursor, &position, orientations.empty() ? nullptr : &orientation,
-                      &speed);
-      if (!positions.empty()) positions[k] = position;
-      if (!orientations.empty()) orientations[k] = orientation;
-      if (!speeds.empty()) speeds[k] = speed;
-    }
+    tr.poses_at_times(times, &cursor, positions, orientations, speeds);
     return true;
   }
   TrajectoryState state;

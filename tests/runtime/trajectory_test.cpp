@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "flightpath/build/plan.hpp"
 #include "flightpath/io/document.hpp"
@@ -120,6 +122,98 @@ TEST(TrajectorySamplingJob, EqualsSingleQueriesAndValidatesItsSpans) {
   ASSERT_TRUE(any.run());
   for (size_t k = 0; k < shuffled.size(); ++k)
     EXPECT_EQ(out[k].position, tr.state_at_time(shuffled[k]).position);
+}
+
+// A timed, framed random walk of 40 keys: about 1300 frame nodes, many blocks of samples.
+Plan walk_plan(FrameOptions::Mode mode) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  Document doc;
+  doc.keyframes.resize(40);
+  Vec3 x = Vec3::Zero();
+  for (auto& k : doc.keyframes) {
+    x += Vec3(step(rng), step(rng), step(rng)) * 3.0;
+    k.position = x;
+  }
+  doc.keyframes[7].roll = 40;
+  doc.timed = true;
+  doc.timing.speed = 10;
+  doc.timing.ease = TimingOptions::Ease::kInOut;
+  doc.frames.mode = mode;
+  return build_plan(doc).value();
+}
+
+// The pose-only job (the blocked fast path) gives single queries' bits: state_at_time and
+// pose_at_time alike, for sorted times across many blocks and nodes, and for unsorted, repeated,
+// out-of-range and NaN times.
+TEST(TrajectorySamplingJob, PoseBatchEqualsSingleQueriesBitForBit) {
+  for (auto mode : {FrameOptions::Mode::kUp, FrameOptions::Mode::kBank, FrameOptions::Mode::kRmf,
+                    FrameOptions::Mode::kNone}) {
+    const Plan plan = walk_plan(mode);
+    const Trajectory& tr = plan.trajectory();
+    std::vector<double> times(3001);
+    for (size_t k = 0; k < times.size(); ++k)
+      times[k] = tr.start_time() + tr.duration() * k / (times.size() - 1);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> any(tr.start_time() - 1, tr.end_time() + 1);
+    for (int k = 0; k < 200; ++k) times.push_back(any(rng));
+    times.push_back(std::numeric_limits<double>::quiet_NaN());
+    times.push_back(times[17]);
+    std::vector<Vec3> positions(times.size());
+    std::vector<Eigen::Quaterniond> orientations(times.size());
+    std::vector<double> speeds(times.size());
+    TrajectorySamplingJob job;
+    job.trajectory = &tr;
+    job.times = times;
+    job.positions = positions;
+    job.orientations = orientations;
+    job.speeds = speeds;
+    ASSERT_TRUE(job.run());
+    Trajectory::Cursor cursor;
+    for (size_t k = 0; k < times.size(); ++k) {
+      const TrajectoryState one = tr.state_at_time(times[k]);
+      ASSERT_EQ(positions[k], one.position) << k;
+      ASSERT_EQ(orientations[k].coeffs(), one.orientation.coeffs()) << k;
+      ASSERT_EQ(speeds[k], one.speed) << k;
+      Vec3 x;
+      Eigen::Quaterniond q;
+      double v;
+      tr.pose_at_time(times[k], &cursor, &x, &q, &v);
+      ASSERT_EQ(x, one.position) << k;
+      ASSERT_EQ(q.coeffs(), one.orientation.coeffs()) << k;
+      ASSERT_EQ(v, one.speed) << k;
+      if (mode != FrameOptions::Mode::kNone) {
+        ASSERT_NEAR(q.norm(), 1.0, 1e-15);
+        ASSERT_GT((q * -Vec3::UnitZ()).dot(one.tangent), 1 - 1e-15);  // −Z along the tangent.
+      }
+    }
+  }
+}
+
+// The frame-node cursor's work per sample is O(1): sorted times search only where they skip more
+// than a few nodes (where the grid was refined for a tight turn), so ten times more samples
+// search no more often, and at 100 samples a node not at all; sparse sorted times (each many
+// nodes past the last) do search, so the count counts.
+TEST(TrajectorySamplingJob, SortedPosesStepThroughTheNodesWithoutSearching) {
+  const Plan plan = walk_plan(FrameOptions::Mode::kUp);
+  const Trajectory& tr = plan.trajectory();
+  const std::size_t nodes = tr.frames().nodes().size();
+  ASSERT_GT(nodes, 1000u);
+  const auto searches = [&](std::size_t n) {
+    std::vector<double> times(n);
+    for (size_t k = 0; k < n; ++k) times[k] = tr.start_time() + tr.duration() * k / (n - 1);
+    std::vector<Vec3> positions(n);
+    std::vector<Eigen::Quaterniond> orientations(n);
+    Trajectory::Cursor cursor;
+    tr.poses_at_times(times, &cursor, positions, orientations, {});
+    EXPECT_GE(cursor.node, nodes - 2);  // It walked to the end.
+    return cursor.node_searches;
+  };
+  const std::size_t coarse = searches(10 * nodes);
+  EXPECT_LE(coarse, 2u);
+  EXPECT_LE(searches(100 * nodes), coarse);
+  EXPECT_EQ(searches(100 * nodes), 0u);
+  EXPECT_GT(searches(nodes / 20), nodes / 40);
 }
 
 }  // namespace

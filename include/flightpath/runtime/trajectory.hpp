@@ -88,6 +88,9 @@ class Trajectory {
   /// Search positions carried between sorted queries (a cursor); start from a default one.
   struct Cursor {
     std::size_t interval = 0, node = 0, key = 0, piece = 0, camera = 0;
+    /// Frame-node lookups poses_at_times() made by binary search instead of a step of a few
+    /// nodes (a work count: sorted times denser than the nodes need none).
+    std::size_t node_searches = 0;
   };
   /// state_at_distance with a cursor: O(1) a query for sorted distances. With `with_time` the
   /// caller gives the time whose distance s is (no inverse is taken).
@@ -101,6 +104,11 @@ class Trajectory {
   /// frame, the same bits as fill_state_at_time gives for them.
   void pose_at_time(double t, Cursor* cursor, Vec3* position, Eigen::Quaterniond* orientation,
                     double* speed) const noexcept;
+  /// pose_at_time at each of `times`, the same bits; an empty output span is not written, the
+  /// others must have times.size() entries. Sorted times walk in O(1) a query, processed in
+  /// blocks stage by stage (the fast path of TrajectorySamplingJob). Does not allocate.
+  void poses_at_times(Span<const double> times, Cursor* cursor, Span<Vec3> positions,
+                      Span<Eigen::Quaterniond> orientations, Span<double> speeds) const noexcept;
 
  private:
   void fill_at(double u, double s, double time, bool with_time, Cursor* cursor,
