@@ -178,34 +178,64 @@ Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,
   return q;
 }
 
-Eigen::Quaterniond FrameTrack::orientation_from(std::size_t j, double s, const Vec3& x,
-                                                const Vec3& t) const noexcept {
-  const Carry& a = carry_[j];
-  // The node's frame turned by δ about its own tangent (local −Z), cos(δ/2)·q + sin(δ/2)·p up
-  // to scale (from y = tan(δ/4), see the constructor), then the least rotation from the node's
-  // tangent to t, [1 + a·t, a × t], normalized once at the end: one square root and one division. A
-  // tangent opposite the node's (a hairpin inside one grid interval, which the grid's refinement
-  // prevents) takes the general route.
-  const double dot = a.tangent.dot(t);
-  if (!(a.least && dot > -0.9))
-    return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
-  const double rw = 1.0 + dot;
-  const Vec3 rv = a.tangent.cross(t);
-  const double f = std::clamp((s - a.s) * a.inv_h, 0.0, 1.0);
-  const double g = 1.0 - f;
-  const double y = f * g * g * a.a0 + f * f * ((3.0 - 2.0 * f) * a.y1 + (f - 1.0) * a.a1);
-  const double c = 1.0 - y * y, sn = 2.0 * y;
-  double b[4];
-  for (int i = 0; i < 4; ++i) b[i] = c * a.q[i] + sn * a.p[i];
-  const double w = rw * b[0] - rv.x() * b[1] - rv.y() * b[2] - rv.z() * b[3];
-  const double qx = rw * b[1] + rv.x() * b[0] + rv.y() * b[3] - rv.z() * b[2];
-  const double qy = rw * b[2] - rv.x() * b[3] + rv.y() * b[0] + rv.z() * b[1];
-  const double qz = rw * b[3] + rv.x() * b[2] - rv.y() * b[1] + rv.z() * b[0];
+namespace {
+
+constexpr int kLanes = 32;  // Samples a run computes at once.
+using Lanes = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kLanes, 1>;
+
+// The frame at m ≤ kLanes samples (s[k], unit t[k]) of one node's interval, into out[k]; general[k]
+// set where the least rotation does not apply (a tangent opposite the node's: a hairpin inside
+// one grid interval, which the grid's refinement prevents). The node's frame turned by δ about
+// its own tangent (local −Z) is cos(δ/2)·q + sin(δ/2)·p, here up to scale from y = tan(δ/4) (see
+// the constructor); then the least rotation from the node's tangent a to t, [1 + a·t, a × t];
+// normalized once at the end: one square root and one division. Written over arrays, so the
+// samples are computed in SIMD lanes; a single query is a run of one, with the same operations
+// in the same order, so the bits are the same either way. `Carry` is deduced: it is private.
+template <class Carry>
+void carry_run(const Carry& a, int m, const double* s, const Vec3* t, Eigen::Quaterniond* out,
+               bool* general) noexcept {
+  Lanes sv(m), tx(m), ty(m), tz(m);
+  for (int k = 0; k < m; ++k) {
+    sv[k] = s[k];
+    tx[k] = t[k].x();
+    ty[k] = t[k].y();
+    tz[k] = t[k].z();
+  }
+  const double ax = a.tangent.x(), ay = a.tangent.y(), az = a.tangent.z();
+  const Lanes dot = ax * tx + ay * ty + az * tz;
+  const Lanes rw = 1.0 + dot;
+  const Lanes rx = ay * tz - az * ty, ry = az * tx - ax * tz, rz = ax * ty - ay * tx;
+  const Lanes f = ((sv - a.s) * a.inv_h).max(0.0).min(1.0);
+  const Lanes g = 1.0 - f;
+  const Lanes y = f * g * g * a.a0 + f * f * ((3.0 - 2.0 * f) * a.y1 + (f - 1.0) * a.a1);
+  const Lanes c = 1.0 - y * y, sn = 2.0 * y;
+  const Lanes b0 = c * a.q[0] + sn * a.p[0], b1 = c * a.q[1] + sn * a.p[1];
+  const Lanes b2 = c * a.q[2] + sn * a.p[2], b3 = c * a.q[3] + sn * a.p[3];
+  const Lanes w = rw * b0 - rx * b1 - ry * b2 - rz * b3;
+  const Lanes qx = rw * b1 + rx * b0 + ry * b3 - rz * b2;
+  const Lanes qy = rw * b2 - rx * b3 + ry * b0 + rz * b1;
+  const Lanes qz = rw * b3 + rx * b2 - ry * b1 + rz * b0;
   // Unit length, in the node's hemisphere: consecutive nodes share one, so the sign never
   // jumps.
-  const double norm = 1.0 / std::sqrt(w * w + qx * qx + qy * qy + qz * qz);
-  const double scale = w * a.q[0] + qx * a.q[1] + qy * a.q[2] + qz * a.q[3] < 0.0 ? -norm : norm;
-  return Eigen::Quaterniond(scale * w, scale * qx, scale * qy, scale * qz);
+  const Lanes norm = (w * w + qx * qx + qy * qy + qz * qz).sqrt().inverse();
+  const Lanes side = w * a.q[0] + qx * a.q[1] + qy * a.q[2] + qz * a.q[3];
+  const Lanes scale = (side < 0.0).select(-norm, norm);
+  for (int k = 0; k < m; ++k) {
+    out[k] =
+        Eigen::Quaterniond(scale[k] * w[k], scale[k] * qx[k], scale[k] * qy[k], scale[k] * qz[k]);
+    general[k] = !(a.least && dot[k] > -0.9);
+  }
+}
+
+}  // namespace
+
+Eigen::Quaterniond FrameTrack::orientation_from(std::size_t j, double s, const Vec3& x,
+                                                const Vec3& t) const noexcept {
+  Eigen::Quaterniond q;
+  bool general;
+  carry_run(carry_[j], 1, &s, &t, &q, &general);
+  if (general) return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
+  return q;
 }
 
 Eigen::Quaterniond FrameTrack::orientation(double s, const Vec3& x, const Vec3& t,
@@ -229,16 +259,27 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
   std::size_t searches = 0;
   const std::size_t nodes = s_.size();
   std::size_t j = hint && *hint < nodes ? *hint : 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    // Most sorted queries stay in their node's interval: node_index() only when they leave it
-    // (it gives the same node where this test holds).
-    const double sk = s[k];
-    if (!(s_[j] <= sk && (j + 1 == nodes || sk < s_[j + 1]))) {
+  const auto in_interval = [&](std::size_t j, double sk) {
+    return s_[j] <= sk && (j + 1 == nodes || sk < s_[j + 1]);
+  };
+  bool general[kLanes];
+  for (std::size_t k = 0; k < n;) {
+    // Most sorted queries stay in their node's interval: find_node() only when they leave it
+    // (it gives the same node where this test holds). Then the run of queries in this interval.
+    if (!in_interval(j, s[k])) {
       bool searched;
-      j = find_node(sk, j, &searched);
+      j = find_node(s[k], j, &searched);
       searches += searched;
     }
-    out[k] = orientation_from(j, sk, x[k], t[k]);
+    std::size_t end = k + 1;
+    while (end < n && end - k < kLanes && in_interval(j, s[end])) ++end;
+    const int m = static_cast<int>(end - k);
+    carry_run(carry_[j], m, &s[k], &t[k], &out[k], general);
+    for (int i = 0; i < m; ++i)
+      if (general[i])
+        out[k + i] = frame_quaternion(t[k + i], up_at(j, s[k + i], x[k + i], t[k + i]),
+                                      nodes_[j].orientation);
+    k = end;
   }
   if (hint) *hint = j;
   return searches;

@@ -39,7 +39,7 @@ void BM_Trajectory_PlainHornerPositions(benchmark::State& state) {
   const flightpath::Path& path = plan().trajectory().path();
   std::vector<double> u(kPoints);
   for (int k = 0; k < kPoints; ++k) u[k] = path.u_max() * k / (kPoints - 1);
-  std::vector<Vec3> out(kPoints);
+  std::vector<Vec3> out(kPoints, Vec3::Zero());
   for (auto _ : state) {
     path.positions(u, out);
     benchmark::DoNotOptimize(out.data());
@@ -54,9 +54,10 @@ void run_job(benchmark::State& state, bool with_speed) {
   const flightpath::Trajectory& tr = plan().trajectory();
   std::vector<double> times(kPoints);
   for (int k = 0; k < kPoints; ++k) times[k] = tr.start_time() + tr.duration() * k / (kPoints - 1);
-  std::vector<Vec3> positions(kPoints);
-  std::vector<Eigen::Quaterniond> orientations(kPoints);
-  std::vector<double> speeds(kPoints);
+  // Outputs written once before timing: the first iteration must not pay the page faults.
+  std::vector<Vec3> positions(kPoints, Vec3::Zero());
+  std::vector<Eigen::Quaterniond> orientations(kPoints, Eigen::Quaterniond::Identity());
+  std::vector<double> speeds(kPoints, 0.0);
   flightpath::TrajectorySamplingJob job;
   job.trajectory = &tr;
   job.times = times;
@@ -93,6 +94,80 @@ void BM_Trajectory_StateAtRandomTime(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Trajectory_StateAtRandomTime);
+
+// Where a state's time goes: each stage of the sorted batch alone over the same 10^6 samples
+// (inputs precomputed), as the job calls it: time → distance and speed (timeline), distance →
+// parameter (arc-length map), parameter → position (path) and the frame at (s, position,
+// tangent) (frame track).
+struct StageInputs {
+  std::vector<double> times, s, u, speed;
+  std::vector<Vec3> x, t;
+  std::vector<Eigen::Quaterniond> q;
+  StageInputs() {
+    const flightpath::Trajectory& tr = plan().trajectory();
+    times.resize(kPoints);
+    s.resize(kPoints);
+    u.resize(kPoints);
+    speed.resize(kPoints);
+    x.resize(kPoints);
+    t.resize(kPoints);
+    q.assign(kPoints, Eigen::Quaterniond::Identity());
+    std::size_t piece = 0, interval = 0;
+    for (int k = 0; k < kPoints; ++k) {
+      times[k] = tr.start_time() + tr.duration() * k / (kPoints - 1);
+      s[k] = tr.timeline().motion_at(times[k], &piece).s;
+      u[k] = tr.map().parameter_at(s[k], &interval);
+      int segment;
+      double local;
+      tr.path().locate(u[k], &segment, &local);
+      x[k] = tr.path().position_on(segment, local);
+      t[k] = tr.path().tangent_on(segment, local);
+    }
+  }
+};
+StageInputs& inputs() {
+  static StageInputs in;
+  return in;
+}
+
+void BM_Stage_TimelineDistanceAndSpeed(benchmark::State& state) {
+  StageInputs& in = inputs();
+  const flightpath::Timeline& timeline = plan().trajectory().timeline();
+  for (auto _ : state) {
+    std::size_t piece = 0;
+    for (int k = 0; k < kPoints; ++k) {
+      const flightpath::Timeline::Motion m = timeline.motion_at(in.times[k], &piece);
+      in.s[k] = m.s;
+      in.speed[k] = m.speed;
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+BENCHMARK(BM_Stage_TimelineDistanceAndSpeed)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_MapParameters(benchmark::State& state) {
+  StageInputs& in = inputs();
+  const flightpath::ArcLengthMap& map = plan().trajectory().map();
+  for (auto _ : state) {
+    map.parameters_at(in.s, in.u);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+BENCHMARK(BM_Stage_MapParameters)->Unit(benchmark::kMillisecond);
+
+void BM_Stage_FrameTrackOrientations(benchmark::State& state) {
+  StageInputs& in = inputs();
+  const flightpath::FrameTrack& frames = plan().trajectory().frames();
+  for (auto _ : state) {
+    std::size_t node = 0;
+    frames.orientations(in.s, in.x, in.t, &node, in.q);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kPoints);
+}
+BENCHMARK(BM_Stage_FrameTrackOrientations)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
