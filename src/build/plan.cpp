@@ -8,6 +8,7 @@
 #include "detail/parallel.hpp"
 #include "flightpath/build/camera_build.hpp"
 #include "flightpath/build/frames.hpp"
+#include "flightpath/build/limits.hpp"
 #include "flightpath/runtime/arc_length.hpp"
 
 namespace flightpath {
@@ -45,6 +46,9 @@ Result<Plan> build_plan(const Document& doc) {
   if (doc.kind == DocumentKind::kSurface)
     return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
                      "a surface is tessellated, not planned");
+  // The reader checks these too; a document made in code gets the same guarantee of finite
+  // results.
+  if (Result<bool> extents = check_extents(doc); !extents) return extents.error();
   std::shared_ptr<const Path> path;
   if (doc.kind == DocumentKind::kSegments) {
     std::vector<BezierCurve> curves;
@@ -229,9 +233,49 @@ Result<PlanSampler> make_plan_sampler(const Plan& plan, const SamplingOptions& s
   return out;
 }
 
+double PlanSampler::parameter_of(size_t g) const noexcept {
+  const Path& path = plan_->trajectory().path();
+  const size_t seg = g / static_cast<size_t>(per_segment_);
+  return seg >= static_cast<size_t>(path.segment_count())
+             ? path.u_max()
+             : static_cast<double>(seg) +
+                   static_cast<double>(g % static_cast<size_t>(per_segment_)) / per_segment_;
+}
+
+double PlanSampler::distance_of(size_t g) const noexcept {
+  const double length = plan_->trajectory().length();
+  if (g + 1 == count_) return length;
+  if (spacing_) return std::min(static_cast<double>(g) * *spacing_, length);
+  return count_ > 1 ? length * static_cast<double>(g) / static_cast<double>(count_ - 1) : length;
+}
+
+void PlanSampler::fill_positions(size_t first, size_t last, Samples* out) const {
+  const Trajectory& tr = plan_->trajectory();
+  const ArcLengthMap& map = tr.map();
+  const Path& path = tr.path();
+  std::size_t interval = 0;  // The map's search hint, as Trajectory::Cursor keeps it.
+  for (size_t k = 0; k < last - first; ++k) {
+    const size_t g = first + k;
+    // The steps of Trajectory::fill_state (and _at_parameter), so that the bits are the same.
+    double u, s;
+    if (mode_ == SamplingOptions::Mode::kParameter) {
+      u = std::clamp(parameter_of(g), 0.0, path.u_max());
+      s = map.distance_at(u);
+    } else {
+      s = std::clamp(distance_of(g), 0.0, map.length());
+      u = map.parameter_at(s, &interval);
+    }
+    int segment;
+    double t;
+    path.locate(u, &segment, &t);
+    out->u[k] = u;
+    out->s[k] = s;
+    out->position[k] = path.position_on(segment, t);
+  }
+}
+
 void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const {
   const Trajectory& tr = plan_->trajectory();
-  const Path& path = tr.path();
   const double length = tr.length();
   const bool timed = tr.timed(), framed = tr.has_frames();
   const bool still = timed && length == 0.0 && count_ > 1;
@@ -240,26 +284,12 @@ void PlanSampler::fill(size_t first, size_t last, Samples* out, size_t at) const
   for (size_t k = 0; k < last - first; ++k) {
     const size_t g = first + k;
     switch (mode_) {
-      case SamplingOptions::Mode::kParameter: {
-        const size_t seg = g / static_cast<size_t>(per_segment_);
-        const double u =
-            seg >= static_cast<size_t>(path.segment_count())
-                ? path.u_max()
-                : static_cast<double>(seg) +
-                      static_cast<double>(g % static_cast<size_t>(per_segment_)) / per_segment_;
-        tr.fill_state_at_parameter(u, &cursor, &state);
+      case SamplingOptions::Mode::kParameter:
+        tr.fill_state_at_parameter(parameter_of(g), &cursor, &state);
         break;
-      }
-      case SamplingOptions::Mode::kArcLength: {
-        double s;
-        if (spacing_)
-          s = std::min(static_cast<double>(g) * *spacing_, length);
-        else
-          s = count_ > 1 ? length * static_cast<double>(g) / static_cast<double>(count_ - 1)
-                         : length;
-        tr.fill_state(g + 1 == count_ ? length : s, 0.0, false, &cursor, &state);
+      case SamplingOptions::Mode::kArcLength:
+        tr.fill_state(distance_of(g), 0.0, false, &cursor, &state);
         break;
-      }
       case SamplingOptions::Mode::kTime: {
         const double t = g + 1 == count_ ? tr.end_time()
                                          : tr.start_time() + std::min(static_cast<double>(g) / fps_,
@@ -321,6 +351,14 @@ void resize_samples(Samples* out, size_t n, bool timed, bool framed, const Traje
 void PlanSampler::sample(size_t first, size_t last, Samples* out) const {
   last = std::min(last, count_);
   first = std::min(first, last);
+  if (positions_only_) {
+    resize_samples(out, 0, false, false, plan_->trajectory());
+    out->u.resize(last - first);
+    out->s.resize(last - first);
+    out->position.resize(last - first);
+    fill_positions(first, last, out);
+    return;
+  }
   resize_samples(out, last - first, timed(), framed(), plan_->trajectory());
   fill(first, last, out, 0);
 }

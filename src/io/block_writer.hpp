@@ -9,6 +9,7 @@
 #include <string>
 
 #include "flightpath/build/plan.hpp"
+#include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/error.hpp"
 #include "flightpath/runtime/sampling.hpp"
 
@@ -26,6 +27,12 @@ void write_rows(std::ostream& out, std::size_t count, std::size_t block, const F
 /// Appends the text of the samples in `block`, the first being sample `index` of the whole.
 using FormatSamples =
     std::function<void(const Samples& block, std::size_t index, std::string& out)>;
+
+/// Whether `fields` (SampleField bits) ask for no more than u, s and position, which
+/// PlanSampler::positions_only() fills at a fraction of the cost.
+inline bool positions_only(unsigned fields) {
+  return (fields & ~(kFieldU | kFieldS | kFieldPosition)) == 0;
+}
 
 /// write_rows over a sampler's samples: each block is sampled and checked on the worker that
 /// formats it. Errors: kInternal when a sample is not finite (writing stops there).

@@ -1,5 +1,6 @@
 // CSV samples.
 #include <ostream>
+#include <utility>
 
 #include "detail/number_format.hpp"
 #include "flightpath/io/writers.hpp"
@@ -9,53 +10,84 @@ namespace flightpath {
 
 namespace {
 
-std::string csv_header(bool timed, bool framed, bool aimed, bool fov, bool focus) {
-  std::string header = "u,s";
-  if (timed) header += ",time,speed,acceleration,lateral_accel,jerk";
-  header += ",x,y,z,tx,ty,tz,curvature";
-  if (framed) header += ",qx,qy,qz,qw";
-  if (aimed) header += ",aim_x,aim_y,aim_z";
-  if (fov) header += ",fov";
-  if (focus) header += ",focus_distance";
+// The columns of each field, in the order the rows hold them.
+std::string csv_header(unsigned fields) {
+  static constexpr std::pair<unsigned, const char*> kColumns[] = {
+      {kFieldU, "u"},
+      {kFieldS, "s"},
+      {kFieldTime, "time"},
+      {kFieldSpeed, "speed"},
+      {kFieldAcceleration, "acceleration"},
+      {kFieldLateralAccel, "lateral_accel"},
+      {kFieldJerk, "jerk"},
+      {kFieldPosition, "x,y,z"},
+      {kFieldTangent, "tx,ty,tz"},
+      {kFieldCurvature, "curvature"},
+      {kFieldOrientation, "qx,qy,qz,qw"},
+      {kFieldAim, "aim_x,aim_y,aim_z"},
+      {kFieldFov, "fov"},
+      {kFieldFocusDistance, "focus_distance"},
+  };
+  std::string header;
+  for (const auto& [field, names] : kColumns)
+    if (fields & field) {
+      if (!header.empty()) header += ',';
+      header += names;
+    }
   header += '\n';
   return header;
 }
 
-// Rows [first, last) of `samples`.
-void format_rows(const Samples& samples, std::size_t first, std::size_t last, int precision,
-                 std::string& s) {
-  const bool timed = !samples.time.empty(), framed = !samples.orientation.empty();
+// The fields the samples carry. A timed CSV always has the lateral acceleration and jerk
+// columns (zero when the samples lack them), so that timed files share one header.
+unsigned fields_of(const Samples& samples) {
+  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
+  if (!samples.time.empty())
+    fields |= kFieldTime | kFieldSpeed | kFieldAcceleration | kFieldLateralAccel | kFieldJerk;
+  if (!samples.orientation.empty()) fields |= kFieldOrientation;
+  if (!samples.aim.empty()) fields |= kFieldAim;
+  if (!samples.fov.empty()) fields |= kFieldFov;
+  if (!samples.focus_distance.empty()) fields |= kFieldFocusDistance;
+  return fields;
+}
+
+// Rows [first, last) of `samples`, with the columns of `fields` (each one the samples carry).
+void format_rows(const Samples& samples, std::size_t first, std::size_t last, unsigned fields,
+                 int precision, std::string& s) {
   char row[32 * kMaxNumberChars + 64];  // One row in a stack buffer, appended once.
   for (size_t k = first; k < last; ++k) {
-    char* p = put_number(row, samples.u[k], precision);
+    char* p = row;
+    // Every number is written after a comma; the row's first one is taken out at the end.
     const auto num = [&](double v) {
       *p++ = ',';
       p = put_number(p, v, precision);
     };
-    num(samples.s[k]);
-    if (timed) {
-      num(samples.time[k]);
-      num(samples.speed[k]);
-      num(samples.acceleration[k]);
+    const auto vec = [&](const Vec3& v) {
+      for (int i = 0; i < 3; ++i) num(v[i]);
+    };
+    if (fields & kFieldU) num(samples.u[k]);
+    if (fields & kFieldS) num(samples.s[k]);
+    if (fields & kFieldTime) num(samples.time[k]);
+    if (fields & kFieldSpeed) num(samples.speed[k]);
+    if (fields & kFieldAcceleration) num(samples.acceleration[k]);
+    if (fields & kFieldLateralAccel)
       num(k < samples.lateral_accel.size() ? samples.lateral_accel[k] : 0.0);
-      num(k < samples.jerk.size() ? samples.jerk[k] : 0.0);
-    }
-    for (int i = 0; i < 3; ++i) num(samples.position[k][i]);
-    for (int i = 0; i < 3; ++i) num(samples.tangent[k][i]);
-    num(samples.curvature[k]);
-    if (framed) {
+    if (fields & kFieldJerk) num(k < samples.jerk.size() ? samples.jerk[k] : 0.0);
+    if (fields & kFieldPosition) vec(samples.position[k]);
+    if (fields & kFieldTangent) vec(samples.tangent[k]);
+    if (fields & kFieldCurvature) num(samples.curvature[k]);
+    if (fields & kFieldOrientation) {
       const auto& q = samples.orientation[k];
       num(q.x());
       num(q.y());
       num(q.z());
       num(q.w());
     }
-    if (k < samples.aim.size())
-      for (int i = 0; i < 3; ++i) num(samples.aim[k][i]);
-    if (k < samples.fov.size()) num(samples.fov[k]);
-    if (k < samples.focus_distance.size()) num(samples.focus_distance[k]);
+    if (fields & kFieldAim) vec(samples.aim[k]);
+    if (fields & kFieldFov) num(samples.fov[k]);
+    if (fields & kFieldFocusDistance) num(samples.focus_distance[k]);
     *p++ = '\n';
-    s.append(row, static_cast<size_t>(p - row));
+    s.append(row + 1, static_cast<size_t>(p - row - 1));
   }
 }
 
@@ -64,22 +96,23 @@ constexpr std::size_t kRowsPerBlock = 4096;
 }  // namespace
 
 void write_plan_csv(const Samples& samples, const WriteOptions& options, std::ostream& out) {
-  out << csv_header(!samples.time.empty(), !samples.orientation.empty(), !samples.aim.empty(),
-                    !samples.fov.empty(), !samples.focus_distance.empty());
+  const unsigned fields = options.fields & fields_of(samples);
+  out << csv_header(fields);
   detail::write_rows(out, samples.size(), kRowsPerBlock,
                      [&](size_t first, size_t last, std::string& s) {
-                       format_rows(samples, first, last, options.precision, s);
+                       format_rows(samples, first, last, fields, options.precision, s);
                      });
 }
 
 Result<bool> write_plan_csv(const PlanSampler& sampler, const WriteOptions& options,
                             std::ostream& out) {
-  out << csv_header(sampler.timed(), sampler.framed(), sampler.aimed(), sampler.has_fov(),
-                    sampler.has_focus());
-  return detail::write_sampled_rows(out, sampler, kRowsPerBlock,
-                                    [&](const Samples& block, size_t, std::string& s) {
-                                      format_rows(block, 0, block.size(), options.precision, s);
-                                    });
+  const unsigned fields = options.fields & sample_fields_of(sampler);
+  out << csv_header(fields);
+  return detail::write_sampled_rows(
+      out, detail::positions_only(fields) ? sampler.positions_only() : sampler, kRowsPerBlock,
+      [&](const Samples& block, size_t, std::string& s) {
+        format_rows(block, 0, block.size(), fields, options.precision, s);
+      });
 }
 
 }  // namespace flightpath

@@ -453,6 +453,7 @@ Result<Document> read_document(std::string_view text, std::string_view source_na
     const bool ok = reader.read(root, document_node(), Place{});
     work->checked = reader.checked();
     if (!ok) return reader.error();
+    doc.bare = root.is_array();
     return doc;
   } catch (const std::bad_alloc&) {
     return Error{ErrorCode::kLimitExceeded, std::string(source_name),

@@ -1,5 +1,6 @@
 // The JSON output document, written straight to the stream in chunks (no document tree).
 #include <cmath>
+#include <cstring>
 #include <ostream>
 
 #include "detail/number_format.hpp"
@@ -51,10 +52,24 @@ class ChunkedWriter {
   std::string buf_;
 };
 
+// The fields the samples carry.
+unsigned fields_of(const Samples& samples) {
+  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
+  if (!samples.time.empty()) fields |= kFieldTime | kFieldSpeed | kFieldAcceleration;
+  if (!samples.lateral_accel.empty()) fields |= kFieldLateralAccel;
+  if (!samples.jerk.empty()) fields |= kFieldJerk;
+  if (!samples.orientation.empty()) fields |= kFieldOrientation;
+  if (!samples.aim.empty()) fields |= kFieldAim;
+  if (!samples.fov.empty()) fields |= kFieldFov;
+  if (!samples.focus_distance.empty()) fields |= kFieldFocusDistance;
+  return fields;
+}
+
 // One row at a time into a stack buffer (at most 24 numbers and 250 characters of names).
-// Rows [first, last) of `samples`; `index` is the first row's place in the whole array.
-void format_samples(const Samples& samples, size_t first, size_t last, int precision,
-                    std::string& buf, size_t index) {
+// Rows [first, last) of `samples`, with the fields in `fields` (each one the samples carry);
+// `index` is the first row's place in the whole array.
+void format_samples(const Samples& samples, size_t first, size_t last, unsigned fields,
+                    int precision, std::string& buf, size_t index) {
   char row[32 * kMaxNumberChars + 384];
   const auto vec = [precision](char* p, const Vec3& v) {
     *p++ = '[';
@@ -69,31 +84,23 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
   for (size_t k = first; k < last; ++k) {
     char* p = row;
     if (k - first + index) *p++ = ',';
-    p = put(p, "\n{\"u\":");
-    p = put_number(p, samples.u[k], precision);
-    p = put(p, ",\"s\":");
-    p = put_number(p, samples.s[k], precision);
-    if (k < samples.time.size()) {
-      p = put(p, ",\"time\":");
-      p = put_number(p, samples.time[k], precision);
-      p = put(p, ",\"speed\":");
-      p = put_number(p, samples.speed[k], precision);
-      p = put(p, ",\"acceleration\":");
-      p = put_number(p, samples.acceleration[k], precision);
-      if (k < samples.lateral_accel.size()) {
-        p = put(p, ",\"lateral_accel\":");
-        p = put_number(p, samples.lateral_accel[k], precision);
-      }
-      if (k < samples.jerk.size()) {
-        p = put(p, ",\"jerk\":");
-        p = put_number(p, samples.jerk[k], precision);
-      }
-    }
-    p = vec(put(p, ",\"position\":"), samples.position[k]);
-    p = vec(put(p, ",\"tangent\":"), samples.tangent[k]);
-    p = put(p, ",\"curvature\":");
-    p = put_number(p, samples.curvature[k], precision);
-    if (k < samples.orientation.size()) {
+    p = put(p, "\n{");
+    // Every field is written after a comma; the first one's is taken out at the end.
+    char* const open = p;
+    if (fields & kFieldU) p = put_number(put(p, ",\"u\":"), samples.u[k], precision);
+    if (fields & kFieldS) p = put_number(put(p, ",\"s\":"), samples.s[k], precision);
+    if (fields & kFieldTime) p = put_number(put(p, ",\"time\":"), samples.time[k], precision);
+    if (fields & kFieldSpeed) p = put_number(put(p, ",\"speed\":"), samples.speed[k], precision);
+    if (fields & kFieldAcceleration)
+      p = put_number(put(p, ",\"acceleration\":"), samples.acceleration[k], precision);
+    if (fields & kFieldLateralAccel)
+      p = put_number(put(p, ",\"lateral_accel\":"), samples.lateral_accel[k], precision);
+    if (fields & kFieldJerk) p = put_number(put(p, ",\"jerk\":"), samples.jerk[k], precision);
+    if (fields & kFieldPosition) p = vec(put(p, ",\"position\":"), samples.position[k]);
+    if (fields & kFieldTangent) p = vec(put(p, ",\"tangent\":"), samples.tangent[k]);
+    if (fields & kFieldCurvature)
+      p = put_number(put(p, ",\"curvature\":"), samples.curvature[k], precision);
+    if (fields & kFieldOrientation) {
       const Eigen::Quaterniond& q = samples.orientation[k];
       p = put(p, ",\"orientation\":[");
       p = put_number(p, q.x(), precision);
@@ -105,10 +112,14 @@ void format_samples(const Samples& samples, size_t first, size_t last, int preci
       p = put_number(p, q.w(), precision);
       *p++ = ']';
     }
-    if (k < samples.aim.size()) p = vec(put(p, ",\"aim\":"), samples.aim[k]);
-    if (k < samples.fov.size()) p = put_number(put(p, ",\"fov\":"), samples.fov[k], precision);
-    if (k < samples.focus_distance.size())
+    if (fields & kFieldAim) p = vec(put(p, ",\"aim\":"), samples.aim[k]);
+    if (fields & kFieldFov) p = put_number(put(p, ",\"fov\":"), samples.fov[k], precision);
+    if (fields & kFieldFocusDistance)
       p = put_number(put(p, ",\"focus_distance\":"), samples.focus_distance[k], precision);
+    if (p > open) {
+      std::memmove(open, open + 1, static_cast<size_t>(p - open - 1));
+      --p;
+    }
     *p++ = '}';
     buf.append(row, static_cast<size_t>(p - row));
   }
@@ -152,9 +163,10 @@ void write_header(const Plan& plan, const WriteOptions& options, std::ostream& o
 void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
                      std::ostream& out) {
   write_header(plan, options, out);
+  const unsigned fields = options.fields & fields_of(samples);
   detail::write_rows(out, samples.size(), kRowsPerBlock,
                      [&](size_t first, size_t last, std::string& buf) {
-                       format_samples(samples, first, last, options.precision, buf, first);
+                       format_samples(samples, first, last, fields, options.precision, buf, first);
                      });
   out << "]}\n";
 }
@@ -167,9 +179,11 @@ Result<bool> write_plan_json(const Plan& plan, const PlanSampler& sampler,
     for (const Vec3& p : plan.path().segment(i).control_points()) finite = finite && p.allFinite();
   if (!finite) return Error{ErrorCode::kInternal, "", "the path has a non-finite point (a bug)"};
   write_header(plan, options, out);
+  const unsigned fields = options.fields & sample_fields_of(sampler);
   Result<bool> rows = detail::write_sampled_rows(
-      out, sampler, kRowsPerBlock, [&](const Samples& block, size_t index, std::string& buf) {
-        format_samples(block, 0, block.size(), options.precision, buf, index);
+      out, detail::positions_only(fields) ? sampler.positions_only() : sampler, kRowsPerBlock,
+      [&](const Samples& block, size_t index, std::string& buf) {
+        format_samples(block, 0, block.size(), fields, options.precision, buf, index);
       });
   if (rows) out << "]}\n";
   return rows;

@@ -6,9 +6,12 @@ namespace flightpath {
 std::string json_pointer(const Location& location, const Document& document) {
   switch (location.kind) {
     case Location::Kind::kKey:
+      // A bare array's keys are their positions.
+      if (document.bare) return "/" + std::to_string(location.index);
       return "/keyframes/" + std::to_string(location.index) +
              (location.name.empty() ? "" : "/" + location.name);
     case Location::Kind::kSegment:
+      if (document.bare) return "/" + std::to_string(location.index);
       return (document.kind == DocumentKind::kSegments ? "/segments/" : "/keyframes/") +
              std::to_string(location.index);
     case Location::Kind::kOption: {

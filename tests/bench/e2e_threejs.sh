@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end: the same 10^4 keyframes, centripetal Catmull–Rom, 10^6 equal-arc-length samples
 # written as JSON, by flightpath and by three.js (CatmullRomCurve3 centripetal, getSpacedPoints)
-# in one run; wall time and peak memory of both (median of REPEAT alternating runs), their ratio,
+# in one run (flightpath twice: every field, and `--fields u,position`, what three.js writes); wall time and peak memory of both (median of REPEAT alternating runs), their ratio,
 # and both tools' spacing error against an independent Gauss–Kronrod reference; then three.js
 # with arcLengthDivisions raised, and the divisions, time and memory it would need to match us.
 # Usage: tests/bench/e2e_threejs.sh [BUILD_DIR]   (needs tests/node: npm ci)
@@ -41,33 +41,43 @@ measure() {  # appends "seconds peak_MiB" to the file $1 for the command that fo
 }
 median() { sort -n -k1,1 "$1" | awk '{a[NR]=$0} END {print a[int((NR+1)/2)]}'; }
 fp=("$build/flightpath" plan "$tmp/keys.json" --samples "$n" -o "$tmp/fp.json")
+fp_same=("$build/flightpath" plan "$tmp/keys.json" --samples "$n" --fields u,position
+  -o "$tmp/fp_same.json")
 th=(node tests/node/threejs_spaced.mjs "$tmp/keys.json" "$n")
 for ((r = 0; r < repeat; r++)); do  # Alternating, so that both see the same machine.
   measure "$tmp/fp.log" "${fp[@]}"
+  measure "$tmp/fp_same.log" "${fp_same[@]}"
   measure "$tmp/stream.log" "${th[@]}" "$tmp/three.json" default stream
   measure "$tmp/array.log" "${th[@]}" "$tmp/three_array.json" default array
 done
 read -r fp_s fp_mb < <(median "$tmp/fp.log")
+read -r fs_s fs_mb < <(median "$tmp/fp_same.log")
 read -r st_s st_mb < <(median "$tmp/stream.log")
 read -r ar_s ar_mb < <(median "$tmp/array.log")
 ref="$build/tests/bench/spacing_reference"
 fp_err=$("$ref" "$tmp/keys.json" "$tmp/fp.json")
+fs_err=$("$ref" "$tmp/keys.json" "$tmp/fp_same.json")
 th_err=$("$ref" "$tmp/keys.json" "$tmp/three.json")
 ar_err=$("$ref" "$tmp/keys.json" "$tmp/three_array.json")
 mb() { echo $(($(stat -c %s "$1") / 1000000)); }
 echo "path $kind, keyframes $keys, samples $n, median of $repeat runs"
 printf "%-36s %9s %9s %12s %10s\n" tool seconds peak_MiB spacing_err output_MB
 printf "%-36s %9s %9s %12s %10s\n" flightpath "$fp_s" "$fp_mb" "$fp_err" "$(mb "$tmp/fp.json")"
+printf "%-36s %9s %9s %12s %10s\n" "flightpath --fields u,position" "$fs_s" "$fs_mb" "$fs_err" \
+  "$(mb "$tmp/fp_same.json")"
 printf "%-36s %9s %9s %12s %10s\n" "three.js streamed (divisions 200)" "$st_s" "$st_mb" "$th_err" \
   "$(mb "$tmp/three.json")"
 printf "%-36s %9s %9s %12s %10s\n" "three.js getSpacedPoints array" "$ar_s" "$ar_mb" "$ar_err" \
   "$(mb "$tmp/three_array.json")"
-awk -v a="$st_s" -v g="$ar_s" -v b="$fp_s" -v c="$th_err" -v d="$fp_err" 'BEGIN {
+awk -v a="$st_s" -v g="$ar_s" -v b="$fp_s" -v f="$fs_s" -v c="$th_err" -v d="$fp_err" 'BEGIN {
   printf "ratio: flightpath %.1fx faster than three.js streamed (%.1fx than its array), %.3gx more accurate\n",
-    a/b, g/b, c/d}'
+    a/b, g/b, c/d
+  printf "ratio, the same fields (u, position): %.1fx faster than three.js streamed (%.1fx than its array)\n",
+    a/f, g/f}'
 if [[ ${CHECK:-0} == 1 ]]; then
-  awk -v ours="$fp_err" -v theirs="$th_err" 'BEGIN {exit !(ours < 1e-9 && ours < theirs)}' ||
-    { echo "FAILED: spacing error $fp_err (three.js $th_err)"; exit 1; }
+  awk -v ours="$fp_err" -v same="$fs_err" -v theirs="$th_err" \
+    'BEGIN {exit !(ours < 1e-9 && ours < theirs && same == ours)}' ||
+    { echo "FAILED: spacing error $fp_err, $fs_err with --fields (three.js $th_err)"; exit 1; }
 fi
 : > "$tmp/div.log"
 for div in ${DIVISIONS:-2000 20000 200000 2000000 20000000}; do

@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "flightpath/io/document.hpp"
 #include "flightpath/io/writers.hpp"
@@ -213,6 +214,79 @@ TEST(PlanSampler, StreamedWritersGiveTheBytesOfTheMaterializedOnes) {
   ASSERT_TRUE(write_plan_csv(sampler, WriteOptions{9}, streamed_csv));
   write_plan_csv(samples, WriteOptions{9}, materialized_csv);
   EXPECT_EQ(streamed_csv.str(), materialized_csv.str());
+}
+
+TEST(BuildPlan, ADocumentMadeInCodeIsHeldToTheReadersExtents) {
+  Document doc = random_walk();
+  doc.keyframes[3].position.y() = 2e15;  // Beyond the documented ±1e15.
+  Result<Plan> r = build_plan(doc);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidInput);
+  EXPECT_EQ(r.error().location.to_string(), "key 3 position");
+  doc = random_walk();
+  doc.timing.max_accel = 1e-300;
+  r = build_plan(doc);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().location.to_string(), "option timing.max_accel");
+  EXPECT_TRUE(build_plan(random_walk()));
+}
+
+TEST(PlanSampler, PositionsOnlyGiveTheSameBitsWithoutTheRest) {
+  Document doc = load_example("camera_timed.json");  // Timed and framed: all of fill's work.
+  SamplingOptions by_count, by_spacing, by_parameter, by_time;
+  by_count.mode = by_spacing.mode = SamplingOptions::Mode::kArcLength;
+  by_count.count = 5'001;
+  by_spacing.spacing = 0.0137;
+  by_parameter.per_segment = 333;
+  by_time.mode = SamplingOptions::Mode::kTime;
+  by_time.fps = 240;
+  const Plan plan = build_plan(doc).value();
+  for (const SamplingOptions& sampling : {by_count, by_spacing, by_parameter, by_time}) {
+    const PlanSampler full = make_plan_sampler(plan, sampling, 1'000'000).value();
+    const PlanSampler lean = full.positions_only();
+    Samples a, b;
+    // Ranges that start mid-way, as the workers ask for them.
+    for (const auto& [first, last] :
+         {std::pair<size_t, size_t>{0, full.size()}, {full.size() / 3, full.size() - 7}}) {
+      full.sample(first, last, &a);
+      lean.sample(first, last, &b);
+      ASSERT_EQ(a.size(), b.size());
+      for (size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a.u[k], b.u[k]) << k;
+        ASSERT_EQ(a.s[k], b.s[k]) << k;
+        ASSERT_EQ(a.position[k], b.position[k]) << k;
+      }
+      if (sampling.mode == SamplingOptions::Mode::kTime) {  // Still every field.
+        EXPECT_EQ(b.orientation.size(), b.size());
+        EXPECT_EQ(b.time.size(), b.size());
+      } else {
+        EXPECT_TRUE(b.tangent.empty() && b.curvature.empty() && b.time.empty() &&
+                    b.orientation.empty() && b.speed.empty());
+      }
+    }
+  }
+  // Through the writers: the u and position fields written alone are those of the full rows.
+  const PlanSampler sampler = make_plan_sampler(plan, by_count, 1'000'000).value();
+  std::ostringstream lean_csv, full_csv;
+  WriteOptions lean_fields;
+  lean_fields.fields = kFieldU | kFieldPosition;
+  ASSERT_TRUE(write_plan_csv(sampler, lean_fields, lean_csv));
+  ASSERT_TRUE(write_plan_csv(sampler, WriteOptions{}, full_csv));
+  std::istringstream lean_lines(lean_csv.str()), full_lines(full_csv.str());
+  std::string lean_line, full_line;
+  std::getline(lean_lines, lean_line);
+  EXPECT_EQ(lean_line, "u,x,y,z");
+  std::getline(full_lines, full_line);
+  size_t rows = 0;
+  while (std::getline(lean_lines, lean_line) && std::getline(full_lines, full_line)) {
+    std::vector<std::string> f;
+    std::istringstream cells(full_line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 10u);
+    ASSERT_EQ(lean_line, f[0] + "," + f[7] + "," + f[8] + "," + f[9]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, sampler.size());
 }
 
 TEST(PlanSampler, ANonFiniteSampleStopsTheStreamWithAnInternalError) {

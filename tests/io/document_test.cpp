@@ -1,6 +1,8 @@
 // The reader: every accepted form and every error, with its exact pointer and message.
 #include "flightpath/io/document.hpp"
 
+#include "flightpath/build/limits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -103,6 +105,22 @@ TEST(Document, AcceptsABareArrayOfPositionsAndAStrategyString) {
   Result<Document> s = read_document(R"({"keyframes": [[0,0,0]], "tangents": "naive"})", "x");
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s.value().tangents.strategy, TangentStrategy::kNaive);
+}
+
+TEST(Document, ABareArraysBuilderErrorsPointAtTheArraysElements) {
+  Result<Document> bare = read_document("[[0,0,0],[1,0,0],[2,1e16,0]]", "x");
+  ASSERT_TRUE(bare.ok());
+  EXPECT_TRUE(bare.value().bare);
+  Result<bool> r = check_extents(bare.value());
+  ASSERT_FALSE(r);
+  EXPECT_EQ(locate(r.error(), bare.value()).where, "/2");
+  // The same keys in an object keep the object's pointers.
+  Result<Document> wrapped = read_document(R"({"keyframes": [[0,0,0],[1,0,0],[2,1e16,0]]})", "x");
+  ASSERT_TRUE(wrapped.ok());
+  EXPECT_FALSE(wrapped.value().bare);
+  r = check_extents(wrapped.value());
+  ASSERT_FALSE(r);
+  EXPECT_EQ(locate(r.error(), wrapped.value()).where, "/keyframes/2/position");
 }
 
 TEST(Document, ReadsSegmentsOfAnyDegree) {

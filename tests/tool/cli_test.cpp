@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -408,6 +409,74 @@ TEST(Cli, JsonCsvAndGltfCarryTheSameSamples) {
     EXPECT_NEAR(read(translations, i, 1, 3), smp["position"][2].get<double>(), 1e-5);
     EXPECT_NEAR(read(translations, i, 2, 3), -smp["position"][1].get<double>(), 1e-5);
   }
+}
+
+TEST(Cli, FieldsChooseWhatTheJsonAndCsvSamplesCarry) {
+  const std::string ex = example("camera_timed.json");
+  const auto full = nlohmann::json::parse(run({"plan", ex}).out);
+  const CliRun chosen = run({"plan", ex, "--fields", "orientation,u,time,position"});
+  ASSERT_EQ(chosen.code, 0) << chosen.err;
+  const auto doc = nlohmann::json::parse(chosen.out);
+  ASSERT_EQ(doc["samples"].size(), full["samples"].size());
+  for (size_t k = 0; k < doc["samples"].size(); ++k) {
+    const auto& smp = doc["samples"][k];
+    // Each value as the full output has it.
+    ASSERT_EQ(smp.size(), 4u);
+    for (const char* key : {"u", "time", "position", "orientation"})
+      EXPECT_EQ(smp[key], full["samples"][k][key]) << key << " at " << k;
+  }
+  // The writers' order, whatever the list's (nlohmann sorts keys, so check the text itself).
+  EXPECT_NE(chosen.out.find("{\"u\":0,\"time\":"), std::string::npos);
+  EXPECT_EQ(doc["keyframes"], full["keyframes"]);
+
+  const CliRun csv = run({"plan", ex, "--format", "csv", "--fields", "position,s"});
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  const CliRun full_csv = run({"plan", ex, "--format", "csv"});
+  std::istringstream lines(csv.out), full_lines(full_csv.out);
+  std::string header, line, full_line;
+  std::getline(lines, header);
+  std::getline(full_lines, full_line);
+  EXPECT_EQ(header, "s,x,y,z");
+  size_t rows = 0;
+  for (; std::getline(lines, line) && std::getline(full_lines, full_line); ++rows) {
+    std::vector<std::string> v, w;
+    std::istringstream a(line), b(full_line);
+    for (std::string f; std::getline(a, f, ',');) v.push_back(f);
+    for (std::string f; std::getline(b, f, ',');) w.push_back(f);
+    ASSERT_EQ(v.size(), 4u);
+    EXPECT_EQ(v, (std::vector<std::string>{w[1], w[7], w[8], w[9]}));
+  }
+  EXPECT_EQ(rows, full["samples"].size());
+
+  // Without --fields, every field (the byte-for-byte output of before the option).
+  const CliRun all = run({"plan", ex, "--fields",
+                          "u,s,time,speed,acceleration,lateral_accel,jerk,position,tangent,"
+                          "curvature,orientation"});
+  EXPECT_EQ(all.out, run({"plan", ex}).out);
+}
+
+TEST(Cli, FieldsErrorsNameTheFieldAndExitThree) {
+  const std::string ex = example("seed_piecewise_2.json");
+  const auto fails = [&](std::vector<std::string> args, const std::string& message) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(r.err.find("flightpath: error: --fields: "), 0u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  };
+  fails({"plan", ex, "--fields", "u,postion"},
+        "unknown sample field \"postion\" (did you mean "
+        "\"position\"?)");
+  fails({"plan", ex, "--fields", "u,,s"}, "separated by commas");
+  fails({"plan", ex, "--fields", ""}, "separated by commas");
+  fails({"plan", ex, "--fields", "u,u"}, "\"u\" is repeated");
+  fails({"plan", ex, "--fields", "time"}, "do not carry time (the motion's fields need a timed");
+  fails({"plan", ex, "--fields", "orientation,fov"}, "do not carry orientation,fov");
+  fails({"plan", ex, "--fields", "u", "--format", "gltf"}, "not of gltf");
+  fails({"plan", example("show/show.json"), "--fields", "u"}, "a fleet's are fixed");
+  fails({"plan", ex, "--fields", std::string(5000, 'x')}, "\"xxxxxxxx");
+  EXPECT_LT(run({"plan", ex, "--fields", std::string(5000, 'x')}).err.size(), 400u);
 }
 
 TEST(Cli, SvgPreviewIsWellFormedWithTheExpectedElements) {

@@ -208,7 +208,8 @@ struct Common {
   std::optional<double> fps;
   bool report = false;
   std::vector<std::string> points;
-  std::string split;  // plan on a fleet: one CSV per path into this folder.
+  std::string split;                  // plan on a fleet: one CSV per path into this folder.
+  std::optional<std::string> fields;  // plan: the sample fields of JSON and CSV output.
 };
 
 // Applies the command-line overrides to a document.
@@ -463,11 +464,25 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       is_trajectory_asset(Span<const unsigned char>(
           reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
       is_baked_document(text.value());
-  if (!asset && looks_like_fleet(text.value()))
+  unsigned fields = kAllSampleFields;
+  if (c.fields) {
+    Result<unsigned> parsed = parse_sample_fields(*c.fields);
+    if (!parsed)
+      return report(err, Error{ErrorCode::kInvalidInput, "--fields", parsed.error().message});
+    if (c.format != "json" && c.format != "csv")
+      return report(err, Error{ErrorCode::kInvalidInput, "--fields",
+                               "chooses the fields of json and csv samples, not of " + c.format});
+    fields = parsed.value();
+  }
+  if (!asset && looks_like_fleet(text.value())) {
+    if (c.fields)
+      return report(err, Error{ErrorCode::kInvalidInput, "--fields",
+                               "chooses the fields of single paths; a fleet's are fixed"});
     return run_plan_fleet(
         text.value(), c.format, c.precision, c.split,
         [&c](Document* d) { return apply_overrides(c, d); },
         fleet_io(c.input, c.output, in, out, c.max_input_bytes), err);
+  }
   if (!c.split.empty())
     return report(err, Error{ErrorCode::kInvalidInput, "--split",
                              "one CSV per path is written for fleet documents only"});
@@ -532,7 +547,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     });
     return written ? kExitOk : fail(written.error());
   }
-  const WriteOptions options{c.precision};
+  const WriteOptions options{c.precision, fields};
   // JSON and CSV stream: samples are made and written block by block.
   if (c.format == "json" || c.format == "csv") {
     ArcLengthReport rep;
@@ -543,6 +558,13 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
       print_report(err, rep);
     if (!sampler) return fail(sampler.error());
+    if (const unsigned missing = fields & ~sample_fields_of(sampler.value()); c.fields && missing)
+      return fail(Error{ErrorCode::kInvalidInput, "--fields",
+                        "these samples do not carry " + sample_field_names(missing) +
+                            (missing & (kFieldTime | kFieldSpeed | kFieldAcceleration |
+                                        kFieldLateralAccel | kFieldJerk)
+                                 ? " (the motion's fields need a timed path)"
+                                 : "")});
     writing("writing " + std::to_string(sampler.value().size()) + " samples",
             large_path || sampler.value().size() >= kLargeSamples);
     Result<bool> written = write_output_checked(c.output, out, [&](std::ostream& os) {
@@ -893,6 +915,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       ->check(kFinitePositive);
   plan->add_option("--split", plan_opts.split,
                    "fleet documents: one CSV per path (time_ms,x,y,z) into this folder");
+  plan->add_option("--fields", plan_opts.fields,
+                   "json and csv: the sample fields written, comma-separated (e.g. u,position)");
   plan->add_flag("--report", plan_opts.report,
                  "print the arc-length solver report on standard error");
   plan->footer("Example: flightpath plan examples/seed_piecewise_2.json -o path.json");

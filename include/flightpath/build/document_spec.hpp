@@ -60,7 +60,8 @@ enum class DocumentKind { kKeyframes, kSegments, kSurface };
 /// A parsed, validated input document.
 struct Document {
   DocumentKind kind = DocumentKind::kKeyframes;
-  std::vector<Keyframe> keyframes;          ///< kKeyframes: at least one.
+  std::vector<Keyframe> keyframes;  ///< kKeyframes: at least one.
+  bool bare = false;                ///< Written as a bare array of positions: key i's place is /i.
   std::vector<std::vector<Vec3>> segments;  ///< kSegments: control points per segment.
   bool closed = false;
   TangentOptions tangents;

@@ -107,6 +107,14 @@ class PlanSampler {
   void sample(std::size_t first, std::size_t last, Samples* out) const;
   /// The arc-length map of the plan.
   const ArcLengthMap* map() const noexcept { return &plan_->trajectory().map(); }
+  /// The same sampler filling only u, s and position (the other arrays left empty, the three
+  /// with the same bits), for writers asked for no more: no tangent, curvature, motion or
+  /// frame is evaluated. Time sampling still fills every field (its s comes from the motion).
+  PlanSampler positions_only() const noexcept {
+    PlanSampler p = *this;
+    p.positions_only_ = mode_ != SamplingOptions::Mode::kTime;
+    return p;
+  }
 
  private:
   friend Result<PlanSampler> make_plan_sampler(const Plan&, const SamplingOptions&, long long,
@@ -115,12 +123,18 @@ class PlanSampler {
                                      ArcLengthReport*);
   // Writes samples [first, last) at out[at..] (arrays already sized).
   void fill(std::size_t first, std::size_t last, Samples* out, std::size_t at) const;
+  // The same for u, s and position alone (arc-length and parameter sampling).
+  void fill_positions(std::size_t first, std::size_t last, Samples* out) const;
+  // Sample g's parameter (parameter sampling) or arc length (arc-length sampling).
+  double parameter_of(std::size_t g) const noexcept;
+  double distance_of(std::size_t g) const noexcept;
   const Plan* plan_ = nullptr;
   SamplingOptions::Mode mode_ = SamplingOptions::Mode::kParameter;
   std::size_t count_ = 0;
   int per_segment_ = 1;
   std::optional<double> spacing_;
   double fps_ = 30.0;
+  bool positions_only_ = false;
 };
 
 /// Validates the sampling request against `max_samples` (kLimitExceeded beyond it; kInvalidInput

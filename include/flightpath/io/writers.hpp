@@ -3,6 +3,8 @@
 #pragma once
 
 #include <iosfwd>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "flightpath/build/plan.hpp"
@@ -12,9 +14,42 @@
 
 namespace flightpath {
 
+/// A field of the JSON and CSV samples, as a bit of WriteOptions::fields (README "Output").
+enum SampleField : unsigned {
+  kFieldU = 1u << 0,
+  kFieldS = 1u << 1,
+  kFieldTime = 1u << 2,
+  kFieldSpeed = 1u << 3,
+  kFieldAcceleration = 1u << 4,
+  kFieldLateralAccel = 1u << 5,
+  kFieldJerk = 1u << 6,
+  kFieldPosition = 1u << 7,
+  kFieldTangent = 1u << 8,
+  kFieldCurvature = 1u << 9,
+  kFieldOrientation = 1u << 10,
+  kFieldAim = 1u << 11,
+  kFieldFov = 1u << 12,
+  kFieldFocusDistance = 1u << 13,
+};
+constexpr unsigned kAllSampleFields = (1u << 14) - 1;
+
 struct WriteOptions {
   int precision = 0;  ///< Significant digits; 0 writes the shortest round-trip form.
+  /// The sample fields written, of those the samples carry; the default writes them all.
+  unsigned fields = kAllSampleFields;
 };
+
+/// A comma-separated list of sample field names as the JSON samples spell them
+/// ("u,position"); the CSV writes `position` as x, y, z and so on. Errors: kInvalidInput naming
+/// an unknown or repeated name (with a suggestion), or an empty list.
+Result<unsigned> parse_sample_fields(std::string_view list);
+
+/// The name of each field in `fields`, comma-separated, in the order the writers write them.
+std::string sample_field_names(unsigned fields);
+
+/// The fields a sampler's samples carry: u, s, position, tangent and curvature always; the
+/// motion's with a timed path; orientation with frames; the camera's when its rig sets them.
+unsigned sample_fields_of(const PlanSampler& sampler);
 
 /// The output document {"flightpath": 1, ...} (README "Output"). Samples are
 /// streamed in chunks; no document tree is held in memory.

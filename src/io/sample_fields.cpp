@@ -1,0 +1,107 @@
+// The names of the sample fields (the JSON samples' keys), for choosing which are written.
+#include <array>
+#include <string>
+
+#include "flightpath/io/writers.hpp"
+#include "io/document_detail.hpp"
+
+namespace flightpath {
+namespace {
+
+struct FieldName {
+  SampleField field;
+  const char* name;
+};
+
+// In the order the writers write them.
+constexpr std::array<FieldName, 14> kFieldNames{{
+    {kFieldU, "u"},
+    {kFieldS, "s"},
+    {kFieldTime, "time"},
+    {kFieldSpeed, "speed"},
+    {kFieldAcceleration, "acceleration"},
+    {kFieldLateralAccel, "lateral_accel"},
+    {kFieldJerk, "jerk"},
+    {kFieldPosition, "position"},
+    {kFieldTangent, "tangent"},
+    {kFieldCurvature, "curvature"},
+    {kFieldOrientation, "orientation"},
+    {kFieldAim, "aim"},
+    {kFieldFov, "fov"},
+    {kFieldFocusDistance, "focus_distance"},
+}};
+
+// A name as the user wrote it, cut and escaped so that a message stays one short line.
+std::string quoted(std::string_view name) {
+  std::string out = "\"";
+  for (size_t k = 0; k < name.size() && k < 40; ++k) {
+    const unsigned char c = static_cast<unsigned char>(name[k]);
+    if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  if (name.size() > 40) out += "...";
+  return out + "\"";
+}
+
+}  // namespace
+
+Result<unsigned> parse_sample_fields(std::string_view list) {
+  unsigned fields = 0;
+  size_t at = 0;
+  for (;;) {
+    const size_t comma = list.find(',', at);
+    const std::string_view name =
+        list.substr(at, comma == std::string_view::npos ? std::string_view::npos : comma - at);
+    if (name.empty())
+      return Error{ErrorCode::kInvalidInput, "",
+                   "expected field names separated by commas, such as u,position"};
+    unsigned field = 0;
+    std::string_view best;
+    size_t best_distance = 3;  // Suggest names at most two edits away.
+    for (const FieldName& f : kFieldNames) {
+      if (name == f.name) field = f.field;
+      const size_t d = io_detail::edit_distance(name, f.name, best_distance);
+      if (d < best_distance) best_distance = d, best = f.name;
+    }
+    if (!field) {
+      std::string message = "unknown sample field " + quoted(name);
+      if (!best.empty()) message += " (did you mean \"" + std::string(best) + "\"?)";
+      return Error{ErrorCode::kInvalidInput, "",
+                   message + "; fields: " + sample_field_names(kAllSampleFields)};
+    }
+    if (fields & field)
+      return Error{ErrorCode::kInvalidInput, "", "sample field " + quoted(name) + " is repeated"};
+    fields |= field;
+    if (comma == std::string_view::npos) return fields;
+    at = comma + 1;
+  }
+}
+
+std::string sample_field_names(unsigned fields) {
+  std::string out;
+  for (const FieldName& f : kFieldNames)
+    if (fields & f.field) {
+      if (!out.empty()) out += ',';
+      out += f.name;
+    }
+  return out;
+}
+
+unsigned sample_fields_of(const PlanSampler& sampler) {
+  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
+  if (sampler.timed())
+    fields |= kFieldTime | kFieldSpeed | kFieldAcceleration | kFieldLateralAccel | kFieldJerk;
+  if (sampler.framed()) fields |= kFieldOrientation;
+  if (sampler.aimed()) fields |= kFieldAim;
+  if (sampler.has_fov()) fields |= kFieldFov;
+  if (sampler.has_focus()) fields |= kFieldFocusDistance;
+  return fields;
+}
+
+}  // namespace flightpath
