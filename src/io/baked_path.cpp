@@ -7,6 +7,7 @@
 
 #include "detail/number_format.hpp"
 #include "flightpath/build/limits.hpp"
+#include "io/strict_json.hpp"
 
 namespace flightpath {
 
@@ -498,9 +499,10 @@ Result<TrajectoryAsset> load_baked_trajectory(std::string_view text, std::string
     return Error{ErrorCode::kInvalidInput, "/",
                  "nesting deeper than " + std::to_string(kMaxDepth) + " levels"};
   try {
-    json root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-    if (root.is_discarded())
-      return Error{ErrorCode::kSyntax, std::string(source_name), "not a JSON document"};
+    // As strict as the document reader: a duplicate member is an error, not the last one kept.
+    json root;
+    Error error;
+    if (!io_detail::parse_strict(text, source_name, &root, &error)) return error;
     return parse_baked(root);
   } catch (const std::bad_alloc&) {
     throw;  // Out of memory is the caller's to handle, not a property of the document.

@@ -4,6 +4,7 @@
 
 #include "flightpath/io/writers.hpp"
 #include "io/document_detail.hpp"
+#include "io/strict_json.hpp"
 
 namespace flightpath {
 namespace {
@@ -31,24 +32,6 @@ constexpr std::array<FieldName, 14> kFieldNames{{
     {kFieldFocusDistance, "focus_distance"},
 }};
 
-// A name as the user wrote it, cut and escaped so that a message stays one short line.
-std::string quoted(std::string_view name) {
-  std::string out = "\"";
-  for (size_t k = 0; k < name.size() && k < 40; ++k) {
-    const unsigned char c = static_cast<unsigned char>(name[k]);
-    if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') {
-      out += static_cast<char>(c);
-    } else {
-      static const char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  if (name.size() > 40) out += "...";
-  return out + "\"";
-}
-
 }  // namespace
 
 Result<unsigned> parse_sample_fields(std::string_view list) {
@@ -70,13 +53,14 @@ Result<unsigned> parse_sample_fields(std::string_view list) {
       if (d < best_distance) best_distance = d, best = f.name;
     }
     if (!field) {
-      std::string message = "unknown sample field " + quoted(name);
+      std::string message = "unknown sample field " + io_detail::quote(name);
       if (!best.empty()) message += " (did you mean \"" + std::string(best) + "\"?)";
       return Error{ErrorCode::kInvalidInput, "",
                    message + "; fields: " + sample_field_names(kAllSampleFields)};
     }
     if (fields & field)
-      return Error{ErrorCode::kInvalidInput, "", "sample field " + quoted(name) + " is repeated"};
+      return Error{ErrorCode::kInvalidInput, "",
+                   "sample field " + io_detail::quote(name) + " is repeated"};
     fields |= field;
     if (comma == std::string_view::npos) return fields;
     at = comma + 1;

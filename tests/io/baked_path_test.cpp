@@ -193,5 +193,20 @@ TEST(BakedPath, UnknownMembersAreErrorsNotDropped) {
   EXPECT_EQ(nested.error().where, "/sampling/fsp");
 }
 
+TEST(BakedPath, ADuplicateMemberIsAnErrorNotTheLastOneKept) {
+  const std::string good = baked_two_segments();
+  // A second "length" after the first: nlohmann alone would keep 99 and load a wrong map.
+  const auto twice =
+      load_baked_trajectory(replaced(good, "\"degree\"", "\"length\":99,\"degree\""), "x");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_EQ(twice.error().code, ErrorCode::kInvalidInput);
+  EXPECT_EQ(twice.error().where, "/length");
+  EXPECT_NE(twice.error().message.find("duplicate"), std::string::npos) << twice.error().message;
+  const auto broken = load_baked_trajectory(good.substr(0, good.size() / 2), "baked.json");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error().code, ErrorCode::kSyntax);
+  EXPECT_EQ(broken.error().where.rfind("baked.json:", 0), 0u) << broken.error().where;
+}
+
 }  // namespace
 }  // namespace flightpath

@@ -204,6 +204,30 @@ TEST(Cli, ClosestPrintsTheGlobalNearestPoint) {
   EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "1,x,0"}).code, 2);
 }
 
+TEST(Cli, ClosestSearchesAnAssetAsItsDocument) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_closest_asset";
+  std::filesystem::create_directories(dir);
+  const std::string ex = example("closed_loop.json");
+  const std::string binary = (dir / "loop.fpb").string(), baked = (dir / "loop.json").string();
+  ASSERT_EQ(run({"plan", ex, "--format", "fpb", "-o", binary}).code, 0);
+  ASSERT_EQ(run({"plan", ex, "--format", "baked", "-o", baked}).code, 0);
+  const std::vector<std::string> points = {"--point", "0.3,2,1", "--point", "-7,1e3,0.5"};
+  std::vector<std::string> args = {"closest", ex};
+  args.insert(args.end(), points.begin(), points.end());
+  const CliRun expected = run(args);
+  ASSERT_EQ(expected.code, 0) << expected.err;
+  for (const std::string& asset : {binary, baked}) {
+    args[1] = asset;
+    const CliRun r = run(args);
+    ASSERT_EQ(r.code, 0) << asset << ": " << r.err;
+    EXPECT_EQ(r.out, expected.out) << asset;
+  }
+  const CliRun refused = run({"closest", binary, "--closed", "false", "--point", "0,0,0"});
+  EXPECT_EQ(refused.code, 3);
+  EXPECT_NE(refused.err.find("already built"), std::string::npos) << refused.err;
+}
+
 TEST(Cli, BakedFormatLoadsBack) {
   const CliRun r = run({"plan", example("closed_loop.json"), "--format", "baked"});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -632,19 +632,33 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
     }
     queries.push_back(*p);
   }
-  Result<Document> doc = load(c.input, in, read_limits(c), c.max_input_bytes);
+  Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
+  if (!text) return report(err, text.error());
+  // An asset (binary or baked JSON) is searched as it was built; a document is built first.
+  const bool asset =
+      is_trajectory_asset(Span<const unsigned char>(
+          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
+      is_baked_document(text.value());
+  Result<Document> doc =
+      asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, read_limits(c));
   if (!doc) return report(err, doc.error());
-  if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
-  if (doc.value().kind == DocumentKind::kSurface)
-    return report(err, Error{ErrorCode::kInvalidInput, "/surface",
-                             "closest points are found on paths, not on surfaces"});
-  // The build, then each query (a search that visits every segment); no samples are made.
-  doc.value().sampling = SamplingOptions{};
-  doc.value().sampling.per_segment = 1;
-  if (Result<bool> w = check_before_building(doc.value(), c); !w)
-    return report(err, w.error(), doc.value());
-  Result<Plan> plan = build_plan(doc.value());
-  if (!plan) return report(err, plan.error(), doc.value());
+  Result<Plan> plan = Plan{};
+  if (asset) {
+    plan = plan_from_asset(text.value(), c, &doc.value());
+    if (!plan) return report(err, plan.error());
+  } else {
+    if (Result<bool> o = apply_overrides(c, &doc.value()); !o) return report(err, o.error());
+    if (doc.value().kind == DocumentKind::kSurface)
+      return report(err, Error{ErrorCode::kInvalidInput, "/surface",
+                               "closest points are found on paths, not on surfaces"});
+    // The build, then each query (a search that visits every segment); no samples are made.
+    doc.value().sampling = SamplingOptions{};
+    doc.value().sampling.per_segment = 1;
+    if (Result<bool> w = check_before_building(doc.value(), c); !w)
+      return report(err, w.error(), doc.value());
+    plan = build_plan(doc.value());
+    if (!plan) return report(err, plan.error(), doc.value());
+  }
   if (Result<bool> w = check_closest_work(plan.value(), queries.size(), c.max_work); !w)
     return report(err, w.error(), doc.value());
   const ArcLengthMap& map = plan.value().trajectory().map();
