@@ -1,53 +1,20 @@
 // CSV samples.
 #include <ostream>
-#include <utility>
 
 #include "detail/number_format.hpp"
 #include "flightpath/io/writers.hpp"
 #include "io/block_writer.hpp"
+#include "io/sample_fields.hpp"
 
 namespace flightpath {
 
 namespace {
 
-// The columns of each field, in the order the rows hold them.
-std::string csv_header(unsigned fields) {
-  static constexpr std::pair<unsigned, const char*> kColumns[] = {
-      {kFieldU, "u"},
-      {kFieldS, "s"},
-      {kFieldTime, "time"},
-      {kFieldSpeed, "speed"},
-      {kFieldAcceleration, "acceleration"},
-      {kFieldLateralAccel, "lateral_accel"},
-      {kFieldJerk, "jerk"},
-      {kFieldPosition, "x,y,z"},
-      {kFieldTangent, "tx,ty,tz"},
-      {kFieldCurvature, "curvature"},
-      {kFieldOrientation, "qx,qy,qz,qw"},
-      {kFieldAim, "aim_x,aim_y,aim_z"},
-      {kFieldFov, "fov"},
-      {kFieldFocusDistance, "focus_distance"},
-  };
-  std::string header;
-  for (const auto& [field, names] : kColumns)
-    if (fields & field) {
-      if (!header.empty()) header += ',';
-      header += names;
-    }
-  header += '\n';
-  return header;
-}
-
 // The fields the samples carry. A timed CSV always has the lateral acceleration and jerk
 // columns (zero when the samples lack them), so that timed files share one header.
-unsigned fields_of(const Samples& samples) {
-  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
-  if (!samples.time.empty())
-    fields |= kFieldTime | kFieldSpeed | kFieldAcceleration | kFieldLateralAccel | kFieldJerk;
-  if (!samples.orientation.empty()) fields |= kFieldOrientation;
-  if (!samples.aim.empty()) fields |= kFieldAim;
-  if (!samples.fov.empty()) fields |= kFieldFov;
-  if (!samples.focus_distance.empty()) fields |= kFieldFocusDistance;
+unsigned csv_fields_of(const Samples& samples) {
+  unsigned fields = io_detail::fields_of(samples);
+  if (fields & kFieldTime) fields |= kFieldLateralAccel | kFieldJerk;
   return fields;
 }
 
@@ -96,8 +63,8 @@ constexpr std::size_t kRowsPerBlock = 4096;
 }  // namespace
 
 void write_plan_csv(const Samples& samples, const WriteOptions& options, std::ostream& out) {
-  const unsigned fields = options.fields & fields_of(samples);
-  out << csv_header(fields);
+  const unsigned fields = options.fields & csv_fields_of(samples);
+  out << io_detail::csv_columns(fields);
   detail::write_rows(out, samples.size(), kRowsPerBlock,
                      [&](size_t first, size_t last, std::string& s) {
                        format_rows(samples, first, last, fields, options.precision, s);
@@ -107,7 +74,7 @@ void write_plan_csv(const Samples& samples, const WriteOptions& options, std::os
 Result<bool> write_plan_csv(const PlanSampler& sampler, const WriteOptions& options,
                             std::ostream& out) {
   const unsigned fields = options.fields & sample_fields_of(sampler);
-  out << csv_header(fields);
+  out << io_detail::csv_columns(fields);
   return detail::write_sampled_rows(
       out, detail::positions_only(fields) ? sampler.positions_only() : sampler, kRowsPerBlock,
       [&](const Samples& block, size_t, std::string& s) {

@@ -7,6 +7,7 @@
 #include "flightpath/io/writers.hpp"
 #include "flightpath/runtime/arc_length.hpp"
 #include "io/block_writer.hpp"
+#include "io/sample_fields.hpp"
 
 namespace flightpath {
 namespace {
@@ -51,19 +52,6 @@ class ChunkedWriter {
   int precision_;
   std::string buf_;
 };
-
-// The fields the samples carry.
-unsigned fields_of(const Samples& samples) {
-  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
-  if (!samples.time.empty()) fields |= kFieldTime | kFieldSpeed | kFieldAcceleration;
-  if (!samples.lateral_accel.empty()) fields |= kFieldLateralAccel;
-  if (!samples.jerk.empty()) fields |= kFieldJerk;
-  if (!samples.orientation.empty()) fields |= kFieldOrientation;
-  if (!samples.aim.empty()) fields |= kFieldAim;
-  if (!samples.fov.empty()) fields |= kFieldFov;
-  if (!samples.focus_distance.empty()) fields |= kFieldFocusDistance;
-  return fields;
-}
 
 // One row at a time into a stack buffer (at most 24 numbers and 250 characters of names).
 // Rows [first, last) of `samples`, with the fields in `fields` (each one the samples carry);
@@ -163,7 +151,7 @@ void write_header(const Plan& plan, const WriteOptions& options, std::ostream& o
 void write_plan_json(const Plan& plan, const Samples& samples, const WriteOptions& options,
                      std::ostream& out) {
   write_header(plan, options, out);
-  const unsigned fields = options.fields & fields_of(samples);
+  const unsigned fields = options.fields & io_detail::fields_of(samples);
   detail::write_rows(out, samples.size(), kRowsPerBlock,
                      [&](size_t first, size_t last, std::string& buf) {
                        format_samples(samples, first, last, fields, options.precision, buf, first);

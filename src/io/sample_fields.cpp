@@ -4,6 +4,7 @@
 
 #include "flightpath/io/writers.hpp"
 #include "io/document_detail.hpp"
+#include "io/sample_fields.hpp"
 #include "io/strict_json.hpp"
 
 namespace flightpath {
@@ -12,24 +13,25 @@ namespace {
 struct FieldName {
   SampleField field;
   const char* name;
+  const char* columns;  // Its CSV columns.
 };
 
 // In the order the writers write them.
 constexpr std::array<FieldName, 14> kFieldNames{{
-    {kFieldU, "u"},
-    {kFieldS, "s"},
-    {kFieldTime, "time"},
-    {kFieldSpeed, "speed"},
-    {kFieldAcceleration, "acceleration"},
-    {kFieldLateralAccel, "lateral_accel"},
-    {kFieldJerk, "jerk"},
-    {kFieldPosition, "position"},
-    {kFieldTangent, "tangent"},
-    {kFieldCurvature, "curvature"},
-    {kFieldOrientation, "orientation"},
-    {kFieldAim, "aim"},
-    {kFieldFov, "fov"},
-    {kFieldFocusDistance, "focus_distance"},
+    {kFieldU, "u", "u"},
+    {kFieldS, "s", "s"},
+    {kFieldTime, "time", "time"},
+    {kFieldSpeed, "speed", "speed"},
+    {kFieldAcceleration, "acceleration", "acceleration"},
+    {kFieldLateralAccel, "lateral_accel", "lateral_accel"},
+    {kFieldJerk, "jerk", "jerk"},
+    {kFieldPosition, "position", "x,y,z"},
+    {kFieldTangent, "tangent", "tx,ty,tz"},
+    {kFieldCurvature, "curvature", "curvature"},
+    {kFieldOrientation, "orientation", "qx,qy,qz,qw"},
+    {kFieldAim, "aim", "aim_x,aim_y,aim_z"},
+    {kFieldFov, "fov", "fov"},
+    {kFieldFocusDistance, "focus_distance", "focus_distance"},
 }};
 
 }  // namespace
@@ -76,6 +78,32 @@ std::string sample_field_names(unsigned fields) {
     }
   return out;
 }
+
+namespace io_detail {
+
+std::string csv_columns(unsigned fields) {
+  std::string header;
+  for (const FieldName& f : kFieldNames)
+    if (fields & f.field) {
+      if (!header.empty()) header += ',';
+      header += f.columns;
+    }
+  return header + '\n';
+}
+
+unsigned fields_of(const Samples& samples) {
+  unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;
+  if (!samples.time.empty()) fields |= kFieldTime | kFieldSpeed | kFieldAcceleration;
+  if (!samples.lateral_accel.empty()) fields |= kFieldLateralAccel;
+  if (!samples.jerk.empty()) fields |= kFieldJerk;
+  if (!samples.orientation.empty()) fields |= kFieldOrientation;
+  if (!samples.aim.empty()) fields |= kFieldAim;
+  if (!samples.fov.empty()) fields |= kFieldFov;
+  if (!samples.focus_distance.empty()) fields |= kFieldFocusDistance;
+  return fields;
+}
+
+}  // namespace io_detail
 
 unsigned sample_fields_of(const PlanSampler& sampler) {
   unsigned fields = kFieldU | kFieldS | kFieldPosition | kFieldTangent | kFieldCurvature;

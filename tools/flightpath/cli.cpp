@@ -409,6 +409,13 @@ constexpr std::size_t kLargeSamples = 200'000;
 
 // A loaded asset (binary, or baked JSON) as a plan: nothing is built; the asset's sampling is
 // the document's.
+// Whether an input is a trajectory asset, binary (fpb) or baked JSON, rather than a document.
+bool is_asset(const std::string& bytes) {
+  return is_trajectory_asset(Span<const unsigned char>(
+             reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size())) ||
+         is_baked_document(bytes);
+}
+
 Result<Plan> plan_from_asset(const std::string& bytes, const Common& c, Document* doc) {
   Result<TrajectoryAsset> asset =
       is_baked_document(bytes)
@@ -460,10 +467,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   limits.max_samples = c.max_samples;
   Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
   if (!text) return report(err, text.error());
-  const bool asset =
-      is_trajectory_asset(Span<const unsigned char>(
-          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
-      is_baked_document(text.value());
+  const bool asset = is_asset(text.value());
   unsigned fields = kAllSampleFields;
   if (c.fields) {
     Result<unsigned> parsed = parse_sample_fields(*c.fields);
@@ -635,10 +639,7 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   Result<std::string> text = read_input(c.input, in, c.max_input_bytes);
   if (!text) return report(err, text.error());
   // An asset (binary or baked JSON) is searched as it was built; a document is built first.
-  const bool asset =
-      is_trajectory_asset(Span<const unsigned char>(
-          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
-      is_baked_document(text.value());
+  const bool asset = is_asset(text.value());
   Result<Document> doc =
       asset ? Result<Document>(Document{}) : read_checked(text.value(), c.input, read_limits(c));
   if (!doc) return report(err, doc.error());
@@ -790,9 +791,7 @@ int run_validate(const Common& c, std::istream& in, std::ostream& out, std::ostr
   if (looks_like_fleet(text.value()))
     return run_validate_fleet(text.value(), fleet_io(c.input, "", in, out, c.max_input_bytes), err);
   // An asset (binary or baked JSON) is valid when it loads, with the sampling plan would use.
-  if (is_trajectory_asset(Span<const unsigned char>(
-          reinterpret_cast<const unsigned char*>(text.value().data()), text.value().size())) ||
-      is_baked_document(text.value())) {
+  if (is_asset(text.value())) {
     Document asset_doc;
     Result<Plan> plan = plan_from_asset(text.value(), c, &asset_doc);
     if (!plan) return report(err, plan.error());
