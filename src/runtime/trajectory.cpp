@@ -9,19 +9,40 @@
 namespace flightpath {
 namespace {
 
-// The unit tangent the frame is turned to: the path's tangent_on(), but one reciprocal instead
-// of three divisions where the speed does not vanish on a cubic segment (the same direction to
-// an ulp); everywhere else tangent_on() itself, with its limits. Every orientation a Trajectory
-// answers takes its tangent here, so single queries and batches agree bit for bit.
-Vec3 frame_tangent(const Path& path, int segment, double t) noexcept {
-  if (path.is_cubic(segment)) {
-    const CubicSegment& c = path.cubic(segment);
-    const Vec3 d = c.derivative_bernstein(t, 1);
-    const double norm = d.norm();
-    if (!c.norm_vanishes(norm, 1) && norm < std::numeric_limits<double>::infinity())
-      return d * (1.0 / norm);
+constexpr int kBlock = 64;  // Samples a batch stage computes at once.
+using Lanes = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
+
+// The unit tangents the frame is turned to at m ≤ kBlock points (segment[k], local[k]): the
+// path's tangent_on(), but from one reciprocal instead of three divisions where the speed does
+// not vanish on a cubic segment (the same direction to an ulp), the square roots and
+// reciprocals computed over arrays (SIMD lanes); everywhere else tangent_on() itself, with its
+// limits. Every orientation a Trajectory answers takes its tangent here, a single query as a
+// run of one, so single queries and batches agree bit for bit.
+void frame_tangents(const Path& path, int m, const int* segment, const double* local,
+                    Vec3* out) noexcept {
+  Lanes dx(m), dy(m), dz(m);
+  for (int k = 0; k < m; ++k) {
+    const Vec3 d = path.is_cubic(segment[k])
+                       ? path.cubic(segment[k]).derivative_bernstein(local[k], 1)
+                       : Vec3::Zero();
+    dx[k] = d.x(), dy[k] = d.y(), dz[k] = d.z();
   }
-  return path.tangent_on(segment, t);
+  const Lanes norm = (dx * dx + dy * dy + dz * dz).sqrt();
+  const Lanes inv = norm.inverse();
+  for (int k = 0; k < m; ++k) {
+    const int i = segment[k];
+    if (path.is_cubic(i) && !path.cubic(i).norm_vanishes(norm[k], 1) &&
+        norm[k] < std::numeric_limits<double>::infinity())
+      out[k] = Vec3(dx[k] * inv[k], dy[k] * inv[k], dz[k] * inv[k]);
+    else
+      out[k] = path.tangent_on(i, local[k]);
+  }
+}
+
+Vec3 frame_tangent(const Path& path, int segment, double t) noexcept {
+  Vec3 out;
+  frame_tangents(path, 1, &segment, &t, &out);
+  return out;
 }
 
 }  // namespace
@@ -125,15 +146,15 @@ void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<V
   // processor overlaps them, where one sample at a time waits on its own chain of divisions
   // and square roots (timeline → map → path → frame). Every stage calls the same functions as
   // a single query, so the bits are the same.
-  constexpr std::size_t kBlock = 64;
   const std::size_t n = times.size();
   const bool aim = has_aim();
   const bool framed = !orientations.empty() && !aim && !frames_.empty();
   const Path& path = map_->path();
-  double s[kBlock], u[kBlock], v[kBlock], clamped[kBlock];
+  double s[kBlock], u[kBlock], v[kBlock], clamped[kBlock], local[kBlock];
+  int segment[kBlock];
   Vec3 x[kBlock], tangent[kBlock];
   for (std::size_t b = 0; b < n; b += kBlock) {
-    const std::size_t m = std::min(kBlock, n - b);
+    const std::size_t m = std::min<std::size_t>(kBlock, n - b);
     for (std::size_t k = 0; k < m; ++k) {
       s[k] = v[k] = clamped[k] = 0.0;
       if (timed()) {
@@ -147,12 +168,10 @@ void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<V
     }
     for (std::size_t k = 0; k < m; ++k) u[k] = map_->parameter_at(s[k], &cursor->interval);
     for (std::size_t k = 0; k < m; ++k) {
-      int segment;
-      double local;
-      path.locate(u[k], &segment, &local);
-      x[k] = path.position_on(segment, local);
-      if (framed) tangent[k] = frame_tangent(path, segment, local);
+      path.locate(u[k], &segment[k], &local[k]);
+      x[k] = path.position_on(segment[k], local[k]);
     }
+    if (framed) frame_tangents(path, static_cast<int>(m), segment, local, tangent);
     if (!positions.empty()) std::copy(x, x + m, positions.begin() + b);
     if (!speeds.empty()) std::copy(v, v + m, speeds.begin() + b);
     if (orientations.empty()) continue;
