@@ -104,6 +104,16 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   }
   EXPECT_TRUE(by_time.validate() && by_time.run());
   EXPECT_TRUE(by_distance.validate() && by_distance.run());
+  TrajectorySamplingJob poses = by_time;  // The pose-only fast path (blocked stages).
+  poses.states = {};
+  EXPECT_TRUE(poses.validate() && poses.run());
+  Trajectory::Cursor pose_cursor;
+  Vec3 pose_position;
+  Eigen::Quaterniond pose_orientation;
+  double pose_speed;
+  tr.pose_at_time(tr.end_time(), &pose_cursor, &pose_position, &pose_orientation, &pose_speed);
+  std::size_t node = 0;
+  tr.frames().orientations(s, positions, positions, &node, orientations);
   EXPECT_EQ(g_allocations.load() - trajectory_before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   // The camera rig's queries, for each aim source (and the lens channels), allocate nothing.
