@@ -17,13 +17,13 @@ namespace flightpath {
 /// The frame at any distance s: the frame of the nearest grid node at or before s (its RMF,
 /// carried along the grid by double reflections, Wang et al. 2008, turned by the twist) carried
 /// to s by the least rotation between the node's tangent and the tangent at s, then turned
-/// about the tangent by a cubic Hermite in s that holds both the twist θ gained since the node
-/// and the least rotation's drift from the RMF. It equals each node's frame exactly, so it is
-/// continuous, and its rate about the tangent is C1 wherever the mode's angle is (up to the
-/// drift's O(h³) remainder, h the node spacing).
-/// Every segment has its own nodes, both ends included, so a join has two nodes at one s (the
-/// left and the right side), and a query at a join uses the segment that starts there.
-/// Immutable; queries are const noexcept, allocation-free and thread-safe.
+/// about the tangent by an angle δ(s) (a cubic Hermite in s of tan(δ/4)) that holds both the
+/// twist θ gained since the node and the least rotation's drift from the RMF. It equals each node's
+/// frame exactly, so it is continuous, and its rate about the tangent is C1 wherever the mode's
+/// angle is (up to the drift's O(h³) remainder, h the node spacing). Every segment has its own
+/// nodes, both ends included, so a join has two nodes at one s (the left and the right side), and a
+/// query at a join uses the segment that starts there. Immutable; queries are const noexcept,
+/// allocation-free and thread-safe.
 class FrameTrack {
  public:
   /// The mode the twist was built for (for reports and assets; queries do not depend on it).
@@ -77,7 +77,7 @@ class FrameTrack {
 
  private:
   // What a query from node j needs, derived from the nodes at construction (the assets store
-  // the nodes only) and packed in one record, so a query reads one cache line or two.
+  // the nodes only) and packed in one record.
   struct Carry {
     Vec3 tangent;        // nodes_[j].tangent.
     double s = 0.0;      // nodes_[j].s.
@@ -100,8 +100,8 @@ class FrameTrack {
   Mode mode_ = Mode::kNone;
   std::vector<Node> nodes_;
   std::vector<double> s_;  // nodes_[j].s, contiguous for the binary search.
-  // The frame's up at each node (the RMF normal turned by the node's twist): queries carry it
-  // and turn it only by the twist gained since the node, a small angle.
+  // The frame's up at each node (the RMF normal turned by the node's twist): the general route
+  // (double reflection, up_at) carries it and turns it only by the twist gained since the node.
   std::vector<Vec3> up_;
   std::vector<Carry> carry_;
 };
