@@ -1,19 +1,28 @@
-// The fleet's safety check. The separation bound (README "Fleets"): a path's position is
-// p(t) = M(s(t)), M the arc-length map's point at distance s and s(t) the timeline's
-// polynomial. The map is exact to ε (the true arc length at the map's parameter is within ε of
-// s), so |M(a) − M(b)| ≤ |a − b| + 2ε, and p(t) = q(t) + e(t) with q(t) = C(s(t)) on the
-// true arc-length curve C and |e| ≤ ε. On a time interval [t0, t1] of width h, centre tm:
-//  - first order: every p(t) lies within ρ = max(s(tm) − s_min, s_max − s(tm)) + 2ε of p(tm),
-//    where [s_min, s_max] holds s on the interval (the convex hull of the restricted
-//    polynomial's Bernstein coefficients), so d(t) ≥ d(tm) − ρ_i − ρ_j;
-//  - second order: where q is C¹ (G1 joins, no start or stop at full speed inside),
-//    |q̈| = |s̈ T + ṡ² κ N| ≤ A = max|s̈| + max(ṡ)² κ_max, with κ ≤ max|P''| / min|P'|² on the
-//    interval's curve parameters (min|P'| ≥ |P'(u_m)| − max|P''|·Δu/2), so by Taylor
-//    d(t) ≥ min over |τ| ≤ h/2 of |Δq(tm) + Δq̇(tm) τ| − (A_i + A_j) h²/8, with the ε terms.
-// The larger of the two is the interval's lower bound; the distance at tm is attained. A broad
-// phase over time windows (spheres of radius ρ, a sweep along the widest axis) keeps the pair
-// windows that could come close; branch and bound halves them, best lower bound first, until
-// the best attained value is within the tolerance of every remaining bound.
+// The fleet's safety check. The separation bound (README "Fleets"): a path's position is the
+// composition p(t) = P_k(u_j(s(t))) of three polynomials: s(t) a timeline piece (degree ≤ 4),
+// u_j(s) the arc-length map's interval polynomial (degree 7 in x = 2(s − s_j)/w_j − 1) and P_k
+// the Bézier segment it lands in. The bounds are of that composition (what every output
+// evaluates), not of an ideal arc-length curve, so the map's own error never enters them. On a
+// time interval [t0, t1] of width h, centre tm:
+//  - s(t) ∈ [s_min, s_max], ṡ ≤ V, |s̈| ≤ S from the convex hulls of the restricted
+//    timeline polynomials' Bernstein coefficients;
+//  - where [s_min, s_max] lies in one map interval j: u, u' and u'' are bounded the same way
+//    on the x range, |P'| and |P''| on the u range (P'' is linear on a cubic; the hodograph's
+//    hull otherwise), so |dp/ds| ≤ Λ = max|P'|·max|u'| and
+//    |p̈| = |P''(u'ṡ)² + P'(u''ṡ² + u's̈)| ≤ A = max|P''|(Λ_u V)² + max|P'|(max|u''| V² +
+//    max|u'| S). First order: every p(t) lies within ρ = Λ·max(s(tm) − s_min, s_max − s(tm))
+//    of p(tm). Second order (ṗ continuous: no start or stop at speed inside), by Taylor,
+//    d(t) ≥ min over |τ| ≤ h/2 of |Δp(tm) + Δṗ(tm) τ| − (A_i + A_j) h²/8. Both shrink with h
+//    (the second quadratically), so the refinement converges to the rounding floor below.
+//  - across map intervals only the first order holds, from the map's verified error ε (the
+//    true arc length at the map's parameter is within ε of s): |p(a) − p(b)| ≤ |a − b| + 2ε.
+// Every bound also carries the rounding of evaluating positions at the path's scale (its
+// coordinates, lengths, times and parameter count times 64 machine epsilons, per path); the
+// check refines to tolerance max(requested, 8 × the largest such term), and reports the result
+// as not certified when that floor is above the requested tolerance. A broad phase over time
+// windows (spheres of radius ρ, a sweep along the widest axis) keeps the pair windows that
+// could come close; branch and bound halves them, best lower bound first, until the best
+// attained value is within the tolerance of every remaining bound.
 #include "flightpath/build/fleet_check.hpp"
 
 #include <algorithm>
@@ -28,20 +37,28 @@ namespace flightpath {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnit = std::numeric_limits<double>::epsilon();
+// The rounding term's multiple of the unit roundoff (Horner and de Casteljau chains of the
+// three polynomials each lose a few units; 64 covers them with a margin).
+constexpr double kRoundingUnits = 64.0;
 // Branch and bound stops after this many pair intervals (the result is then marked
 // uncertified): a pair that keeps exactly the same distance while both turn could otherwise
 // be halved far below any useful resolution.
 constexpr std::size_t kMaxPairIntervals = 20'000'000;
 constexpr std::size_t kMaxLeavesPerPair = 2'000'000;
 
-// p(τ) = Σ_{k≤n} c_k τ^k restricted to τ ∈ [a, b]: the range of p over it, from the convex
-// hull of the Bernstein coefficients of p(a + (b − a)σ), σ ∈ [0, 1], widened by rounding.
+// p(τ) = Σ_{k≤n} c_k τ^k (n ≤ 7) restricted to τ ∈ [a, b] ⊂ [−1, 1]: the range of p over
+// it, from the convex hull of the Bernstein coefficients of p(a + (b − a)σ), σ ∈ [0, 1],
+// widened by the rounding of the conversion (every intermediate is at most 2^k |c_k|).
 std::pair<double, double> poly_range(const double* c, int n, double a, double b) {
-  static constexpr double kBinomial[5][5] = {
-      {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
+  static constexpr double kBinomial[8][8] = {
+      {1, 0, 0, 0, 0, 0, 0, 0},    {1, 1, 0, 0, 0, 0, 0, 0},    {1, 2, 1, 0, 0, 0, 0, 0},
+      {1, 3, 3, 1, 0, 0, 0, 0},    {1, 4, 6, 4, 1, 0, 0, 0},    {1, 5, 10, 10, 5, 1, 0, 0},
+      {1, 6, 15, 20, 15, 6, 1, 0}, {1, 7, 21, 35, 35, 21, 7, 1}};
   const double w = b - a;
-  double q[5] = {0, 0, 0, 0, 0};
+  double q[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   double scale = 0.0;
+  for (int k = 0; k <= n; ++k) scale += std::ldexp(std::fabs(c[k]), k);
   for (int j = 0; j <= n; ++j) {
     double sum = 0.0, apow = 1.0;
     for (int k = j; k <= n; ++k) {
@@ -49,7 +66,6 @@ std::pair<double, double> poly_range(const double* c, int n, double a, double b)
       apow *= a;
     }
     q[j] = sum * std::pow(w, j);
-    scale += std::fabs(q[j]);
   }
   double lo = kInf, hi = -kInf;
   for (int i = 0; i <= n; ++i) {
@@ -57,17 +73,29 @@ std::pair<double, double> poly_range(const double* c, int n, double a, double b)
     for (int j = 0; j <= i; ++j) bi += kBinomial[i][j] / kBinomial[n][j] * q[j];
     lo = std::min(lo, bi), hi = std::max(hi, bi);
   }
-  const double pad = 1e-14 * scale + 1e-300;
+  const double pad = 32 * kUnit * scale * (n + 1) + 1e-300;
   return {lo - pad, hi + pad};
+}
+
+double abs_max(const std::pair<double, double>& r) {
+  return std::max(std::fabs(r.first), std::fabs(r.second));
+}
+
+double horner(const double* c, int n, double x) {
+  double v = c[n];
+  for (int k = n - 1; k >= 0; --k) v = v * x + c[k];
+  return v;
 }
 
 // What the check needs to know about one path once.
 struct PathInfo {
   const Trajectory* tr = nullptr;
-  double eps = 0.0;  // Bound on |p(t) − q(t)| (the map's error with a margin, and rounding).
+  double eps = 0.0;    // Bound on the map's error (the first order across map intervals).
+  double round = 0.0;  // Bound on |computed p(t) − exact composition p(t)|, any t.
+  double join = 0.0;   // Largest step in ṡ at a timeline piece join (the coefficients' rounding).
   bool jumps_at_start = false, jumps_at_end = false;  // Velocity steps from or to rest.
-  std::vector<double> m2;  // Per segment: max |P''| over the segment (hull of its hodograph).
-  std::vector<char> kink;  // Per join u = i (1 ≤ i < n): not G1.
+  std::vector<double> m2;      // Per segment: max |P''| over the segment (hull of its hodograph).
+  std::vector<double> starts;  // The map intervals' first distances.
 };
 
 PathInfo make_info(const Trajectory& tr) {
@@ -75,26 +103,51 @@ PathInfo make_info(const Trajectory& tr) {
   info.tr = &tr;
   const Path& path = tr.path();
   const int n = path.segment_count();
-  double extent = 0.0;
+  double extent = 0.0, m1 = 0.0;
   info.m2.assign(static_cast<std::size_t>(n), 0.0);
-  info.kink.assign(static_cast<std::size_t>(n + 1), 0);
   for (int i = 0; i < n; ++i) {
     const BezierCurve& seg = path.segment(i);
     for (const Vec3& p : seg.control_points()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+    if (seg.degree() >= 1) {
+      const BezierCurve first = seg.derivative_curve(1);
+      for (const Vec3& p : first.control_points()) m1 = std::max(m1, p.norm());
+    }
     if (seg.degree() >= 2) {
       const BezierCurve second = seg.derivative_curve(2);
       double m = 0.0;
       for (const Vec3& p : second.control_points()) m = std::max(m, p.norm());
       info.m2[static_cast<std::size_t>(i)] = m;
     }
-    if (i > 0) {
-      const Vec3 left = path.tangent_on(i - 1, 1.0), right = path.tangent_on(i, 0.0);
-      info.kink[static_cast<std::size_t>(i)] = (left - right).norm() > 1e-9;
+  }
+  for (const ArcLengthMap::Interval& iv : tr.map().intervals()) info.starts.push_back(iv.s_start);
+  // The build verifies the map to 1e-12·L; the bound takes 100 times that.
+  info.eps = 1e-10 * tr.length() + 1e-300;
+  // Rounding: of s(t) (its coefficients' size, and of τ at the clock's magnitude times the
+  // speed), of u (its parameter count: global u = segment + local) and of P at the
+  // coordinates' magnitude. Steps at piece joins: s's add to the pointwise term.
+  const auto& pieces = tr.timeline().pieces();
+  double s_scale = 0.0, speed = 0.0, s_step = 0.0;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Timeline::Piece& p = pieces[k];
+    double sum = 0.0, end = 0.0, rate_end = 0.0;
+    for (int c = 0; c <= 4; ++c) {
+      sum += std::fabs(p.c[static_cast<std::size_t>(c)]);
+      end += p.c[static_cast<std::size_t>(c)];
+      rate_end += c * p.c[static_cast<std::size_t>(c)];
+    }
+    s_scale = std::max(s_scale, sum);
+    const double d1[4] = {p.c[1], 2 * p.c[2], 3 * p.c[3], 4 * p.c[4]};
+    speed = std::max(speed, abs_max(poly_range(d1, 3, 0.0, 1.0)) / p.dt);
+    if (k + 1 < pieces.size()) {
+      const Timeline::Piece& q = pieces[k + 1];
+      s_step = std::max(s_step, std::fabs(end - q.c[0]));
+      info.join = std::max(info.join, std::fabs(rate_end / p.dt - q.c[1] / q.dt));
     }
   }
-  // The build verifies the map to 1e-12·L; the bound takes 100 times that, and the rounding of
-  // evaluating positions of magnitude `extent`.
-  info.eps = 1e-10 * tr.length() + 1e-13 * extent + 1e-300;
+  const double clock = std::max(std::fabs(tr.start_time()), std::fabs(tr.end_time()));
+  info.round =
+      kRoundingUnits * kUnit * (extent + s_scale + tr.length() + clock * speed + m1 * (n + 2.0)) +
+      4 * s_step + 1e-300;
   info.jumps_at_start = tr.timeline().speed_at(tr.start_time()) > 0.0;
   info.jumps_at_end = tr.timeline().speed_at(tr.end_time()) > 0.0;
   return info;
@@ -102,27 +155,28 @@ PathInfo make_info(const Trajectory& tr) {
 
 // One path on one time interval.
 struct Bound {
-  Vec3 p = Vec3::Zero(), v = Vec3::Zero();  // At the centre.
-  double rho = 0.0;                         // First-order radius.
-  double vmax = 0.0;                        // max ṡ.
-  double accel = kInf;                      // A; infinite where the second order is invalid.
-  double kappa = 0.0;                       // Curvature bound (when accel is finite).
+  Vec3 p = Vec3::Zero();  // The computed position at the centre.
+  Vec3 v = Vec3::Zero();  // ṗ at the centre (used with a finite accel only).
+  double rho = 0.0;       // First-order radius, rounding included.
+  double vmax = 0.0;      // max ṡ.
+  double accel = kInf;    // A; infinite where the second order is invalid.
+  double extra = 0.0;     // What the second order adds for this path: rounding, steps.
 };
 
-// With `second_order` false only the first-order part (accel stays infinite): what the broad
-// phase needs for every path, the rest being computed for the paths of swept pairs.
+// With `second_order` false only the first-order part from the s range and ε (accel stays
+// infinite): what the broad phase needs for every path, the rest being computed for the paths
+// of swept pairs.
 Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order = true) {
   const Trajectory& tr = *info.tr;
   const Timeline& tl = tr.timeline();
   const ArcLengthMap& map = tr.map();
   const double L = tr.length();
   const double start = tr.start_time(), end = tr.end_time();
-  const double tm = 0.5 * (t0 + t1);
+  const double tm = 0.5 * (t0 + t1), h = t1 - t0;
   Bound b;
   const double sm = tl.distance_at(tm);
   b.p = map.position_at_distance(sm);
   const bool moving_at_tm = tm > start && tm < end;
-  if (moving_at_tm) b.v = tl.speed_at(tm) * map.tangent_at_distance(sm);
   double smin = sm, smax = sm, sddot = 0.0;
   const double ta = std::max(t0, start), tb = std::min(t1, end);
   if (t0 <= start) smin = std::min(smin, 0.0);
@@ -138,48 +192,68 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
       const auto s = poly_range(piece.c.data(), 4, a, e);
       smin = std::min(smin, s.first), smax = std::max(smax, s.second);
       const double d1[4] = {piece.c[1], 2 * piece.c[2], 3 * piece.c[3], 4 * piece.c[4]};
-      const auto v = poly_range(d1, 3, a, e);
+      b.vmax = std::max(b.vmax, abs_max(poly_range(d1, 3, a, e)) / piece.dt);
       const double d2[3] = {2 * piece.c[2], 6 * piece.c[3], 12 * piece.c[4]};
-      const auto acc = poly_range(d2, 2, a, e);
-      sddot = std::max({sddot, std::fabs(acc.first) / (piece.dt * piece.dt),
-                        std::fabs(acc.second) / (piece.dt * piece.dt)});
-      b.vmax = std::max(b.vmax, std::max(std::fabs(v.first), std::fabs(v.second)) / piece.dt);
+      sddot = std::max(sddot, abs_max(poly_range(d2, 2, a, e)) / (piece.dt * piece.dt));
     }
   }
   smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
-  b.rho = std::max(sm - smin, smax - sm) + 2 * info.eps;
+  const double spread = std::max(sm - smin, smax - sm);
+  b.rho = spread + 2 * info.eps + 2 * info.round;
   if (!second_order) return b;
-  // The second order: q must be C¹ on the interval and κ bounded on its curve parameters.
-  const bool start_inside = t0 < start && start < t1, end_inside = t0 < end && end < t1;
-  if ((start_inside && info.jumps_at_start) || (end_inside && info.jumps_at_end)) return b;
-  if (b.vmax == 0.0) {
-    b.accel = sddot, b.kappa = 0.0;
+  if (b.vmax == 0.0) {  // ṡ ≡ 0: s and so p hold still on the whole interval.
+    b.rho = b.extra = 2 * info.round;
+    b.accel = 0.0;
     return b;
   }
+  const bool start_inside = t0 < start && start < t1, end_inside = t0 < end && end < t1;
+  if ((start_inside && info.jumps_at_start) || (end_inside && info.jumps_at_end)) return b;
+  // The map interval holding the whole s range, if one does.
+  if (info.starts.empty()) return b;
+  const auto at = std::upper_bound(info.starts.begin(), info.starts.end(), smin);
+  const std::size_t j =
+      at == info.starts.begin() ? 0 : static_cast<std::size_t>(at - info.starts.begin()) - 1;
+  if (j + 1 < info.starts.size() && !(smax < info.starts[j + 1])) return b;
+  const ArcLengthMap::Interval& iv = map.intervals()[j];
+  const double w = iv.inv_half_width;
+  const double dx = 8 * kUnit * (1.0 + smax * w);  // Rounding of x.
+  const auto x_of = [&](double s) { return (s - iv.s_start) * w - 1.0; };
+  const double xa = std::clamp(x_of(smin) - dx, -1.0, 1.0);
+  const double xb = std::clamp(x_of(smax) + dx, -1.0, 1.0);
+  const double xm = std::clamp(x_of(sm), -1.0, 1.0);
+  const double* c = iv.coefficients.data();
+  double d1[7], d2[6];
+  for (int k = 0; k < 7; ++k) d1[k] = (k + 1) * c[k + 1];
+  for (int k = 0; k < 6; ++k) d2[k] = (k + 1) * (k + 2) * c[k + 2];
+  const auto ur = poly_range(c, 7, xa, xb);
+  // The runtime clamps the local parameter to [0, 1] and maps s ≤ 0 and s ≥ L to the path's
+  // ends: `over` is how far the polynomial strays from that (a step the bound adds).
+  double over = std::max({0.0, -ur.first, ur.second - 1.0});
+  if (smin <= 0.0) over = std::max(over, std::fabs(horner(c, 7, -1.0)));
+  if (smax >= L) over = std::max(over, std::fabs(horner(c, 7, 1.0) - 1.0));
+  if (over > 1e-9) return b;
+  const double la = std::clamp(ur.first, 0.0, 1.0), lb = std::clamp(ur.second, 0.0, 1.0);
+  const double u1 = abs_max(poly_range(d1, 6, xa, xb)) * w;
+  const double u2 = abs_max(poly_range(d2, 5, xa, xb)) * w * w;
   const Path& path = tr.path();
-  const int n = path.segment_count();
-  double ua = map.parameter_at(std::max(0.0, smin - 2 * info.eps));
-  double ub = map.parameter_at(std::min(L, smax + 2 * info.eps));
-  if (ua > ub) std::swap(ua, ub);
-  double kappa = 0.0;
-  const int first = std::clamp(static_cast<int>(std::floor(ua)), 0, n - 1);
-  const int last = std::clamp(static_cast<int>(std::ceil(ub)) - 1, first, n - 1);
-  for (int k = first; k <= last; ++k) {
-    if (k > first && info.kink[static_cast<std::size_t>(k)]) return b;
-    if (k == first && k > 0 && ua <= k && info.kink[static_cast<std::size_t>(k)]) return b;
-    const double la = std::clamp(ua - k, 0.0, 1.0), lb = std::clamp(ub - k, 0.0, 1.0);
-    const BezierCurve& seg = path.segment(k);
-    double m2 = info.m2[static_cast<std::size_t>(k)];
-    // A cubic's P'' is linear in u: its largest norm on [la, lb] is at an end.
-    if (seg.degree() <= 3)
-      m2 = std::max(path.derivative_on(k, la, 2).norm(), path.derivative_on(k, lb, 2).norm());
-    const double d1 = path.derivative_on(k, 0.5 * (la + lb), 1).norm() - m2 * 0.5 * (lb - la);
-    if (!(d1 > 0.0)) return b;
-    kappa = std::max(kappa, m2 / (d1 * d1));
+  const int k = iv.segment;
+  double m2 = info.m2[static_cast<std::size_t>(k)];
+  // A cubic's P'' is linear in u: its largest norm on [la, lb] is at an end.
+  if (path.segment(k).degree() <= 3)
+    m2 = std::max(path.derivative_on(k, la, 2).norm(), path.derivative_on(k, lb, 2).norm()) *
+         (1 + 1e-12);
+  const double m1 =
+      path.derivative_on(k, 0.5 * (la + lb), 1).norm() * (1 + 1e-12) + m2 * 0.5 * (lb - la);
+  const double lip = m1 * u1;
+  const double step = 2 * m1 * over;
+  b.rho = std::min(b.rho, lip * spread * (1 + 1e-12) + 2 * info.round + step);
+  const double V = b.vmax;
+  b.accel = (m2 * (u1 * V) * (u1 * V) + m1 * (u2 * V * V + u1 * sddot)) * (1 + 1e-12);
+  if (moving_at_tm) {
+    const double um = std::clamp(horner(c, 7, xm), 0.0, 1.0);
+    b.v = tl.speed_at(tm) * horner(d1, 6, xm) * w * path.derivative_on(k, um, 1);
   }
-  if (last + 1 < n && ub >= last + 1 && info.kink[static_cast<std::size_t>(last + 1)]) return b;
-  b.kappa = kappa * (1.0 + 1e-12);
-  b.accel = (sddot + b.vmax * b.vmax * b.kappa) * (1.0 + 1e-12);
+  b.extra = 2 * info.round + step + lip * info.join * h + 1e-12 * b.v.norm() * h;
   return b;
 }
 
@@ -187,8 +261,7 @@ struct PairBound {
   double lb = 0.0, value = 0.0, ub = 0.0;
 };
 
-PairBound bound_pair(const Bound& a, const Bound& b, const PathInfo& ia, const PathInfo& ib,
-                     double h) {
+PairBound bound_pair(const Bound& a, const Bound& b, double h) {
   const Vec3 d = a.p - b.p;
   PairBound r;
   r.value = d.norm();
@@ -201,8 +274,8 @@ PairBound bound_pair(const Bound& a, const Bound& b, const PathInfo& ia, const P
     const double tau = ww > 0.0 ? std::clamp(-d.dot(w) / ww, -half, half) : 0.0;
     const double near = (d + w * tau).norm();
     const double far = std::max((d + w * half).norm(), (d - w * half).norm());
-    const double rest = (a.accel + b.accel) * h * h / 8 + 2 * (ia.eps + ib.eps) +
-                        half * (a.vmax * a.kappa * ia.eps + b.vmax * b.kappa * ib.eps);
+    const double rest = (a.accel + b.accel) * h * h / 8 + a.extra + b.extra +
+                        4 * kUnit * (r.value + std::sqrt(ww) * half);
     r.lb = std::max(r.lb, near - rest);
     r.ub = std::min(r.ub, far + rest);
   }
@@ -236,13 +309,13 @@ struct Best {
 
 // Branch and bound over `items` (each with its lower bound): halves the item of lowest bound
 // until every bound is within `tol` of the best attained value. `floor` is a lower bound for
-// everything outside the items. Returns the best and sets `*lower` and `*certified`.
+// everything outside the items. Returns the best, sets `*lower` and sets `*capped` when the work
+// limit cut the refinement short.
 Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items, Best best,
-                      double floor, double tol, double* lower, bool* certified,
+                      double floor, double tol, double* lower, bool* capped,
                       std::size_t* evaluated) {
   double frontier = floor;
   std::priority_queue<Item, std::vector<Item>, ByLowerBound> heap(ByLowerBound{}, std::move(items));
-  *certified = true;
   std::size_t count = 0;
   while (!heap.empty()) {
     const Item top = heap.top();
@@ -255,7 +328,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       continue;
     }
     if (count >= kMaxPairIntervals) {
-      *certified = false;
+      *capped = true;
       frontier = std::min(frontier, top.lb);
       continue;
     }
@@ -264,7 +337,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       const PathInfo& ia = info[top.a];
       const PathInfo& ib = info[top.b];
       const Bound ba = bound_path(ia, t0, t1), bb = bound_path(ib, t0, t1);
-      const PairBound pb = bound_pair(ba, bb, ia, ib, t1 - t0);
+      const PairBound pb = bound_pair(ba, bb, t1 - t0);
       count += 1;
       best.offer(pb.value, 0.5 * (t0 + t1), top.a, top.b);
       if (pb.lb < best.value - tol)
@@ -324,8 +397,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       if ((bi.p - bj.p).norm() - bi.rho - bj.rho >= threshold) continue;
       const std::uint32_t a = std::min(i, j), b = std::max(i, j);
       complete(i), complete(j);
-      const PairBound pb = a == i ? bound_pair(bi, bj, info[a], info[b], h)
-                                  : bound_pair(bj, bi, info[a], info[b], h);
+      const PairBound pb = a == i ? bound_pair(bi, bj, h) : bound_pair(bj, bi, h);
       r.best.offer(pb.value, tm, a, b);
       swept.push_back({Item{pb.lb, t0, t1, a, b}, pb.value});
     }
@@ -347,13 +419,13 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
 void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint32_t b, double t0,
                    double t1, double separation, double tol,
                    std::vector<std::array<double, 2>>* leaves, std::size_t* evaluated,
-                   bool* certified) {
+                   bool* capped) {
   std::vector<std::array<double, 2>> stack{{t0, t1}};
   while (!stack.empty()) {
     const auto [lo, hi] = stack.back();
     stack.pop_back();
     const Bound ba = bound_path(info[a], lo, hi), bb = bound_path(info[b], lo, hi);
-    const PairBound pb = bound_pair(ba, bb, info[a], info[b], hi - lo);
+    const PairBound pb = bound_pair(ba, bb, hi - lo);
     ++*evaluated;
     if (pb.lb >= separation) continue;
     if (pb.ub < separation) {
@@ -364,7 +436,7 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
     const double mid = 0.5 * (lo + hi);
     if (hi - lo <= tol / closing || !(mid > lo && mid < hi) ||
         leaves->size() >= kMaxLeavesPerPair) {
-      if (leaves->size() >= kMaxLeavesPerPair) *certified = false;
+      if (leaves->size() >= kMaxLeavesPerPair) *capped = true;
       if (pb.value < separation || pb.lb < separation - tol) leaves->push_back({lo, hi});
       continue;
     }
@@ -373,13 +445,19 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
   }
 }
 
-Approach make_approach(const Fleet& fleet, const Best& best, double lower, bool certified) {
+// Certified only when nothing cut the refinement short and the bound is within the requested
+// tolerance `tol` of the attained value; otherwise `reason` says why not (the rounding floor
+// `rounding` of the positions above the tolerance, the work limit, or the clock's resolution).
+Approach make_approach(const Fleet& fleet, const Best& best, double lower, bool capped, double tol,
+                       double rounding) {
   Approach ap;
   ap.lower_bound = lower;
   ap.value = best.value;
   ap.time = best.time;
   ap.a = best.a, ap.b = best.b;
-  ap.certified = certified;
+  ap.certified = !capped && best.value - lower <= tol;
+  if (!ap.certified)
+    ap.reason = capped ? "work limit reached" : rounding > tol ? "rounding" : "clock resolution";
   if (std::isfinite(best.value)) {
     ap.positions[0] = fleet.trajectories[best.a]->position_at_time(best.time);
     ap.positions[1] = fleet.trajectories[best.b]->position_at_time(best.time);
@@ -595,7 +673,12 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
         for (std::size_t i = lo; i < hi; ++i)
           report.paths[i] = check_path(*fleet.trajectories[i], safety);
       });
-  const double tol = safety.tolerance * safety.separation;
+  // The requested tolerance, and the one the refinement works to: a bound cannot come closer
+  // to the attained value than the rounding of the positions it compares (twice each path's
+  // term, with room for the shrinking Taylor terms).
+  const double requested = safety.tolerance * safety.separation;
+  for (const PathInfo& i : info) report.rounding = std::max(report.rounding, i.round);
+  const double tol = std::max(requested, 8 * report.rounding);
   if (n < 2) {
     report.min_separation.lower_bound = report.min_separation.value = kInf;
     return report;
@@ -651,10 +734,10 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     }
   }
   double lower = 0.0;
-  bool certified = true;
-  best = branch_and_bound(info, std::move(items), best, floor, tol, &lower, &certified,
+  bool capped = false;
+  best = branch_and_bound(info, std::move(items), best, floor, tol, &lower, &capped,
                           &report.work.pair_intervals);
-  report.min_separation = make_approach(fleet, best, lower, certified);
+  report.min_separation = make_approach(fleet, best, lower, capped, requested, 8 * report.rounding);
   // Pairs within the separation: each pair's kept windows with a bound below it.
   std::vector<Item> close;
   for (const WindowResult& r : results)
@@ -674,20 +757,29 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     for (const Item& it : pair_items) {
       const Bound ba = bound_path(info[it.a], it.t0, it.t1),
                   bb = bound_path(info[it.b], it.t0, it.t1);
-      pair_best.offer(bound_pair(ba, bb, info[it.a], info[it.b], it.t1 - it.t0).value,
-                      0.5 * (it.t0 + it.t1), it.a, it.b);
+      pair_best.offer(bound_pair(ba, bb, it.t1 - it.t0).value, 0.5 * (it.t0 + it.t1), it.a, it.b);
     }
     double pair_lower = 0.0;
-    bool pair_certified = true;
+    bool pair_capped = false;
     pair_best = branch_and_bound(info, pair_items, pair_best, safety.separation, tol, &pair_lower,
-                                 &pair_certified, &report.work.pair_intervals);
-    if (pair_best.value < safety.separation) {
+                                 &pair_capped, &report.work.pair_intervals);
+    const Approach closest =
+        make_approach(fleet, pair_best, pair_lower, pair_capped, requested, 8 * report.rounding);
+    // A pair is within when it is seen within, or when its bound is and the check could not
+    // certify that it stays out (a meeting is never dropped for want of resolution).
+    if (pair_best.value < safety.separation ||
+        (!closest.certified && pair_lower < safety.separation)) {
       PairWithin within;
-      within.closest = make_approach(fleet, pair_best, pair_lower, pair_certified);
+      within.closest = closest;
       std::vector<std::array<double, 2>> leaves;
+      bool leaves_capped = false;
       for (const Item& it : pair_items)
         inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
-                      &report.work.pair_intervals, &within.closest.certified);
+                      &report.work.pair_intervals, &leaves_capped);
+      if (leaves_capped && within.closest.certified) {
+        within.closest.certified = false;
+        within.closest.reason = "work limit reached";
+      }
       for (const auto& leaf : leaves) {
         if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])
           within.intervals.back()[1] = std::max(within.intervals.back()[1], leaf[1]);
@@ -723,7 +815,9 @@ Approach frame_check(const Fleet& fleet, double fps) {
         best.offer((at[i] - at[j]).norm(), t, static_cast<std::uint32_t>(i),
                    static_cast<std::uint32_t>(j));
   }
-  Approach ap = make_approach(fleet, best, best.value, false);
+  Approach ap = make_approach(fleet, best, best.value, false, 0.0, 0.0);
+  ap.certified = false;  // Samples only: nothing is known between frames.
+  ap.reason = "frame samples";
   return ap;
 }
 

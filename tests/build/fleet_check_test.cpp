@@ -240,6 +240,100 @@ TEST(FleetCheck, CertifiedBoundHoldsAgainstBruteForceOnRandomFleets) {
   }
 }
 
+// A straight path from a (at t0) to b (at t1): the key times set the clock.
+Document timed_line(const Vec3& a, const Vec3& b, double t0, double t1) {
+  Document doc;
+  Keyframe k0, k1;
+  k0.position = a, k1.position = b;
+  k0.time = t0, k1.time = t1;
+  doc.keyframes = {k0, k1};
+  doc.timed = true;
+  return doc;
+}
+
+TEST(FleetCheck, TenKilometrePathsCertifyWithinABoundedWork) {
+  // 10 km in 1000 s at 10 m/s. The bound is of the evaluated composition, so it tightens to the
+  // rounding of positions (about 1e-10 m here) as intervals shrink, instead of stopping at the
+  // map's error (1e-10 L = 1e-6 m per path, above the 3e-6 tolerance for four of them).
+  struct Case {
+    const char* name;
+    std::vector<Document> docs;
+    double closest, time;
+  };
+  const std::vector<Case> cases = {
+      // Side by side, 50 m apart the whole time: every time is a closest approach.
+      {"parallel",
+       {timed_line({0, 0, 10}, {10000, 0, 10}, 0, 1000),
+        timed_line({0, 50, 10}, {10000, 50, 10}, 0, 1000)},
+       50.0,
+       -1},
+      // Apart in opposite directions: closest at the start, d(t) = √((20t)² + 50²).
+      {"opposite",
+       {timed_line({0, 0, 10}, {10000, 0, 10}, 0, 1000),
+        timed_line({0, 50, 10}, {-10000, 50, 10}, 0, 1000)},
+       50.0,
+       0.0},
+      // Crossing 4 m apart vertically at t = 500.
+      {"crossing",
+       {timed_line({-5000, 0, 10}, {5000, 0, 10}, 0, 1000),
+        timed_line({0, -5000, 14}, {0, 5000, 14}, 0, 1000)},
+       4.0,
+       500.0},
+      // The first two end at t = 1000 and hold still 50 m apart while a third, far away, flies
+      // on to t = 2000.
+      {"holding still",
+       {timed_line({0, 0, 10}, {10000, 0, 10}, 0, 1000),
+        timed_line({0, 50, 10}, {10000, 50, 10}, 0, 1000),
+        timed_line({0, 10000, 10}, {10000, 10000, 10}, 0, 2000)},
+       50.0,
+       -1},
+  };
+  const SafetyOptions safety = loose();
+  const double tol = safety.tolerance * safety.separation;
+  for (const Case& c : cases) {
+    const Fleet fleet = build(c.docs);
+    // The premise: the first path moves at 10 m/s along x.
+    EXPECT_NEAR(
+        (fleet.trajectories[0]->position_at_time(250) - c.docs[0].keyframes[0].position).norm(),
+        2500, 1e-6)
+        << c.name;
+    Result<FleetReport> report = check_fleet(fleet, safety);
+    ASSERT_TRUE(report) << c.name;
+    const Approach& m = report.value().min_separation;
+    EXPECT_TRUE(m.certified) << c.name << ": " << m.reason;
+    EXPECT_LE(m.value - m.lower_bound, tol) << c.name;
+    EXPECT_LE(m.lower_bound, c.closest + 1e-9) << c.name;
+    EXPECT_NEAR(m.value, c.closest, tol) << c.name;
+    if (c.time >= 0) {
+      EXPECT_NEAR(m.time, c.time, 1e-3) << c.name;
+    }
+    EXPECT_LT(report.value().rounding, 1e-8) << c.name;
+    // Counting work, not time: the refinement had hit 2·10^7 intervals uncertified.
+    EXPECT_LT(report.value().work.pair_intervals, 20000u) << c.name;
+  }
+}
+
+TEST(FleetCheck, AMeetingAtExtremeExtentsIsNeverMissedAndNotCalledCertified) {
+  // Two paths 2·10^15 m long (the documented coordinate limit) cross at the origin at t = 500:
+  // the true minimum is 0, but positions there are rounded by metres. The bound must stay
+  // below 0, the pair must be reported within the separation, and nothing certified.
+  const Fleet fleet = build({timed_line({-1e15, 0, 0}, {1e15, 0, 0}, 0, 1000),
+                             timed_line({0, -1e15, 0}, {0, 1e15, 0}, 0, 1000)});
+  Result<FleetReport> report = check_fleet(fleet, loose());
+  ASSERT_TRUE(report);
+  const FleetReport& r = report.value();
+  const Approach& m = r.min_separation;
+  EXPECT_LE(m.lower_bound, 0.0);
+  EXPECT_LE(m.lower_bound, m.value);
+  EXPECT_FALSE(m.certified);
+  EXPECT_EQ(m.reason, "rounding");
+  EXPECT_GT(8 * r.rounding, loose().tolerance * loose().separation);
+  ASSERT_EQ(r.pairs_within.size(), 1u);
+  EXPECT_FALSE(r.pairs_within[0].closest.certified);
+  EXPECT_TRUE(r.violated());
+  EXPECT_LT(r.work.pair_intervals, 100000u);
+}
+
 TEST(FleetCheck, OptionsOutOfRangeAreErrorsAtTheirName) {
   const Fleet fleet = build({straight({0, 0, 5}, {10, 0, 5}, 2)});
   SafetyOptions s;

@@ -2,8 +2,14 @@
 // `flightpath plan` (every path's own output, side by side).
 #include "check_command.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <array>
+#include <cerrno>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -78,7 +84,8 @@ std::string approach_json(const Approach& a, const Fleet& fleet) {
   return "{\"lower_bound\":" + num(a.lower_bound) + ",\"value\":" + num(a.value) +
          ",\"time\":" + num(a.time) + ",\"ids\":[" + str(fleet.ids[a.a]) + "," +
          str(fleet.ids[a.b]) + "],\"positions\":[" + vec(a.positions[0]) + "," +
-         vec(a.positions[1]) + "],\"certified\":" + (a.certified ? "true" : "false") + "}";
+         vec(a.positions[1]) + "],\"certified\":" + (a.certified ? "true" : "false") +
+         (a.certified ? "" : ",\"not_certified\":" + str(a.reason)) + "}";
 }
 
 void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetReport& r,
@@ -96,7 +103,8 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
   if (safety.geofence)
     os << ",\"geofence\":{\"min\":" << vec(safety.geofence->min)
        << ",\"max\":" << vec(safety.geofence->max) << "}";
-  os << "},\"violated\":" << (r.violated() ? "true" : "false");
+  os << "},\"rounding\":" << num(r.rounding)
+     << ",\"violated\":" << (r.violated() ? "true" : "false");
   // With one path there is no pair: the key is left out rather than written as infinity.
   if (fleet.ids.size() >= 2)
     os << ",\n\"min_separation\":" << approach_json(r.min_separation, fleet);
@@ -148,6 +156,15 @@ std::string general(double v) {
   return buf;
 }
 
+// The reason an approach is not certified, in words.
+std::string why_not(const Approach& a, const FleetReport& r) {
+  if (a.reason == "rounding")
+    return "positions at these coordinates are rounded by up to " + general(r.rounding) +
+           " m, above the tolerance";
+  if (a.reason == "clock resolution") return "time intervals cannot be halved further";
+  return a.reason;
+}
+
 void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetReport& r,
                  const std::optional<Approach>& frames, double fps, std::ostream& os) {
   os << "fleet: " << fleet.ids.size() << " paths, " << general(fleet.start_time) << " s to "
@@ -157,7 +174,7 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
     os << "min separation: " << general(m.value) << " m between " << fleet.ids[m.a] << " and "
        << fleet.ids[m.b] << " at t = " << general(m.time) << " s (certified lower bound "
        << general(m.lower_bound) << ", tolerance " << general(safety.tolerance * safety.separation)
-       << (m.certified ? "" : "; NOT certified: work limit reached") << ")\n";
+       << (m.certified ? "" : "; NOT certified: " + why_not(m, r)) << ")\n";
   }
   if (frames)
     os << "frame check at " << general(fps)
@@ -175,6 +192,7 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
        << general(p.closest.value) << " m at t = " << general(p.closest.time) << " s, inside";
     for (const auto& in : p.intervals)
       os << " [" << general(in[0]) << ", " << general(in[1]) << "]";
+    if (!p.closest.certified) os << " (NOT certified: " << why_not(p.closest, r) << ")";
     os << '\n';
   }
   std::size_t width = 4;
@@ -203,6 +221,69 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
     os << '\n';
   }
   os << (r.violated() ? "VIOLATED\n" : "ok: every limit holds\n");
+}
+
+// What decides a path's CSV columns (csv_writer's header): checked for the whole fleet before
+// the first byte is written.
+std::array<bool, 5> csv_columns(const PlanSampler& s) {
+  return {s.timed(), s.framed(), s.aimed(), s.has_fov(), s.has_focus()};
+}
+
+// `--split DIR`: one CSV a path. Every name is checked before any file is written (an id that
+// leaves the folder, hides the file or is longer than the file system allows), and a failure
+// part way removes the files this run created, so a failing run leaves the folder as it was
+// (files it replaced are replaced whole: each is written atomically).
+int write_split(const Fleet& fleet, const std::vector<PlanSampler>& samplers,
+                const std::string& dir, std::ostream& err) {
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    return fail(err, Error{ErrorCode::kIo, dir, "not a folder (--split writes into a folder)"});
+  errno = 0;
+  long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  if (name_max <= 0) name_max = 255;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
+    const std::string& id = fleet.ids[i];
+    const std::string where = "/fleet/paths/" + std::to_string(i) + "/id";
+    // The id becomes a file name in the folder: nothing that leaves it or hides the file.
+    if (id.find_first_of("/\\") != std::string::npos || id[0] == '.' ||
+        id.find('\0') != std::string::npos)
+      return fail(err, Error{ErrorCode::kInvalidInput, where,
+                             "an id written as a file name (--split) has no '/', '\\' or "
+                             "leading '.'"});
+    const std::string name = id + ".csv";
+    if (name.size() > static_cast<std::size_t>(name_max) ||
+        dir.size() + 1 + name.size() >= static_cast<std::size_t>(PATH_MAX))
+      return fail(err, Error{ErrorCode::kInvalidInput, where,
+                             "the file name " + std::to_string(name.size()) +
+                                 " bytes long is longer than the folder allows (" +
+                                 std::to_string(name_max) + ")"});
+    if (!samplers[i].timed())
+      return fail(err, Error{ErrorCode::kInternal, "/fleet/paths/" + std::to_string(i),
+                             "the path is not timed"});
+    names.push_back(dir + "/" + name);
+  }
+  std::vector<std::string> created;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const bool existed = ::access(names[i].c_str(), F_OK) == 0;
+    Samples smp;
+    samplers[i].sample(0, samplers[i].size(), &smp);
+    Result<bool> w = write_file_atomically(names[i], [&](std::ostream& os) -> Result<bool> {
+      os << "time_ms,x,y,z\n";
+      for (std::size_t k = 0; k < smp.size(); ++k) {
+        const Vec3& p = smp.position[k];
+        os << num(smp.time[k] * 1000.0) << ',' << num(p.x()) << ',' << num(p.y()) << ','
+           << num(p.z()) << '\n';
+      }
+      return true;
+    });
+    if (!w) {
+      for (const std::string& name : created) ::unlink(name.c_str());
+      return fail(err, w.error());
+    }
+    if (!existed) created.push_back(names[i]);
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -301,37 +382,13 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
     samplers.push_back(std::move(s).value());
   }
   const WriteOptions options{precision};
-  if (!split_dir.empty()) {
-    for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
-      const std::string& id = fleet.ids[i];
-      // The id becomes a file name in the folder: nothing that leaves it or hides the file.
-      if (id.find_first_of("/\\") != std::string::npos || id[0] == '.' ||
-          id.find('\0') != std::string::npos)
-        return fail(err,
-                    Error{ErrorCode::kInvalidInput, "/fleet/paths/" + std::to_string(i) + "/id",
-                          "an id written as a file name (--split) has no '/', '\\' or "
-                          "leading '.'"});
-    }
-    for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
-      if (!samplers[i].timed())
-        return fail(err, Error{ErrorCode::kInternal, "/fleet/paths/" + std::to_string(i),
-                               "the path is not timed"});
-      Samples smp;
-      samplers[i].sample(0, samplers[i].size(), &smp);
-      Result<bool> w = write_file_atomically(
-          split_dir + "/" + fleet.ids[i] + ".csv", [&](std::ostream& os) -> Result<bool> {
-            os << "time_ms,x,y,z\n";
-            for (std::size_t k = 0; k < smp.size(); ++k) {
-              const Vec3& p = smp.position[k];
-              os << num(smp.time[k] * 1000.0) << ',' << num(p.x()) << ',' << num(p.y()) << ','
-                 << num(p.z()) << '\n';
-            }
-            return true;
-          });
-      if (!w) return fail(err, w.error());
-    }
-    return kExitOk;
-  }
+  if (!split_dir.empty()) return write_split(fleet, samplers, split_dir, err);
+  if (format == "csv")
+    for (std::size_t i = 1; i < samplers.size(); ++i)
+      if (csv_columns(samplers[i]) != csv_columns(samplers[0]))
+        return fail(err, Error{ErrorCode::kInvalidInput, "/fleet/paths/" + std::to_string(i),
+                               "the path's CSV columns differ from path 0's (frames or timing): "
+                               "write the fleet as json"});
   Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
     if (format == "json") {
       os << "{\"flightpath_fleet\":1,\"paths\":[";
@@ -358,10 +415,9 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
       if (i == 0) {
         header = head;
         os << "id," << head << '\n';
-      } else if (head != header) {
-        return Error{ErrorCode::kInvalidInput, "/fleet/paths/" + std::to_string(i),
-                     "the path's CSV columns differ from path 0's (frames or timing): write "
-                     "the fleet as json"};
+      } else if (head != header) {  // csv_columns() above rules it out.
+        return Error{ErrorCode::kInternal, "/fleet/paths/" + std::to_string(i),
+                     "the path's CSV columns differ from path 0's"};
       }
       const std::string id = fleet.ids[i].find_first_of(",\"\n") == std::string::npos
                                  ? fleet.ids[i]

@@ -36,13 +36,17 @@ struct SafetyOptions {
 };
 
 /// The closest approach of a pair (or of the whole fleet): `value` is the distance at `time`
-/// (attained), `lower_bound` ≤ the distance at every time of the fleet's clock, and
-/// value − lower_bound ≤ the tolerance unless `certified` is false (a work limit was reached).
+/// (attained), `lower_bound` ≤ the distance at every time of the fleet's clock (rounding of the
+/// positions included), and value − lower_bound ≤ the tolerance when `certified`.
 struct Approach {
   double lower_bound = 0.0, value = 0.0, time = 0.0;
   std::size_t a = 0, b = 0;  ///< Path indices, a < b.
   std::array<Vec3, 2> positions{Vec3::Zero(), Vec3::Zero()};
   bool certified = true;
+  /// Why not certified: "rounding" (the positions at the fleet's coordinates are rounded by
+  /// more than the tolerance: FleetReport::rounding), "work limit reached", or "clock
+  /// resolution" (time intervals could not be halved further). Empty when certified.
+  std::string reason;
 };
 
 /// A pair that comes closer than the separation: its closest approach and the time intervals
@@ -83,6 +87,9 @@ struct FleetReport {
   std::vector<PairWithin> pairs_within;
   std::vector<PathReport> paths;  ///< One per path, in the fleet's order.
   CheckWork work;
+  /// The largest bound on the rounding of one path's evaluated positions, m: the refinement
+  /// works to max(tolerance, 8·rounding), and no result is certified below that.
+  double rounding = 0.0;
   /// True when some limit is violated (a pair within the separation, a path's limit).
   bool violated() const noexcept;
 };
