@@ -11,6 +11,7 @@
 
 #include "detail/number_format.hpp"
 #include "flightpath/build/limits.hpp"
+#include "flightpath/build/plan.hpp"
 #include "io/document_detail.hpp"
 #include "io/strict_json.hpp"
 
@@ -304,9 +305,23 @@ Error locate_fleet_error(Error error, const FleetDocument& document, std::size_t
     error.where = "/fleet/paths/" + std::to_string(path) + "/id";
     return error;
   }
-  Error located = locate(error, document.spec.paths[path].document);
+  const std::vector<std::string>& inherited = document.inherited[path];
+  const Document& doc = document.spec.paths[path].document;
+  // A build error that an inherited `closed` causes (the path builds open, and fails closed
+  // with this error) is the default's, whatever field the builder named.
+  if (doc.closed && std::find(inherited.begin(), inherited.end(), "closed") != inherited.end()) {
+    Document open = doc;
+    open.closed = false;
+    const Result<Plan> as_is = build_plan(doc);
+    if (!as_is && as_is.error().message == error.message && build_plan(open)) {
+      error.where = "/fleet/defaults/closed";
+      error.message += " (inherited by path " + std::to_string(path) + ")";
+      return error;
+    }
+  }
+  Error located = locate(error, doc);
   if (located.where.empty()) located.where = "/";
-  return place(std::move(located), path, document.inherited[path]);
+  return place(std::move(located), path, inherited);
 }
 
 }  // namespace flightpath

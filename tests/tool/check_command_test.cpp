@@ -133,6 +133,93 @@ TEST(CheckCommand, BadFleetsGiveOneErrorLineAtAPointerIntoTheFleet) {
   }
 }
 
+TEST(CheckCommand, AFleetCsvWithMismatchedColumnsWritesNothing) {
+  // Path b has frames (four more columns): refused before the first row, so stdout is empty
+  // (it had held path a's rows).
+  const std::string text = R"({"fleet": {"paths": [
+  {"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0}, {"position": [10, 0, 5], "time": 10}]},
+  {"id": "b", "frames": {"mode": "up"},
+   "keyframes": [{"position": [0, 9, 5], "time": 0}, {"position": [10, 9, 5], "time": 10}]}]}})";
+  const test::CliRun r = test::run({"plan", "-", "--format", "csv"}, text);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err,
+            "flightpath: error: /fleet/paths/1: the path's CSV columns differ from path 0's "
+            "(frames or timing): write the fleet as json\n");
+}
+
+TEST(CheckCommand, SplitChecksEveryFileNameFirstAndCleansUpOnFailure) {
+  const std::string dir = testing::TempDir() + "fleet_split_names";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto fleet = [](const std::string& second) {
+    return R"({"fleet": {"paths": [
+  {"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0}, {"position": [10, 0, 5], "time": 10}]},
+  {"id": ")" +
+           second +
+           R"(", "keyframes": [{"position": [0, 9, 5], "time": 0}, {"position": [10, 9, 5], "time": 10}]}]}})";
+  };
+  // A second id too long for a file name: refused before a.csv is written.
+  const test::CliRun r = test::run({"plan", "-", "--split", dir}, fleet(std::string(300, 'b')));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/paths/1/id: the file name 304 bytes long", 0),
+            0u)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  // A second file that cannot be written (a folder has its name): a.csv, written first, is
+  // removed again.
+  std::filesystem::create_directories(dir + "/b.csv");
+  const test::CliRun w = test::run({"plan", "-", "--split", dir}, fleet("b"));
+  EXPECT_EQ(w.code, 4) << w.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.csv"));
+  // A file that was there before is replaced whole, never removed.
+  std::filesystem::remove(dir + "/b.csv");
+  const test::CliRun ok = test::run({"plan", "-", "--split", dir}, fleet("b"));
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/b.csv"));
+}
+
+TEST(CheckCommand, AnErrorTheDefaultClosedCausesPointsAtIt) {
+  // The path's keys are fine open; closed (inherited) needs a last key repeating the first.
+  const test::CliRun r = test::run({"check", "-"}, R"({"fleet": {"defaults": {"closed": true},
+    "paths": [{"id": "a", "keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 2}]}]}})");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/defaults/closed: a closed path with keyframe "
+                        "times needs a last keyframe that repeats the first",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_NE(r.err.find("(inherited by path 0)"), std::string::npos) << r.err;
+  // The same path with closed set on itself: the error is the path's own.
+  const test::CliRun own =
+      test::run({"check", "-"}, R"({"fleet": {"paths": [{"id": "a", "closed": true,
+    "keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 2}]}]}})");
+  EXPECT_EQ(own.code, 3);
+  EXPECT_EQ(own.err.rfind("flightpath: error: /fleet/paths/0/keyframes: a closed path", 0), 0u)
+      << own.err;
+}
+
+TEST(CheckCommand, ExtremeExtentsAreReportedNotCertifiedWithTheReason) {
+  const test::CliRun r = test::run({"check", "-", "--format", "json"}, R"({"fleet": {"paths": [
+  {"id": "a", "keyframes": [{"position": [-1e15, 0, 0], "time": 0}, {"position": [1e15, 0, 0], "time": 1000}]},
+  {"id": "b", "keyframes": [{"position": [0, -1e15, 0], "time": 0}, {"position": [0, 1e15, 0], "time": 1000}]}]}})");
+  EXPECT_EQ(r.code, 5) << r.err;
+  const json report = json::parse(r.out);
+  const json& m = report["min_separation"];
+  EXPECT_FALSE(m["certified"].get<bool>());
+  EXPECT_EQ(m["not_certified"], "rounding");
+  EXPECT_LE(m["lower_bound"].get<double>(), 0.0);
+  EXPECT_GT(report["rounding"].get<double>(), 1.0);
+  ASSERT_EQ(report["pairs_within"].size(), 1u);
+  const test::CliRun table = test::run({"check", "-"}, R"({"fleet": {"paths": [
+  {"id": "a", "keyframes": [{"position": [-1e15, 0, 0], "time": 0}, {"position": [1e15, 0, 0], "time": 1000}]},
+  {"id": "b", "keyframes": [{"position": [0, -1e15, 0], "time": 0}, {"position": [0, 1e15, 0], "time": 1000}]}]}})");
+  EXPECT_NE(table.out.find("NOT certified: positions at these coordinates are rounded by up to"),
+            std::string::npos)
+      << table.out;
+}
+
 TEST(CheckCommand, ValidateAcceptsTheShowAndRefusesABadFleet) {
   const test::CliRun ok = test::run({"validate", show("show.json")});
   EXPECT_EQ(ok.code, 0) << ok.err;
