@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# The printed JSON Schema and the reader agree: every example is accepted by both, every
-# document in tests/data/bad is rejected by both (ajv for the schema, `flightpath validate`
-# for the reader, exit code 3).
+# The printed JSON Schema and the reader agree: every example (the show's fleets too) is
+# accepted by both, every document in tests/data/bad and tests/data/bad_fleet is rejected by
+# both (ajv for the schema, `flightpath validate` for the reader, exit code 3).
 set -euo pipefail
 tool=$1
 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$tool" schema > "$tmp/schema.json"
-examples=$(ls "$src"/examples/*.json)
-bad=$(ls "$src"/tests/data/bad/*.json)
+examples=$(ls "$src"/examples/*.json "$src"/examples/show/*.json)
+bad=$(ls "$src"/tests/data/bad/*.json "$src"/tests/data/bad_fleet/*.json)
 for f in $examples; do "$tool" validate "$f" >/dev/null; done
 for f in $bad; do
   set +e

@@ -13,6 +13,7 @@
 #include "flightpath/build/limits.hpp"
 #include "flightpath/build/plan.hpp"
 #include "io/document_detail.hpp"
+#include "io/fleet_fields.hpp"
 #include "io/strict_json.hpp"
 
 namespace flightpath {
@@ -22,15 +23,54 @@ using io_detail::pointer_token;
 using io_detail::quote;
 using nlohmann::json;
 
-// The keys a fleet document is made of: the object's own, then each member's.
-const std::vector<std::string> kRootKeys = {"fleet"};
-const std::vector<std::string> kFleetKeys = {"defaults", "paths", "safety", "sampling"};
-const std::vector<std::string> kSafetyKeys = {
-    "separation", "tolerance",    "max_speed_horizontal", "max_speed_up", "max_speed_down",
-    "max_accel",  "min_altitude", "max_altitude",         "geofence"};
+}  // namespace
+
+namespace io_detail {
+
+const std::vector<std::string>& fleet_root_keys() {
+  static const std::vector<std::string> keys = {"fleet"};
+  return keys;
+}
+const std::vector<std::string>& fleet_keys() {
+  static const std::vector<std::string> keys = {"defaults", "paths", "safety", "sampling"};
+  return keys;
+}
+const std::vector<std::string>& fleet_own_keys() {
+  static const std::vector<std::string> keys = {"keyframes", "segments", "surface", "id"};
+  return keys;
+}
+
+const std::vector<SafetyField>& safety_fields() {
+  using K = SafetyField::Kind;
+  static const std::vector<SafetyField> fields = {
+      {"separation", K::kPositive, "Smallest allowed centre-to-centre distance (m).",
+       [](SafetyOptions& s, double v) { s.separation = v; }},
+      {"tolerance", K::kTolerance,
+       "Of the separation: the certified bound and the attained minimum this close.",
+       [](SafetyOptions& s, double v) { s.tolerance = v; }},
+      {"max_speed_horizontal", K::kPositive, "Largest horizontal speed (m/s).",
+       [](SafetyOptions& s, double v) { s.max_speed_horizontal = v; }},
+      {"max_speed_up", K::kPositive, "Largest climbing speed (m/s).",
+       [](SafetyOptions& s, double v) { s.max_speed_up = v; }},
+      {"max_speed_down", K::kPositive, "Largest descending speed (m/s).",
+       [](SafetyOptions& s, double v) { s.max_speed_down = v; }},
+      {"max_accel", K::kPositive, "Largest magnitude of the acceleration vector (m/s²).",
+       [](SafetyOptions& s, double v) { s.max_accel = v; }},
+      {"max_altitude", K::kNumber, "Highest allowed z (m).",
+       [](SafetyOptions& s, double v) { s.max_altitude = v; }},
+      {"min_altitude", K::kNumber, "Lowest allowed z (m), below max_altitude; unset: unchecked.",
+       [](SafetyOptions& s, double v) { s.min_altitude = v; }},
+      {"geofence", K::kBox, "The box every path must stay inside (min below max on each axis).",
+       nullptr},
+  };
+  return fields;
+}
+
+}  // namespace io_detail
+
+namespace {
+
 const std::vector<std::string> kGeofenceKeys = {"min", "max"};
-// Fields that belong to one path only: never a default.
-const std::vector<std::string> kOwnKeys = {"keyframes", "segments", "surface", "id"};
 
 Error invalid(std::string where, std::string message) {
   return Error{ErrorCode::kInvalidInput, std::move(where), std::move(message)};
@@ -91,55 +131,45 @@ std::optional<Error> read_vec(const json& v, const std::string& at, Vec3* out) {
 }
 
 std::optional<Error> read_safety(const json& v, SafetyOptions* s) {
+  using Kind = io_detail::SafetyField::Kind;
   const std::string at = "/fleet/safety";
   if (!v.is_object()) return invalid(at, "expected an object, got " + describe(v));
-  if (auto e = unknown_key(v, kSafetyKeys, at)) return e;
-  const std::pair<const char*, double*> positive[] = {
-      {"separation", &s->separation},
-      {"max_speed_horizontal", &s->max_speed_horizontal},
-      {"max_speed_up", &s->max_speed_up},
-      {"max_speed_down", &s->max_speed_down},
-      {"max_accel", &s->max_accel}};
-  for (const auto& [key, field] : positive)
-    if (v.contains(key))
-      if (auto e = read_number(v[key], at + "/" + key, true, field)) return e;
-  if (v.contains("tolerance")) {
-    if (auto e = read_number(v["tolerance"], at + "/tolerance", true, &s->tolerance)) return e;
-    if (s->tolerance < 1e-12 || s->tolerance > 0.5)
-      return invalid(at + "/tolerance",
-                     "expected a number from 1e-12 to 0.5 (of the separation), got " +
-                         describe(v["tolerance"]));
-  }
-  if (v.contains("max_altitude"))
-    if (auto e = read_number(v["max_altitude"], at + "/max_altitude", false, &s->max_altitude))
-      return e;
-  if (v.contains("min_altitude")) {
-    double low = 0.0;
-    if (auto e = read_number(v["min_altitude"], at + "/min_altitude", false, &low)) return e;
-    if (!(low < s->max_altitude))
-      return invalid(at + "/min_altitude", "expected a number below max_altitude (" +
-                                               format_number(s->max_altitude) + "), got " +
-                                               format_number(low));
-    s->min_altitude = low;
-  }
-  if (v.contains("geofence")) {
-    const json& g = v["geofence"];
-    const std::string gat = at + "/geofence";
-    if (!g.is_object())
-      return invalid(gat, "expected an object {\"min\", \"max\"}, got " + describe(g));
-    if (auto e = unknown_key(g, kGeofenceKeys, gat)) return e;
-    for (const char* key : {"min", "max"})
-      if (!g.contains(key))
-        return invalid(gat, std::string("missing required key \"") + key + "\"");
-    SafetyOptions::Box box;
-    if (auto e = read_vec(g["min"], gat + "/min", &box.min)) return e;
-    if (auto e = read_vec(g["max"], gat + "/max", &box.max)) return e;
-    for (int k = 0; k < 3; ++k)
-      if (!(box.min[k] < box.max[k]))
-        return invalid(gat + "/max/" + std::to_string(k),
-                       "expected a number above min's (" + format_number(box.min[k]) + "), got " +
-                           format_number(box.max[k]));
-    s->geofence = box;
+  std::vector<std::string> keys;
+  for (const io_detail::SafetyField& f : io_detail::safety_fields()) keys.push_back(f.key);
+  if (auto e = unknown_key(v, keys, at)) return e;
+  for (const io_detail::SafetyField& f : io_detail::safety_fields()) {
+    if (!v.contains(f.key)) continue;
+    const std::string fat = at + "/" + f.key;
+    const json& x = v[f.key];
+    if (f.kind == Kind::kBox) {
+      if (!x.is_object())
+        return invalid(fat, "expected an object {\"min\", \"max\"}, got " + describe(x));
+      if (auto e = unknown_key(x, kGeofenceKeys, fat)) return e;
+      for (const char* key : {"min", "max"})
+        if (!x.contains(key))
+          return invalid(fat, std::string("missing required key \"") + key + "\"");
+      SafetyOptions::Box box;
+      if (auto e = read_vec(x["min"], fat + "/min", &box.min)) return e;
+      if (auto e = read_vec(x["max"], fat + "/max", &box.max)) return e;
+      for (int k = 0; k < 3; ++k)
+        if (!(box.min[k] < box.max[k]))
+          return invalid(fat + "/max/" + std::to_string(k),
+                         "expected a number above min's (" + format_number(box.min[k]) + "), got " +
+                             format_number(box.max[k]));
+      s->geofence = box;
+      continue;
+    }
+    double d = 0.0;
+    if (auto e = read_number(x, fat, f.kind != Kind::kNumber, &d)) return e;
+    if (f.kind == Kind::kTolerance &&
+        (d < io_detail::kToleranceMin || d > io_detail::kToleranceMax))
+      return invalid(fat, "expected a number from " + format_number(io_detail::kToleranceMin) +
+                              " to " + format_number(io_detail::kToleranceMax) +
+                              " (of the separation), got " + describe(x));
+    if (f.key == "min_altitude" && !(d < s->max_altitude))
+      return invalid(fat, "expected a number below max_altitude (" +
+                              format_number(s->max_altitude) + "), got " + format_number(d));
+    f.set(*s, d);
   }
   return std::nullopt;
 }
@@ -169,11 +199,11 @@ Result<FleetDocument> read(std::string_view text, std::string_view source_name,
   if (!io_detail::parse_strict(text, source_name, &root, &error)) return error;
   if (!root.is_object())
     return invalid("/", "expected an object {\"fleet\": ...}, got " + describe(root));
-  if (auto e = unknown_key(root, kRootKeys, "")) return *e;
+  if (auto e = unknown_key(root, io_detail::fleet_root_keys(), "")) return *e;
   if (!root.contains("fleet")) return invalid("/", "missing required key \"fleet\"");
   const json& fleet = root["fleet"];
   if (!fleet.is_object()) return invalid("/fleet", "expected an object, got " + describe(fleet));
-  if (auto e = unknown_key(fleet, kFleetKeys, "/fleet")) return *e;
+  if (auto e = unknown_key(fleet, io_detail::fleet_keys(), "/fleet")) return *e;
   if (!fleet.contains("paths")) return invalid("/fleet", "missing required key \"paths\"");
   FleetDocument doc;
   if (fleet.contains("safety"))
@@ -184,7 +214,8 @@ Result<FleetDocument> read(std::string_view text, std::string_view source_name,
     if (!defaults.is_object())
       return invalid("/fleet/defaults", "expected an object, got " + describe(defaults));
     for (const auto& item : defaults.items())
-      if (std::find(kOwnKeys.begin(), kOwnKeys.end(), item.key()) != kOwnKeys.end())
+      if (const auto& own = io_detail::fleet_own_keys();
+          std::find(own.begin(), own.end(), item.key()) != own.end())
         return invalid("/fleet/defaults/" + pointer_token(item.key()),
                        "a path's own field, not a default");
     if (fleet.contains("sampling") && defaults.contains("sampling"))

@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "flightpath/build/limits.hpp"
 #include "flightpath/io/document.hpp"
 #include "io/fields.hpp"
+#include "io/fleet_fields.hpp"
 
 namespace flightpath {
 namespace io_detail {
@@ -193,15 +195,92 @@ void print(const Schema& s, int indent, std::string& out) {
   out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + (object ? "}" : "]");
 }
 
+// The fleet document {"fleet": {...}} from `doc`, the single document's object schema, and the
+// fleet reader's table (fleet_fields.hpp): a path is a keyframes or segments document with an
+// id; defaults are the document's fields other than a path's own.
+Schema fleet_schema(const Schema& doc) {
+  const auto& own = fleet_own_keys();
+  const auto is_own = [&](const std::string& key) {
+    return std::find(own.begin(), own.end(), key) != own.end();
+  };
+  Schema path = doc;
+  path.erase("description");
+  path["properties"].erase("surface");
+  path["properties"]["id"] = {{"type", "string"},
+                              {"minLength", 1},
+                              {"description", "The path's name, unique in the fleet."}};
+  path["required"] = {"id"};
+  Schema one = Schema::array();
+  for (const Schema& alternative : path["oneOf"])
+    if (alternative["required"][0] != "surface") one.push_back(alternative);
+  path["oneOf"] = one;
+  if (path.contains("dependentSchemas")) path["dependentSchemas"].erase("surface");
+  Schema defaults = {
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"description", "Top-level fields every path takes unless it sets the same field itself."}};
+  defaults["properties"] = Schema::object();
+  for (const auto& item : doc["properties"].items())
+    if (!is_own(item.key())) defaults["properties"][item.key()] = item.value();
+  Schema safety = {{"type", "object"}, {"additionalProperties", false}};
+  safety["properties"] = Schema::object();
+  for (const SafetyField& f : safety_fields()) {
+    Schema field;
+    switch (f.kind) {
+      case SafetyField::Kind::kPositive:
+        field = {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", bound(kMaxCoordinate)}};
+        break;
+      case SafetyField::Kind::kNumber:
+        field = {{"type", "number"},
+                 {"minimum", bound(-kMaxCoordinate)},
+                 {"maximum", bound(kMaxCoordinate)}};
+        break;
+      case SafetyField::Kind::kTolerance:
+        field = {{"type", "number"}, {"minimum", kToleranceMin}, {"maximum", kToleranceMax}};
+        break;
+      case SafetyField::Kind::kBox:
+        field = {{"type", "object"},
+                 {"additionalProperties", false},
+                 {"required", {"min", "max"}},
+                 {"properties",
+                  {{"min", {{"$ref", "#/$defs/vec3"}}}, {"max", {{"$ref", "#/$defs/vec3"}}}}}};
+        break;
+    }
+    field["description"] = f.doc;
+    safety["properties"][f.key] = field;
+  }
+  Schema fleet = {{"type", "object"}, {"additionalProperties", false}, {"required", {"paths"}}};
+  fleet["properties"] = {{"defaults", defaults},
+                         {"paths", {{"type", "array"}, {"minItems", 1}, {"items", path}}},
+                         {"safety", safety},
+                         {"sampling", doc["properties"]["sampling"]}};
+  // The fleet's sampling is defaults.sampling by another name: not both.
+  fleet["not"] = Schema{{"allOf", {has({"sampling"}), has({"defaults", "sampling"})}}};
+  Schema root = {{"type", "object"},
+                 {"additionalProperties", false},
+                 {"required", fleet_root_keys()},
+                 {"description",
+                  "A fleet: many timed paths on one clock, checked by `flightpath check`. Beyond "
+                  "this schema the fleet reader also checks: ids are unique; every path is "
+                  "timed; a path with its defaults merged in is a valid document; "
+                  "safety.min_altitude is below max_altitude."}};
+  root["properties"] = {{"fleet", fleet}};
+  return root;
+}
+
 std::string make_schema() {
   Writer writer;
-  const Schema body = writer.node(document_node());
+  Schema body = writer.node(document_node());
+  for (const Schema& alternative : Schema(body["oneOf"]))
+    if (alternative.contains("type") && alternative["type"] == "object")
+      body["oneOf"].push_back(fleet_schema(alternative));
   Schema s;
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   s["$id"] = "https://flightpath.dev/schema/input-1.json";
   s["title"] = "flightpath input document";
   s["description"] =
-      "Keyframes, explicit Bézier segments, or a Bézier surface patch. Beyond this schema the "
+      "Keyframes, explicit Bézier segments, a Bézier surface patch, or a fleet of timed paths. "
+      "Beyond this schema the "
       "reader also checks: " +
       writer.beyond() +
       ". Building then checks that keyframe times are feasible under the timing limits.";

@@ -4,6 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "test_util.hpp"
+
 namespace flightpath {
 namespace {
 
@@ -69,6 +75,31 @@ TEST(FleetDocument, LooksLikeFleetOnlyForAFleetObject) {
   EXPECT_TRUE(looks_like_fleet(" \n{ \"fleet\": {}}"));
   EXPECT_FALSE(looks_like_fleet("{\"keyframes\": [], \"fleet\": 1}"));
   EXPECT_FALSE(looks_like_fleet("[[0, 0, 0]]"));
+}
+
+// tests/data/bad_fleet: each file's one error, as expected.txt pins it (the schema test checks
+// that ajv rejects every file there as well).
+TEST(FleetDocument, TheBadFleetCorpusGetsItsPinnedErrors) {
+  const std::string dir = test::source_path("tests/data/bad_fleet");
+  std::map<std::string, std::string> expected;
+  std::ifstream lines(dir + "/expected.txt");
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t colon = line.find(": ");
+    expected[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    ASSERT_EQ(expected.count(name), 1u) << name << " has no line in expected.txt";
+    Result<FleetDocument> r = read_fleet_document(test::read_file(entry.path().string()), name);
+    ASSERT_FALSE(r) << name;
+    EXPECT_EQ(r.error().to_string(), expected[name]) << name;
+  }
+  EXPECT_EQ(files, expected.size());
+  EXPECT_GE(files, 10u);
 }
 
 }  // namespace
