@@ -34,6 +34,17 @@ def key(p, t):
     return {"position": [r(p[0]), r(p[1]), r(p[2])], "time": r(t)}
 
 
+def rest(p, t):
+    # A key the drone is at rest at (a hover or the ground): a zero tangent, so the curve
+    # arrives and leaves along its chords. Catmull-Rom's tangent next to a repeated key is tiny
+    # but not zero (1e-11 m/s) and points elsewhere: the path would turn within 1e-11 m of the
+    # key, a lateral acceleration of up to 150 m/s² in the last microsecond, which the check's
+    # certified peaks find.
+    k = key(p, t)
+    k["tangent"] = [0, 0, 0]
+    return k
+
+
 def formation_drones():
     cells = []
     for i in range(SIDE):
@@ -55,16 +66,16 @@ def formation_drones():
         ring = lambda a, z: (RADIUS * math.cos(a), RADIUS * math.sin(a), z)
         # The grid position turned by TURN (the square grid maps onto itself).
         xl, yl = x * math.cos(TURN) - y * math.sin(TURN), x * math.sin(TURN) + y * math.cos(TURN)
-        keys = [key((x, y, 0), 0), key((x, y, 0), 5), key((x, y, BASE), 15),
-                key((x, y, zs), 35), key(ring(angle, zs), 55), key(ring(angle, zs), 60),
+        keys = [rest((x, y, 0), 0), rest((x, y, 0), 5), key((x, y, BASE), 15),
+                key((x, y, zs), 35), rest(ring(angle, zs), 55), rest(ring(angle, zs), 60),
                 key(ring(angle, zh), 110)]
         steps = 6
         for q in range(1, steps + 1):
             keys.append(key(ring(angle + TURN * q / steps, zh), 110 + 30 * q / steps))
         end = angle + TURN
-        keys += [key(ring(end, zs), 190), key(ring(end, zs), 195),
-                 key((xl, yl, zs), 215), key((xl, yl, BASE), 230), key((xl, yl, 0), 240),
-                 key((xl, yl, 0), 245)]  # Landed: at rest before the clock holds it.
+        keys += [rest(ring(end, zs), 190), rest(ring(end, zs), 195),
+                 key((xl, yl, zs), 215), key((xl, yl, BASE), 230), rest((xl, yl, 0), 240),
+                 rest((xl, yl, 0), 245)]  # Landed: at rest before the clock holds it.
         paths.append({"id": "d%03d" % k, "keyframes": keys})
     return paths
 
@@ -82,8 +93,8 @@ def stunt_pair(offset):
     def pass_keys(x_start, direction, y):
         x = lambda d: x_start + direction * d
         ts = t0 - ramp
-        keys = [key((x(-reach), y, 0), 0), key((x(-reach), y, 0), 2), key((x(-reach), y, alt), 30),
-                key((x(-reach), y, alt), ts)]
+        keys = [rest((x(-reach), y, 0), 0), rest((x(-reach), y, 0), 2),
+                rest((x(-reach), y, alt), 30), rest((x(-reach), y, alt), ts)]
         q = 1
         while ts + 0.5 * q < t0:  # The ramp up, ending at t0 at full speed.
             t = ts + 0.5 * q
@@ -98,8 +109,8 @@ def stunt_pair(offset):
             keys.append(key((x(d_end + speed * u - 0.5 * accel * u * u), y, alt), te + u))
             q += 1
         stop = x(d_end + reach)
-        keys += [key((stop, y, alt), te + ramp), key((stop, y, alt), te + ramp + 5),
-                 key((stop, y, 0), te + ramp + 35), key((stop, y, 0), te + ramp + 40)]
+        keys += [rest((stop, y, alt), te + ramp), rest((stop, y, alt), te + ramp + 5),
+                 rest((stop, y, 0), te + ramp + 35), rest((stop, y, 0), te + ramp + 40)]
         return keys
 
     x0 = -95.0

@@ -27,6 +27,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -46,6 +48,10 @@ constexpr double kRoundingUnits = 64.0;
 // be halved far below any useful resolution.
 constexpr std::size_t kMaxPairIntervals = 20'000'000;
 constexpr std::size_t kMaxLeavesPerPair = 2'000'000;
+// The per-path peaks' bounds are refined to this fraction of the larger of the limit and the
+// peak (of 1 m, m/s or m/s² when both are smaller), in at most this many intervals a quantity.
+constexpr double kPeakTolerance = 1e-6;
+constexpr std::size_t kMaxPeakIntervals = 20'000;
 
 // p(τ) = Σ_{k≤n} c_k τ^k (n ≤ 7) restricted to τ ∈ [a, b] ⊂ [−1, 1]: the range of p over
 // it, from the convex hull of the Bernstein coefficients of p(a + (b − a)σ), σ ∈ [0, 1],
@@ -495,10 +501,180 @@ double crossing(const F& over, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-PathReport check_path(const Trajectory& tr, const SafetyOptions& safety) {
-  // The quantities of a state, each to be maximized (minima as maxima of the negation).
-  enum Q { kHorizontal, kUp, kDown, kAccel, kLow, kHigh, kFence, kCount };
-  using Values = std::array<double, kCount>;
+// The quantities of a path's state that have limits, each to be maximized (minima as maxima of
+// the negation).
+enum Q { kHorizontal, kUp, kDown, kAccel, kLow, kHigh, kFence, kCount };
+using Values = std::array<double, kCount>;
+
+// Control points of the Bézier `ctrl` (count ≤ 16) restricted to [a, b] ⊂ [0, 1], by two
+// de Casteljau splits (at b, then the left part at a/b): their convex hull holds the curve on
+// [a, b] and shrinks onto it as b − a does.
+void restrict_curve(const std::vector<Vec3>& ctrl, double a, double b, Vec3* q) {
+  const int n = static_cast<int>(ctrl.size()) - 1;
+  for (int i = 0; i <= n; ++i) q[i] = ctrl[static_cast<std::size_t>(i)];
+  for (int r = 1; r <= n; ++r)
+    for (int i = n; i >= r; --i) q[i] = (1 - b) * q[i - 1] + b * q[i];
+  const double c = b > 0 ? a / b : 0.0;
+  for (int r = 1; r <= n; ++r)
+    for (int i = 0; i <= n - r; ++i) q[i] = (1 - c) * q[i] + c * q[i + 1];
+}
+
+// Componentwise range of points, widened by `pad` on the axes where some point is not zero
+// (de Casteljau keeps an all-zero coordinate exactly zero: a straight climb has P'_x ≡ 0).
+void hull(const Vec3* q, int count, double pad, Vec3* lo, Vec3* hi) {
+  *lo = *hi = q[0];
+  for (int i = 1; i < count; ++i) *lo = lo->cwiseMin(q[i]), *hi = hi->cwiseMax(q[i]);
+  for (int k = 0; k < 3; ++k)
+    if ((*lo)[k] != 0.0 || (*hi)[k] != 0.0) (*lo)[k] -= pad, (*hi)[k] += pad;
+}
+
+// The range of a product of two ranges.
+std::pair<double, double> product_range(double a0, double a1, double b0, double b1) {
+  const double p[4] = {a0 * b0, a0 * b1, a1 * b0, a1 * b1};
+  return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+
+// Per segment, what the peak bounds restrict (degree ≤ 15; higher degrees are bounded by the
+// whole segment's hulls, which holds but need not converge).
+struct SegmentCurves {
+  std::vector<Vec3> p, d1, d2;
+};
+
+// Upper bounds of every quantity of `q` over [t0, t1] on the model the report samples (speed
+// ṡ along the unit tangent T = P'/|P'|, acceleration √(s̈² + (ṡ²κ)²), κ = |P' × P''|/|P'|³,
+// the position P(u(s))): ṡ and s̈ from the timeline's hulls, the curve parameters from the
+// map's hulls, and P, P', P'' from the hulls of their control points restricted to them, in
+// interval arithmetic. Every bound shrinks onto the value as the interval does, except where
+// P' vanishes (a cusp), where T is undefined.
+Values peak_bounds(const PathInfo& info, const std::vector<SegmentCurves>& curves,
+                   const SafetyOptions& safety, double t0, double t1) {
+  const Trajectory& tr = *info.tr;
+  const Timeline& tl = tr.timeline();
+  const ArcLengthMap& map = tr.map();
+  const double L = tr.length(), start = tr.start_time(), end = tr.end_time();
+  Values ub;
+  ub.fill(-kInf);
+  // One curve parameter range [la, lb] of segment k, reached while ṡ ∈ [vlo, vhi], |s̈| ≤ amax.
+  const auto fold = [&](int k, double la, double lb, double vlo, double vhi, double amax) {
+    const SegmentCurves& c = curves[static_cast<std::size_t>(k)];
+    Vec3 q[16], lo, hi;
+    // The restricted control points' hull into lo, hi; the points in q (or the whole
+    // segment's, beyond 16 points). Returns the points.
+    const auto range = [&](const std::vector<Vec3>& ctrl) -> const Vec3* {
+      const int count = static_cast<int>(ctrl.size());
+      double scale = 0.0;
+      for (const Vec3& p : ctrl) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+      const double pad = 64 * kUnit * scale + 1e-300;
+      const Vec3* points = ctrl.data();
+      if (count <= 16) restrict_curve(ctrl, la, lb, q), points = q;
+      hull(points, count, pad, &lo, &hi);
+      return points;
+    };
+    range(c.p);
+    ub[kLow] = std::max(ub[kLow], -lo.z());
+    ub[kHigh] = std::max(ub[kHigh], hi.z());
+    if (safety.geofence)
+      ub[kFence] = std::max(
+          ub[kFence], (safety.geofence->min - lo).cwiseMax(hi - safety.geofence->max).maxCoeff());
+    if (!(vhi > 0.0)) {
+      for (int quantity : {kHorizontal, kUp, kDown, kAccel})
+        ub[static_cast<std::size_t>(quantity)] =
+            std::max(ub[static_cast<std::size_t>(quantity)], 0.0);
+      return;
+    }
+    if (c.d1.empty()) {  // A point segment: T is undefined.
+      ub[kHorizontal] = ub[kUp] = ub[kDown] = ub[kAccel] = kInf;
+      return;
+    }
+    const Vec3* d1 = range(c.d1);
+    const Vec3 d1lo = lo, d1hi = hi;
+    double speed_hi = 0.0, speed_xy = 0.0;
+    for (std::size_t i = 0; i < c.d1.size(); ++i) {
+      speed_hi = std::max(speed_hi, d1[i].norm());
+      speed_xy = std::max(speed_xy, std::hypot(d1[i].x(), d1[i].y()));
+    }
+    Vec3 d2lo = Vec3::Zero(), d2hi = Vec3::Zero();
+    if (!c.d2.empty()) {
+      range(c.d2);
+      d2lo = lo, d2hi = hi;
+    }
+    const double d2max = d2lo.cwiseAbs().cwiseMax(d2hi.cwiseAbs()).norm();
+    // min |P'| ≥ |P'(u_m)| − max|P''|·Δu/2.
+    const double speed_lo = tr.path().derivative_on(k, 0.5 * (la + lb), 1).norm() * (1 - 1e-12) -
+                            d2max * 0.5 * (lb - la);
+    // Where P' may vanish (a key the path stops at, with a zero tangent), only |T| ≤ 1 and the
+    // components that are exactly zero (a straight climb has P'_x = P'_y = 0) bound T.
+    const bool regular = speed_lo > 0.0;
+    speed_xy *= 1 + 1e-12, speed_hi *= 1 + 1e-12;
+    ub[kHorizontal] = std::max(
+        ub[kHorizontal],
+        speed_xy == 0.0 ? 0.0 : vhi * (regular ? std::min(1.0, speed_xy / speed_lo) : 1.0));
+    const double zhi = std::clamp(
+        d1hi.z() >= 0 ? (regular ? d1hi.z() / speed_lo : 1.0) : d1hi.z() / speed_hi, -1.0, 1.0);
+    const double zlo = std::clamp(
+        d1lo.z() <= 0 ? (regular ? d1lo.z() / speed_lo : -1.0) : d1lo.z() / speed_hi, -1.0, 1.0);
+    ub[kUp] = std::max(ub[kUp], zhi >= 0 ? vhi * zhi : vlo * zhi);
+    ub[kDown] = std::max(ub[kDown], -zlo >= 0 ? vhi * -zlo : vlo * -zlo);
+    // |P' × P''| componentwise: (y z'' − z y'', z x'' − x z'', x y'' − y x'').
+    const auto cross = [&](int a, int b) {
+      const auto p = product_range(d1lo[a], d1hi[a], d2lo[b], d2hi[b]);
+      const auto m = product_range(d1lo[b], d1hi[b], d2lo[a], d2hi[a]);
+      return std::max(std::fabs(p.first - m.second), std::fabs(p.second - m.first));
+    };
+    const double cr =
+        std::sqrt(std::pow(cross(1, 2), 2) + std::pow(cross(2, 0), 2) + std::pow(cross(0, 1), 2)) *
+        (1 + 1e-12);
+    const double kappa = cr == 0.0 ? 0.0 : regular ? cr / (speed_lo * speed_lo * speed_lo) : kInf;
+    ub[kAccel] = std::max(ub[kAccel], std::hypot(amax, vhi * vhi * kappa) * (1 + 1e-12));
+  };
+  // The curve parameters a distance range reaches, map interval by map interval.
+  const auto fold_distances = [&](double smin, double smax, double vlo, double vhi, double amax) {
+    const auto& ivs = map.intervals();
+    if (ivs.empty()) return fold(0, 0.0, 0.0, vlo, vhi, amax);  // A point path.
+    if (smin <= 0.0) fold(0, 0.0, 0.0, vlo, vhi, amax);
+    if (smax >= L) fold(tr.path().segment_count() - 1, 1.0, 1.0, vlo, vhi, amax);
+    smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
+    const auto at = std::upper_bound(info.starts.begin(), info.starts.end(), smin);
+    std::size_t j =
+        at == info.starts.begin() ? 0 : static_cast<std::size_t>(at - info.starts.begin()) - 1;
+    for (; j < ivs.size() && (ivs[j].s_start <= smax || j == 0); ++j) {
+      const ArcLengthMap::Interval& iv = ivs[j];
+      const double w = iv.inv_half_width, dx = 8 * kUnit * (1.0 + smax * w);
+      const double xa = std::clamp((smin - iv.s_start) * w - 1.0 - dx, -1.0, 1.0);
+      const double xb = std::clamp((smax - iv.s_start) * w - 1.0 + dx, -1.0, 1.0);
+      const auto u = poly_range(iv.coefficients.data(), 7, xa, xb);
+      fold(iv.segment, std::clamp(u.first, 0.0, 1.0), std::clamp(u.second, 0.0, 1.0), vlo, vhi,
+           amax);
+    }
+  };
+  // Held still before the start and after the end; in between, piece by piece: each piece's
+  // speed and acceleration go with the distances it covers only (at a key both the piece and
+  // the segment change, and the two sides' values are never mixed). s is non-decreasing, so
+  // a piece covers [s(a), s(e)], evaluated as the timeline does.
+  if (t0 <= start) fold_distances(0.0, 0.0, 0.0, 0.0, 0.0);
+  if (t1 >= end) fold_distances(L, L, 0.0, 0.0, 0.0);
+  const double ta = std::max(t0, start), tb = std::min(t1, end);
+  if (ta < tb) {
+    const auto& pieces = tl.pieces();
+    for (std::size_t k = tl.piece_index(ta); k < pieces.size(); ++k) {
+      const Timeline::Piece& piece = pieces[k];
+      if (piece.t_start >= tb) break;
+      const double a = std::clamp((ta - piece.t_start) / piece.dt, 0.0, 1.0);
+      const double e = std::clamp((tb - piece.t_start) / piece.dt, 0.0, 1.0);
+      if (!(e > a)) continue;
+      const double d1[4] = {piece.c[1], 2 * piece.c[2], 3 * piece.c[3], 4 * piece.c[4]};
+      const auto v = poly_range(d1, 3, a, e);
+      const double d2[3] = {2 * piece.c[2], 6 * piece.c[3], 12 * piece.c[4]};
+      const double amax = abs_max(poly_range(d2, 2, a, e)) / (piece.dt * piece.dt);
+      fold_distances(horner(piece.c.data(), 4, a), horner(piece.c.data(), 4, e),
+                     std::max(0.0, v.first) / piece.dt, std::max(0.0, v.second) / piece.dt, amax);
+    }
+  }
+  return ub;
+}
+
+PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
+  const Trajectory& tr = *info.tr;
   Trajectory::Cursor cursor;  // The samples come in time order: O(1) lookups.
   const auto values = [&](double t) {
     TrajectoryState s;
@@ -546,13 +722,6 @@ PathReport check_path(const Trajectory& tr, const SafetyOptions& safety) {
       if (f > peak[q]) peak[q] = f, when[q] = t;
     }
   }
-  PathReport r;
-  r.peak_speed_horizontal = peak[kHorizontal];
-  r.peak_speed_up = std::max(0.0, peak[kUp]);
-  r.peak_speed_down = std::max(0.0, peak[kDown]);
-  r.peak_accel = peak[kAccel];
-  r.min_altitude = -peak[kLow];
-  r.max_altitude = peak[kHigh];
   const auto limit_of = [&](int q, double* limit) {
     switch (q) {
       case kHorizontal:
@@ -580,11 +749,88 @@ PathReport check_path(const Trajectory& tr, const SafetyOptions& safety) {
     }
     return false;
   };
+  // The certified bounds: per quantity, branch and bound over the timeline pieces (the path
+  // holds still outside them, where the samples at both ends see it), halving the interval of
+  // largest bound until every bound is within the tolerance of the attained peak.
+  std::vector<SegmentCurves> curves(static_cast<std::size_t>(tr.path().segment_count()));
+  for (int k = 0; k < tr.path().segment_count(); ++k) {
+    const BezierCurve& seg = tr.path().segment(k);
+    SegmentCurves& c = curves[static_cast<std::size_t>(k)];
+    c.p = seg.control_points();
+    if (seg.degree() >= 1) c.d1 = seg.derivative_curve(1).control_points();
+    if (seg.degree() >= 2) c.d2 = seg.derivative_curve(2).control_points();
+  }
   static const char* const kNames[kCount] = {
       "speed_horizontal", "speed_up",     "speed_down", "accel",
       "min_altitude",     "max_altitude", "geofence"};
+  struct Node {
+    double ub, t0, t1;
+    bool operator<(const Node& o) const { return ub < o.ub; }
+  };
+  std::vector<Node> initial;
+  for (const Timeline::Piece& p : tr.timeline().pieces())
+    initial.push_back(Node{0.0, p.t_start, p.t_start + p.dt});
+  PathReport r;
+  double bound[kCount];
+  for (int q = 0; q < kCount; ++q) {
+    const auto qi = static_cast<std::size_t>(q);
+    bound[q] = peak[q];
+    if (q == kFence && !safety.geofence) continue;
+    double limit = 0.0;
+    const double scale = std::max(limit_of(q, &limit) ? std::fabs(limit) : 0.0, std::fabs(peak[q]));
+    const double tol = kPeakTolerance * std::max(1.0, scale);
+    std::priority_queue<Node> heap;
+    std::size_t count = 0;
+    for (Node n : initial) {
+      n.ub = peak_bounds(info, curves, safety, n.t0, n.t1)[qi];
+      ++count;
+      heap.push(n);
+    }
+    double settled = -kInf;  // The largest bound of the intervals already set aside.
+    while (!heap.empty()) {
+      const Node top = heap.top();
+      if (top.ub <= peak[q] + tol) break;
+      const double mid = 0.5 * (top.t0 + top.t1);
+      // Out of work, out of time resolution, or an unbounded tangent (P' = 0) that halving
+      // does not resolve: the bound stays where it is, above the tolerance.
+      if (count >= kMaxPeakIntervals || !(mid > top.t0 && mid < top.t1) ||
+          (!std::isfinite(top.ub) && top.t1 - top.t0 < 1e-9 * std::max(1.0, std::fabs(mid)))) {
+        r.uncertified.push_back(kNames[q]);
+        break;
+      }
+      heap.pop();
+      for (const auto& [a, b] : {std::pair{top.t0, mid}, std::pair{mid, top.t1}}) {
+        const double f = value(0.5 * (a + b), q);
+        if (f > peak[q]) peak[q] = f, when[q] = 0.5 * (a + b);
+        const double ub = std::max(peak_bounds(info, curves, safety, a, b)[qi], f);
+        ++count;
+        if (ub > peak[q] + tol)
+          heap.push(Node{ub, a, b});
+        else
+          settled = std::max(settled, ub);
+      }
+    }
+    bound[q] = std::max({peak[q], settled, heap.empty() ? -kInf : heap.top().ub});
+    r.intervals += count;
+  }
+  r.peak_speed_horizontal = peak[kHorizontal];
+  r.peak_speed_up = std::max(0.0, peak[kUp]);
+  r.peak_speed_down = std::max(0.0, peak[kDown]);
+  r.peak_accel = peak[kAccel];
+  r.min_altitude = -peak[kLow];
+  r.max_altitude = peak[kHigh];
+  r.bound_speed_horizontal = bound[kHorizontal];
+  r.bound_speed_up = std::max(0.0, bound[kUp]);
+  r.bound_speed_down = std::max(0.0, bound[kDown]);
+  r.bound_accel = bound[kAccel];
+  r.bound_min_altitude = -bound[kLow];
+  r.bound_max_altitude = bound[kHigh];
+  if (safety.geofence) r.bound_geofence = bound[kFence];
   for (int q = 0; q < kCount; ++q) {
     double limit = 0.0;
+    // Violated when the attained peak is over the limit; the bound is then within the
+    // tolerance of it, unless the quantity is named uncertified (that is reported, not counted
+    // as a violation).
     if (!limit_of(q, &limit) || !(peak[q] > limit)) continue;
     const auto qi = static_cast<std::size_t>(q);
     const auto over = [&](double t) { return value(t, q) > limit; };
@@ -670,9 +916,9 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
   detail::for_each_range(
       n, std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(n, 1))),
       [&](unsigned, std::size_t lo, std::size_t hi) {
-        for (std::size_t i = lo; i < hi; ++i)
-          report.paths[i] = check_path(*fleet.trajectories[i], safety);
+        for (std::size_t i = lo; i < hi; ++i) report.paths[i] = check_path(info[i], safety);
       });
+  for (const PathReport& p : report.paths) report.work.peak_intervals += p.intervals;
   // The requested tolerance, and the one the refinement works to: a bound cannot come closer
   // to the attained value than the rounding of the positions it compares (twice each path's
   // term, with room for the shrinking Taylor terms).

@@ -178,6 +178,86 @@ TEST(FleetCheck, PeaksMatchHandComputedValues) {
   EXPECT_EQ(lv.count("speed_up"), 0u);
   EXPECT_EQ(lv.count("start_speed"), 0u);  // The ramp starts from rest.
   EXPECT_EQ(lv.count("end_speed"), 0u);
+  // The certified bounds: at or above the exact peaks, within 1e-6 of the limit of them.
+  for (const PathReport* p : {&c, &l}) EXPECT_TRUE(p->uncertified.empty());
+  EXPECT_GE(c.bound_speed_up, 3.0 - 1e-12);
+  EXPECT_LE(c.bound_speed_up, 3.0 + 2e-6);
+  EXPECT_GE(c.bound_max_altitude, 30.0 - 1e-12);
+  EXPECT_LE(c.bound_max_altitude, 30.0 + 150e-6);
+  EXPECT_LE(c.bound_min_altitude, 0.0 + 1e-12);
+  EXPECT_GE(c.bound_min_altitude, -3e-6);
+  EXPECT_GE(c.bound_geofence, 15.0 - 1e-12);
+  EXPECT_GE(l.bound_speed_horizontal, 12.0 - 1e-12);
+  EXPECT_LE(l.bound_speed_horizontal, 12.0 + 10e-6);
+  EXPECT_GE(l.bound_accel, 5.0 - 1e-12);
+  EXPECT_LE(l.bound_accel, 5.0 + 4e-6);
+  EXPECT_LE(l.bound_speed_up, 2e-6);
+}
+
+TEST(FleetCheck, PeakBoundsHoldAgainstDenseSamplesOnCurvedPaths) {
+  // Curved timed paths whose peaks fall between any fixed samples: each certified bound is at
+  // or above the largest of 2·10^5 samples of the same quantity, the attained peak at or below
+  // it, and the two within the tolerance (1e-6 of the larger of the limit and the peak).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coord(-20, 20), gap(1, 4);
+  SafetyOptions safety;  // Default limits: 10, 2, 2 m/s, 4 m/s², 150 m.
+  safety.min_altitude = 1.0;
+  std::vector<Document> docs;
+  for (int i = 0; i < 6; ++i) {
+    Document doc;
+    double t = 0;
+    for (int k = 0; k < 5; ++k) {
+      Keyframe key;
+      key.position = Vec3(coord(rng), coord(rng), 0.5 * coord(rng) + 15);
+      key.time = t;
+      t += gap(rng);
+      doc.keyframes.push_back(key);
+    }
+    doc.timed = true;
+    doc.timing.ease = i % 2 ? TimingOptions::Ease::kInOut : TimingOptions::Ease::kNone;
+    docs.push_back(doc);
+  }
+  const Fleet fleet = build(docs);
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report);
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const Trajectory& tr = *fleet.trajectories[i];
+    double h = 0, up = 0, down = 0, acc = 0, lo = 1e300, hi = -1e300;
+    constexpr int kSamples = 200000;
+    for (int k = 0; k <= kSamples; ++k) {
+      const double t = tr.start_time() + tr.duration() * k / kSamples;
+      const TrajectoryState st = tr.state_at_time(t);
+      const bool moving = t > tr.start_time() && t < tr.end_time();
+      const double v = moving ? st.speed : 0.0;
+      h = std::max(h, v * std::hypot(st.tangent.x(), st.tangent.y()));
+      up = std::max(up, v * st.tangent.z());
+      down = std::max(down, -v * st.tangent.z());
+      if (moving) acc = std::max(acc, std::hypot(st.acceleration, st.lateral_accel));
+      lo = std::min(lo, st.position.z());
+      hi = std::max(hi, st.position.z());
+    }
+    const PathReport& p = report.value().paths[i];
+    EXPECT_TRUE(p.uncertified.empty()) << i;
+    const struct {
+      const char* name;
+      double attained, bound, sampled, limit;
+    } q[] = {{"h", p.peak_speed_horizontal, p.bound_speed_horizontal, h, 10},
+             {"up", p.peak_speed_up, p.bound_speed_up, up, 2},
+             {"down", p.peak_speed_down, p.bound_speed_down, down, 2},
+             {"accel", p.peak_accel, p.bound_accel, acc, 4},
+             {"high", p.max_altitude, p.bound_max_altitude, hi, 150},
+             {"low", -p.min_altitude, -p.bound_min_altitude, -lo, 1}};
+    for (const auto& x : q) {
+      EXPECT_GE(x.bound, x.sampled - 1e-12) << i << " " << x.name;
+      EXPECT_GE(x.attained, x.sampled - 1e-6 * std::max({1.0, x.limit, std::fabs(x.attained)}))
+          << i << " " << x.name;
+      EXPECT_LE(x.attained, x.bound) << i << " " << x.name;
+      EXPECT_LE(x.bound - x.attained,
+                1e-6 * std::max({1.0, x.limit, std::fabs(x.attained)}) + 1e-12)
+          << i << " " << x.name;
+    }
+    EXPECT_LT(p.intervals, 50000u) << i;
+  }
 }
 
 TEST(FleetCheck, ReportDoesNotDependOnTheThreadCount) {

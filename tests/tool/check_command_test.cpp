@@ -27,6 +27,19 @@ TEST(CheckCommand, TheExampleShowPasses) {
   EXPECT_GE(m["lower_bound"].get<double>(), 3.0);
   EXPECT_LE(m["value"].get<double>() - m["lower_bound"].get<double>(), 3e-6);
   EXPECT_TRUE(m["certified"].get<bool>());
+  // Every speed and altitude limit holds certified: the bounds, not only the peaks found, are
+  // within the limits. (The acceleration bound stays open at the hover keys, where the zero
+  // tangent leaves the curvature unbounded; the README says so.)
+  for (const json& p : report["paths"]) {
+    const json& b = p["bounds"];
+    EXPECT_LE(b["speed_horizontal"].get<double>(), 10.0) << p["id"];
+    EXPECT_LE(b["speed_up"].get<double>(), 2.0) << p["id"];
+    EXPECT_LE(b["speed_down"].get<double>(), 2.0) << p["id"];
+    EXPECT_LE(b["max_altitude"].get<double>(), 150.0) << p["id"];
+    EXPECT_LE(b["geofence"].get<double>(), 0.0) << p["id"];
+    EXPECT_GE(b["speed_horizontal"].get<double>(), p["peak_speed_horizontal"].get<double>());
+    for (const json& q : p.value("uncertified", json::array())) EXPECT_EQ(q, "accel") << p["id"];
+  }
 }
 
 TEST(CheckCommand, TheNearMissBetweenFramesIsCaughtAndA24FpsFrameCheckMissesIt) {

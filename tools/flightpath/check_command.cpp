@@ -31,8 +31,10 @@ int fail(std::ostream& err, const Error& e) {
   return exit_code_for(e.code);
 }
 
-// Shortest round-trip text of a finite number.
+// Shortest round-trip text of a finite number; null for one that is not (an uncertified
+// bound can be infinite, which JSON cannot write).
 std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
   char buf[32];
   if (v == 0.0) v = 0.0;  // No "-0".
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -130,7 +132,20 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
        << ",\"peak_speed_up\":" << num(p.peak_speed_up)
        << ",\"peak_speed_down\":" << num(p.peak_speed_down)
        << ",\"peak_accel\":" << num(p.peak_accel) << ",\"min_altitude\":" << num(p.min_altitude)
-       << ",\"max_altitude\":" << num(p.max_altitude) << ",\"violations\":[";
+       << ",\"max_altitude\":" << num(p.max_altitude)
+       << ",\"bounds\":{\"speed_horizontal\":" << num(p.bound_speed_horizontal)
+       << ",\"speed_up\":" << num(p.bound_speed_up) << ",\"speed_down\":" << num(p.bound_speed_down)
+       << ",\"accel\":" << num(p.bound_accel) << ",\"min_altitude\":" << num(p.bound_min_altitude)
+       << ",\"max_altitude\":" << num(p.bound_max_altitude);
+    if (safety.geofence) os << ",\"geofence\":" << num(p.bound_geofence);
+    os << "},\"certified\":" << (p.uncertified.empty() ? "true" : "false");
+    if (!p.uncertified.empty()) {
+      os << ",\"uncertified\":[";
+      for (std::size_t k = 0; k < p.uncertified.size(); ++k)
+        os << (k ? "," : "") << str(p.uncertified[k]);
+      os << "]";
+    }
+    os << ",\"violations\":[";
     for (std::size_t k = 0; k < p.violations.size(); ++k) {
       const Violation& v = p.violations[k];
       os << (k ? "," : "") << "{\"kind\":\"" << v.kind << "\",\"limit\":" << num(v.limit)
@@ -140,7 +155,8 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
     os << "]}";
   }
   os << "],\n\"work\":{\"windows\":" << r.work.windows << ",\"candidates\":" << r.work.candidates
-     << ",\"pair_intervals\":" << r.work.pair_intervals << "}}\n";
+     << ",\"pair_intervals\":" << r.work.pair_intervals
+     << ",\"peak_intervals\":" << r.work.peak_intervals << "}}\n";
 }
 
 std::string fixed(double v, int digits = 3) {
@@ -211,6 +227,7 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
        << pad(fixed(p.peak_speed_up), 9) << pad(fixed(p.peak_speed_down), 11)
        << pad(fixed(p.peak_accel), 9) << pad(fixed(p.min_altitude), 9)
        << pad(fixed(p.max_altitude), 9);
+    for (const std::string& q : p.uncertified) os << "(" << q << " bound NOT certified) ";
     if (p.violations.empty()) os << "-";
     for (std::size_t k = 0; k < p.violations.size(); ++k) {
       const Violation& v = p.violations[k];

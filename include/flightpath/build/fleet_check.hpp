@@ -67,10 +67,25 @@ struct Violation {
   double first = 0.0, last = 0.0;
 };
 
-/// One path's peaks, from the exact polynomials.
+/// One path's peaks on the exact polynomials: the attained values (at times found by dense
+/// sampling refined by search and by the bounds' refinement) and certified bounds of the same
+/// quantities: the horizontal speed never exceeds bound_speed_horizontal, the altitude stays
+/// within [bound_min_altitude, bound_max_altitude], and so on. Unless `uncertified` names it,
+/// a bound is within 1e-6 of the larger of its limit and its peak (of 1 when both are below 1)
+/// of the attained peak. A limit is violated when the attained peak exceeds it, or when that
+/// quantity's bound is uncertified, finite and above it.
 struct PathReport {
   double peak_speed_horizontal = 0.0, peak_speed_up = 0.0, peak_speed_down = 0.0;
   double peak_accel = 0.0, min_altitude = 0.0, max_altitude = 0.0;
+  double bound_speed_horizontal = 0.0, bound_speed_up = 0.0, bound_speed_down = 0.0;
+  double bound_accel = 0.0, bound_min_altitude = 0.0, bound_max_altitude = 0.0;
+  /// The largest distance outside the geofence the bounds allow (negative: inside), when set.
+  double bound_geofence = 0.0;
+  /// The quantities (Violation kinds) whose bound did not close to the tolerance: the work
+  /// limit, or a key where the path stops with a zero tangent on a curved segment (P' = 0 makes
+  /// the curvature bound infinite there). Empty: every bound is certified.
+  std::vector<std::string> uncertified;
+  std::size_t intervals = 0;  ///< Time intervals bounded (the work of the bounds).
   std::vector<Violation> violations;
 };
 
@@ -80,6 +95,7 @@ struct CheckWork {
   std::size_t candidates = 0;        ///< Pair windows the broad phase could not clear.
   std::size_t pair_intervals = 0;    ///< Pair intervals bounded in the narrow phase.
   std::size_t path_evaluations = 0;  ///< Per-path bounds on a time interval.
+  std::size_t peak_intervals = 0;    ///< Intervals of the per-path peaks' bounds, all paths.
 };
 
 struct FleetReport {
