@@ -240,11 +240,9 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
   os << (r.violated() ? "VIOLATED\n" : "ok: every limit holds\n");
 }
 
-// What decides a path's CSV columns (csv_writer's header): checked for the whole fleet before
-// the first byte is written.
-std::array<bool, 5> csv_columns(const PlanSampler& s) {
-  return {s.timed(), s.framed(), s.aimed(), s.has_fov(), s.has_focus()};
-}
+// The fields a path's CSV has (its header): checked for the whole fleet before the first byte
+// is written.
+unsigned csv_columns(const PlanSampler& s) { return sample_fields_of(s); }
 
 // `--split DIR`: one CSV a path. Every name is checked before any file is written (an id that
 // leaves the folder, hides the file or is longer than the file system allows), and a failure
