@@ -767,10 +767,15 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
     double ub, t0, t1;
     bool operator<(const Node& o) const { return ub < o.ub; }
   };
+  // Every piece's bounds of all quantities, once.
   std::vector<Node> initial;
-  for (const Timeline::Piece& p : tr.timeline().pieces())
+  std::vector<Values> initial_ub;
+  for (const Timeline::Piece& p : tr.timeline().pieces()) {
     initial.push_back(Node{0.0, p.t_start, p.t_start + p.dt});
+    initial_ub.push_back(peak_bounds(info, curves, safety, p.t_start, p.t_start + p.dt));
+  }
   PathReport r;
+  r.intervals = initial.size();
   double bound[kCount];
   for (int q = 0; q < kCount; ++q) {
     const auto qi = static_cast<std::size_t>(q);
@@ -781,11 +786,8 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
     const double tol = kPeakTolerance * std::max(1.0, scale);
     std::priority_queue<Node> heap;
     std::size_t count = 0;
-    for (Node n : initial) {
-      n.ub = peak_bounds(info, curves, safety, n.t0, n.t1)[qi];
-      ++count;
-      heap.push(n);
-    }
+    for (std::size_t k = 0; k < initial.size(); ++k)
+      heap.push(Node{initial_ub[k][qi], initial[k].t0, initial[k].t1});
     double settled = -kInf;  // The largest bound of the intervals already set aside.
     while (!heap.empty()) {
       const Node top = heap.top();
