@@ -685,8 +685,14 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     if (!tl) return tl;
     return check_keyed(map, S, T, o, key_cap, std::move(tl).value());
   }
-  const bool on_grid = o.max_lateral_accel || key_speeds || windows || fastest;
-  if (!on_grid || !(L > 0.0)) return build_timeline(L, S, T, o);
+  // Mode fastest without curvature, key limits or windows: the profile is already the fastest
+  // rest-to-rest motion within max_speed, max_accel and max_jerk (the double-S is time-optimal).
+  const bool on_grid = o.max_lateral_accel || key_speeds || windows;
+  if (!on_grid || !(L > 0.0)) {
+    Result<Timeline> tl = build_timeline(L, S, T, o);
+    if (tl && report) report->forward_backward_duration = tl.value().duration();
+    return tl;
+  }
   if (o.duration)
     return timing_error(Location::option("timing.duration"),
                         "not supported with max_lateral_accel or a key's max_speed (give "
@@ -708,7 +714,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
   const bool rest = o.max_accel || o.max_jerk;
-  const double A = o.max_accel.value_or(kInfinity);
+  // Under a jerk limit the grid's motion is planned within A ≤ sqrt(bound·max_jerk): its ramps,
+  // averaged over A/max_jerk seconds, then reach the bound in 2·sqrt(bound/max_jerk), the
+  // shortest jerk-limited ramp to it (v/A + A/J is least at A = sqrt(v·J)).
+  const double A = std::min(o.max_accel.value_or(kInfinity),
+                            o.max_jerk ? std::sqrt(*bound * *o.max_jerk) : kInfinity);
+  TimingOptions solve_options = o;
+  if (std::isfinite(A)) solve_options.max_accel = A;
   if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());
   // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
   // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
@@ -718,14 +730,18 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     const std::vector<double> warm = timing_detail::forward_backward(g, A, rest, rest, 1.0);
     if (report) {
       double t = 0.0;
-      for (const Piece& p : timing_detail::grid_pieces(g, warm, 0.0)) t += p.dt;
+      for (const Piece& p : timing_detail::grid_pieces(g, warm, A, 0.0)) t += p.dt;
       report->forward_backward_duration = t;
     }
-    Result<std::vector<double>> solved = fastest_node_speeds(g, S, keys, o, warm, report);
+    Result<std::vector<double>> solved = fastest_node_speeds(g, S, keys, solve_options, warm, report);
     if (!solved) return solved.error();
-    for (std::size_t i = 0; i < g.s.size(); ++i)
-      if (i > 0 && i + 1 < g.s.size() && windows)
-        capped.node_cap[i] = std::min(g.node_cap[i], solved.value()[i]);
+    // The solve times each cell at constant acceleration between its nodes; capped by them,
+    // the cells keep that motion (no faster peak inside), so the keys keep their solved times.
+    const std::vector<double>& vs = solved.value();
+    for (std::size_t i = 1; windows && i + 1 < g.s.size(); ++i)
+      capped.node_cap[i] = std::min(g.node_cap[i], vs[i]);
+    for (std::size_t i = 0; windows && i + 1 < g.s.size(); ++i)
+      capped.cell_cap[i] = std::min(g.cell_cap[i], std::max(vs[i], vs[i + 1]));
   }
   Timeline tl;
   bool held = false;
@@ -740,7 +756,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   for (int attempt = 0; attempt < 20 && !held; ++attempt) {
     const double scale = std::pow(0.97, attempt);
     std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
-    std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, 0.0);
+    std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
     if (o.max_jerk) {
       // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
       // acceleration's change over any w seconds)/w ≤ 2·max|a|/w. The motion travels at most
@@ -759,7 +775,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
           safe.node_cap[i] = std::min(safe.node_cap[i], capped.node_cap[i]);
         v = timing_detail::forward_backward(safe, A, rest, rest, scale);
-        pieces = timing_detail::grid_pieces(safe, v, 0.0);
+        pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
         const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
         if (needed <= w) break;
         w = needed;

@@ -199,16 +199,39 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
   return out;
 }
 
-std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double t0) {
+std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double A,
+                               double t0) {
   std::vector<Piece> out;
   out.reserve(g.s.size());
   double t = t0;
-  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
-    const double ds = g.s[i + 1] - g.s[i];
-    // Constant acceleration from v_i to v_{i+1} over ds: dt = 2·ds/(v_i + v_{i+1}).
-    const double dt = 2.0 * ds / (v[i] + v[i + 1]);
-    out.push_back({t, dt, {g.s[i], v[i] * dt, 0.5 * (v[i + 1] - v[i]) * dt, 0.0, 0.0}});
+  // A part of constant acceleration `acc` from speed v0 for dt (the acceleration given, not
+  // taken from a difference of speeds, so a short part keeps its exact value).
+  const auto push = [&](double s0, double v0, double acc, double dt) {
+    if (!(dt > 0.0)) return;
+    out.push_back({t, dt, {s0, v0 * dt, 0.5 * acc * dt * dt, 0.0, 0.0}});
     t += dt;
+  };
+  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
+    const double ds = g.s[i + 1] - g.s[i], a = v[i], b = v[i + 1];
+    // Within a cell the fastest motion under its cap and A is the least of the forward curve
+    // from v_i, the backward curve to v_{i+1} and the cap (in v², lines of slope ±2A and a
+    // constant): accelerate at A, cruise at the peak, brake at A, each part where it is there.
+    const double cap2 = g.cell_cap[i] * g.cell_cap[i];
+    const double peak2 =
+        std::isfinite(A) ? std::min(cap2, 0.5 * (a * a + b * b + 2.0 * A * ds)) : cap2;
+    const double peak = std::sqrt(peak2);
+    if (!std::isfinite(A) || !(peak > std::max(a, b) * (1 + 1e-12))) {
+      // No peak inside: constant acceleration over the cell (within A, as the pass made it).
+      const double dt = 2.0 * ds / (a + b);
+      out.push_back({t, dt, {g.s[i], a * dt, 0.5 * (b - a) * dt, 0.0, 0.0}});
+      t += dt;
+      continue;
+    }
+    const double d_up = (peak2 - a * a) / (2.0 * A), d_down = (peak2 - b * b) / (2.0 * A);
+    const double d_cruise = std::max(0.0, ds - d_up - d_down);
+    push(g.s[i], a, A, (peak - a) / A);
+    push(g.s[i] + d_up, peak, 0.0, d_cruise / peak);
+    push(g.s[i] + d_up + d_cruise, peak, -A, (peak - b) / A);
   }
   return out;
 }

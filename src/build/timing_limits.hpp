@@ -42,9 +42,12 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// places lie within D of the averaged place).
 SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
 
-/// The motion through the nodes at speeds v (constant acceleration in each cell), from time t0.
+/// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
+/// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
+/// (the cap, or where the two curves meet), cruise, −A down (exactly the pass's v²(s) between
+/// the nodes). With A infinite, constant acceleration from node to node.
 std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
-                                         double t0);
+                                         double A, double t0);
 
 /// The acceleration of `pieces` (degree ≤ 2, starting and ending at rest or cruising) averaged
 /// over a sliding window of w seconds: each acceleration step becomes a ramp of jerk step/w,
