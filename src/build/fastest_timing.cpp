@@ -1,15 +1,14 @@
 // Mode "fastest": node speeds minimizing the total time, with Ceres (see fastest_timing.hpp).
 //
-// Variables: the speed v_i at each grid node (bounded by its cap) and, for each key with a
-// window, the time τ_k it is passed (bounded by the window). Residuals: sqrt(2·dt_i) per cell,
-// dt_i = 2·Δs_i/(v_i + v_{i+1}) (constant acceleration), so the cost ½Σr² is the total time;
-// penalties on the acceleration beyond max_accel in each cell; and, between consecutive
-// windowed keys, a penalty on τ_k − τ_j − Σ dt over the cells between them. The penalty weight
-// grows over a few rounds, each warm-started from the last. Without windows the
-// forward–backward speeds are already optimal (the largest speeds within the caps and
-// max_accel, pointwise) and are returned as they are. Each link's Jacobian row spans every
-// cell between its two keys, so the normal equations are dense over them: the solve suits
-// windows on paths of up to a few thousand cells.
+// Variables: the speed v_i at each grid node (bounded by its cap). Residuals: sqrt(2·dt_i) per
+// cell, dt_i = 2·Δs_i/(v_i + v_{i+1}) (constant acceleration), so the cost ½Σr² is the total
+// time; penalties on the acceleration beyond max_accel in each cell; and for each windowed key
+// hinges on its arrival time outside its window (zero inside, so a window the motion meets
+// anyway does not constrain it). The penalty weight grows over a few rounds, each warm-started
+// from the last. When the forward–backward speeds already meet every window they are optimal
+// (the largest speeds within the caps and max_accel, pointwise) and are returned as they are.
+// Each hinge's Jacobian row spans every cell before its key, so the normal equations are dense
+// over them: the solve suits windows on paths of up to a few thousand cells.
 #include "build/fastest_timing.hpp"
 
 #include <ceres/ceres.h>
@@ -22,6 +21,8 @@
 namespace flightpath {
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct CellTime {
   double ds;
@@ -45,48 +46,45 @@ struct CellAccel {
   }
 };
 
-// weight·(τ_k − τ_j − Σ_cells 2·Δs/(v_i + v_{i+1})) over the cells [first, last) between two
-// windowed keys; parameter blocks: τ_j (unless j is the start), τ_k, then v_first..v_last.
-class WindowLink : public ceres::CostFunction {
+// A key's arrival T = Σ_cells 2·Δs/(v_i + v_{i+1}) over the cells [0, last) before it, kept in
+// [lo, hi] by hinges: weight·max(0, lo − T) and weight·max(0, T − hi) (a side without a bound
+// is infinite and never active). Parameter blocks: v_0..v_last.
+class WindowHinge : public ceres::CostFunction {
  public:
-  WindowLink(const std::vector<double>* s, std::size_t first, std::size_t last, bool has_start,
-             double weight)
-      : s_(s), first_(first), last_(last), has_start_(has_start), weight_(weight) {
-    set_num_residuals(1);
-    if (has_start_) mutable_parameter_block_sizes()->push_back(1);
-    mutable_parameter_block_sizes()->push_back(1);
-    for (std::size_t i = first; i <= last; ++i) mutable_parameter_block_sizes()->push_back(1);
+  WindowHinge(const std::vector<double>* s, std::size_t last, double lo, double hi,
+              double weight)
+      : s_(s), last_(last), lo_(lo), hi_(hi), weight_(weight) {
+    set_num_residuals(2);
+    for (std::size_t i = 0; i <= last; ++i) mutable_parameter_block_sizes()->push_back(1);
   }
   bool Evaluate(double const* const* p, double* r, double** J) const override {
-    const std::size_t v0 = has_start_ ? 2 : 1;
     double time = 0.0;
-    for (std::size_t i = first_; i < last_; ++i) {
-      const double a = p[v0 + i - first_][0], b = p[v0 + i + 1 - first_][0];
-      time += 2.0 * ((*s_)[i + 1] - (*s_)[i]) / std::max(a + b, 1e-300);
-    }
-    const double tj = has_start_ ? p[0][0] : 0.0, tk = p[v0 - 1][0];
-    r[0] = weight_ * (tk - tj - time);
+    for (std::size_t i = 0; i < last_; ++i)
+      time += 2.0 * ((*s_)[i + 1] - (*s_)[i]) / std::max(p[i][0] + p[i + 1][0], 1e-300);
+    const bool early = time < lo_, late = time > hi_;
+    r[0] = early ? weight_ * (lo_ - time) : 0.0;
+    r[1] = late ? weight_ * (time - hi_) : 0.0;
     if (!J) return true;
-    if (has_start_ && J[0]) J[0][0] = -weight_;
-    if (J[v0 - 1]) J[v0 - 1][0] = weight_;
-    for (std::size_t i = first_; i <= last_; ++i)
-      if (J[v0 + i - first_]) J[v0 + i - first_][0] = 0.0;
-    for (std::size_t i = first_; i < last_; ++i) {
-      const double a = p[v0 + i - first_][0], b = p[v0 + i + 1 - first_][0];
-      const double sum = std::max(a + b, 1e-300);
-      // d/dv of −2·Δs/(a + b) is 2·Δs/(a + b)² for both ends.
-      const double d = weight_ * 2.0 * ((*s_)[i + 1] - (*s_)[i]) / (sum * sum);
-      if (J[v0 + i - first_]) J[v0 + i - first_][0] += d;
-      if (J[v0 + i + 1 - first_]) J[v0 + i + 1 - first_][0] += d;
+    for (std::size_t i = 0; i <= last_; ++i)
+      if (J[i]) J[i][0] = J[i][1] = 0.0;
+    if (!early && !late) return true;
+    for (std::size_t i = 0; i < last_; ++i) {
+      const double sum = std::max(p[i][0] + p[i + 1][0], 1e-300);
+      // dT/dv of 2·Δs/(a + b) is −2·Δs/(a + b)² for both ends.
+      const double d = -2.0 * ((*s_)[i + 1] - (*s_)[i]) / (sum * sum);
+      for (std::size_t k : {i, i + 1})
+        if (J[k]) {
+          J[k][0] += early ? -weight_ * d : 0.0;
+          J[k][1] += late ? weight_ * d : 0.0;
+        }
     }
     return true;
   }
 
  private:
   const std::vector<double>* s_;
-  std::size_t first_, last_;
-  bool has_start_;
-  double weight_;
+  std::size_t last_;
+  double lo_, hi_, weight_;
 };
 
 double motion_time(const std::vector<double>& s, const std::vector<double>& v, std::size_t first,
@@ -127,13 +125,66 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   // Without windows the forward–backward speeds are the fastest (pointwise the largest within
   // the caps and max_accel): nothing to solve.
   if (report) report->iterations = 0;
-  if (windows.empty()) return warm;
-  std::vector<double> tau(windows.size());
-  for (std::size_t w = 0; w < windows.size(); ++w) {
-    tau[w] = motion_time(g.s, v, 0, windows[w].node);
-    if (windows[w].key->time_min) tau[w] = std::max(tau[w], *windows[w].key->time_min);
-    if (windows[w].key->time_max) tau[w] = std::min(tau[w], *windows[w].key->time_max);
+  const auto all_met = [&](const std::vector<double>& speeds) {
+    bool met = true;
+    for (const Window& w : windows) {
+      const double t = motion_time(g.s, speeds, 0, w.node);
+      const KeyTiming& k = *w.key;
+      met = met && (!k.time_min || t >= *k.time_min) && (!k.time_max || t <= *k.time_max);
+    }
+    return met;
+  };
+  if (all_met(warm)) return warm;
+  // The penalty leaves a window off by about total/weight²: the windows are narrowed by a
+  // millionth of the motion so that what it leaves stays inside them (a window narrower than
+  // that keeps a quarter of its width on each side).
+  const auto narrowed = [&](const KeyTiming& key) {
+    const double margin = key.time_min && key.time_max
+                              ? std::min(1e-6 * total, 0.25 * (*key.time_max - *key.time_min))
+                              : 1e-6 * total;
+    return std::pair{key.time_min ? *key.time_min + margin : -kInf,
+                     key.time_max ? *key.time_max - margin : kInf};
+  };
+  double top = 0.0;
+  for (double cap : g.node_cap) top = std::max(top, cap);
+  // A start that waits where a key is reached too early: windows in order, the nodes strictly
+  // between the previous windowed key and this one capped by the largest speed (by bisection)
+  // that delays it into its narrowed window; the forward–backward pass keeps max_accel and lets
+  // the motion speed up again to the key. Later keys only arrive later.
+  timing_detail::SpeedGrid waiting = g;
+  std::vector<double> start = warm;
+  std::size_t previous = 0;
+  for (const Window& w : windows) {
+    const double lo = narrowed(*w.key).first;
+    if (w.node > previous + 1 && motion_time(g.s, start, 0, w.node) < lo) {
+      // The cap c, rising within A towards the key (v² ≤ c² + 2·A·(s_key − s)), so that the
+      // key is passed as fast as before: a single window is then met at its least total time,
+      // time_min plus the fastest motion on from the key's fastest speed.
+      const auto wait_cap = [&](std::size_t i, double c) {
+        return std::isfinite(A) ? std::sqrt(c * c + 2.0 * A * (g.s[w.node] - g.s[i])) : c;
+      };
+      const auto arrival = [&](double c, std::vector<double>* speeds) {
+        timing_detail::SpeedGrid trial = waiting;
+        for (std::size_t i = previous + 1; i < w.node; ++i)
+          trial.node_cap[i] = std::min(trial.node_cap[i], wait_cap(i, c));
+        *speeds = timing_detail::forward_backward(trial, A, rest, rest, 1.0);
+        return motion_time(g.s, *speeds, 0, w.node);
+      };
+      std::vector<double> speeds;
+      double c_lo = 1e-12 * top, c_hi = top;  // arrival(c_lo) ≥ lo > arrival(c_hi).
+      if (arrival(c_lo, &speeds) >= lo) {
+        for (int k = 0; k < 60; ++k) {
+          const double mid = std::sqrt(c_lo * c_hi);
+          (arrival(mid, &speeds) >= lo ? c_lo : c_hi) = mid;
+        }
+        for (std::size_t i = previous + 1; i < w.node; ++i)
+          waiting.node_cap[i] = std::min(waiting.node_cap[i], wait_cap(i, c_lo));
+        start = timing_detail::forward_backward(waiting, A, rest, rest, 1.0);
+      }
+    }
+    previous = w.node;
   }
+  v = start;
   ceres::Solver::Options options;
   if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -144,7 +195,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   } else {
     options.linear_solver_type = ceres::CGNR;
   }
-  options.max_num_iterations = 200;
+  options.max_num_iterations = 100;
   options.function_tolerance = 1e-12;
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
@@ -152,8 +203,6 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   options.logging_type = ceres::SILENT;
   // Interior speeds stay above a millionth of the largest cap: a cell between two stopped
   // nodes would take forever, and its infinite cost would stop the solve.
-  double top = 0.0;
-  for (double cap : g.node_cap) top = std::max(top, cap);
   const auto floor_at = [&](std::size_t i) {
     return i == 0 || i + 1 == n ? 0.0 : std::min(1e-6 * top, g.node_cap[i]);
   };
@@ -181,30 +230,11 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
                                      new CellAccel{ds, A, weight * std::sqrt(total)}),
                                  nullptr, &v[i], &v[i + 1]);
     }
-    std::size_t previous = 0;
-    for (std::size_t w = 0; w < windows.size(); ++w) {
-      problem.AddParameterBlock(&tau[w], 1);
-      // The penalty leaves the link off by about total/weight²: the windows are narrowed by a
-      // millionth of the motion so that what it leaves stays inside them.
-      // (A window narrower than that keeps a quarter of its width on each side.)
-      const KeyTiming& key = *windows[w].key;
-      const double margin = key.time_min && key.time_max
-                                ? std::min(1e-6 * total, 0.25 * (*key.time_max - *key.time_min))
-                                : 1e-6 * total;
-      if (windows[w].key->time_min)
-        problem.SetParameterLowerBound(&tau[w], 0, *windows[w].key->time_min + margin);
-      if (windows[w].key->time_max)
-        problem.SetParameterUpperBound(&tau[w], 0, *windows[w].key->time_max - margin);
-      // The start inside the narrowed window (Ceres refuses an infeasible one).
-      if (key.time_min) tau[w] = std::max(tau[w], *key.time_min + margin);
-      if (key.time_max) tau[w] = std::min(tau[w], *key.time_max - margin);
+    for (const Window& w : windows) {
+      const auto [lo, hi] = narrowed(*w.key);
       std::vector<double*> blocks;
-      if (w > 0) blocks.push_back(&tau[w - 1]);
-      blocks.push_back(&tau[w]);
-      for (std::size_t i = previous; i <= windows[w].node; ++i) blocks.push_back(&v[i]);
-      problem.AddResidualBlock(new WindowLink(&g.s, previous, windows[w].node, w > 0, weight),
-                               nullptr, blocks);
-      previous = windows[w].node;
+      for (std::size_t i = 0; i <= w.node; ++i) blocks.push_back(&v[i]);
+      problem.AddResidualBlock(new WindowHinge(&g.s, w.node, lo, hi, weight), nullptr, blocks);
     }
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
@@ -216,20 +246,19 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     if (summary.termination_type == ceres::FAILURE)
       return Error::at(ErrorCode::kSolverFailed, Location::option("timing.mode"),
                        "the fastest timing's solve did not converge");
-    // Met to well within a millionth of the motion: stop early.
-    bool met = true;
-    for (std::size_t w = 0; w < windows.size(); ++w) {
-      const double t = motion_time(g.s, v, 0, windows[w].node);
-      const KeyTiming& k = *windows[w].key;
-      met = met && (!k.time_min || t >= *k.time_min) && (!k.time_max || t <= *k.time_max);
-    }
-    if (met) break;
+    // Met: stop early.
+    if (all_met(v)) break;
   }
   // The solver's speeds as caps of a last forward–backward pass: the caps and max_accel then
-  // hold exactly, and the motion is only slowed where the solve left a penalty unpaid.
+  // hold exactly, and the motion is only slowed where the solve left a penalty unpaid. The
+  // waiting start is kept when the solve did not improve on it.
   timing_detail::SpeedGrid capped = g;
   for (std::size_t i = 0; i < n; ++i) capped.node_cap[i] = std::min(g.node_cap[i], v[i]);
-  return timing_detail::forward_backward(capped, A, rest, rest, 1.0);
+  std::vector<double> solved = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
+  if (all_met(start) && (!all_met(solved) || motion_time(g.s, start, 0, n - 1) <=
+                                                 motion_time(g.s, solved, 0, n - 1)))
+    return start;
+  return solved;
 }
 
 }  // namespace flightpath
