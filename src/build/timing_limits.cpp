@@ -250,83 +250,50 @@ double largest_acceleration_step(const std::vector<Piece>& pieces) {
 
 std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double w) {
   if (pieces.empty() || !(w > 0.0)) return pieces;
-  // The motion extended by rest before and after; S(t) = ∫ s from the extended start, per piece
-  // the integral up to its start (long double: the window's integral is the difference of two
-  // of them) and its own antiderivative in its τ.
-  struct Span {
-    double t0, dt;
-    std::array<double, 5> c;  // s in τ (degree ≤ 3).
-    long double before;       // ∫ s dt from the extended start to t0.
-  };
-  std::vector<Span> spans;
-  spans.reserve(pieces.size() + 2);
-  const double T0 = pieces.front().t_start;
-  const Piece& last = pieces.back();
-  const double T1 = last.t_start + last.dt;
-  const double s_end = last.c[0] + last.c[1] + last.c[2] + last.c[3] + last.c[4];
-  spans.push_back({T0 - w, w, {pieces.front().c[0], 0, 0, 0, 0}, 0.0L});
-  for (const Piece& p : pieces) spans.push_back({p.t_start, p.dt, p.c, 0.0L});
-  spans.push_back({T1, w, {s_end, 0, 0, 0, 0}, 0.0L});
-  for (std::size_t i = 1; i < spans.size(); ++i) {
-    const Span& q = spans[i - 1];
-    long double integral = 0.0L;
-    for (int k = 0; k < 5; ++k) integral += static_cast<long double>(q.c[k]) / (k + 1);
-    spans[i].before = q.before + integral * q.dt;
-  }
-  // The antiderivative of span q as a polynomial in τ' where its τ = α + β τ'.
-  const auto antiderivative = [](const Span& q, double alpha, double beta) {
-    std::array<long double, 6> a{};  // ∫_0^τ s dτ · dt, in τ.
-    for (int k = 0; k < 5; ++k) a[k + 1] = static_cast<long double>(q.c[k]) * q.dt / (k + 1);
-    // Horner on polynomials: r = Σ a_k (α + β τ')^k.
-    std::array<long double, 6> r{};
-    for (int k = 5; k >= 0; --k) {
-      std::array<long double, 6> next{};
-      for (int j = 0; j < 5; ++j) {
-        next[j] += r[j] * alpha;
-        next[j + 1] += r[j] * beta;
-      }
-      next[0] += a[k];
-      r = next;
-    }
-    return r;
-  };
-  // Breakpoints of s̄(t) = (S(t) - S(t - w))/w: every piece boundary and every one shifted by w.
-  std::vector<double> breaks;
-  breaks.reserve(2 * spans.size());
-  for (std::size_t i = 1; i < spans.size(); ++i) {
-    breaks.push_back(spans[i].t0);
-    breaks.push_back(spans[i].t0 + w);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  // Breakpoints closer than a billionth of the window are one: a sliver between them would take
-  // its derivatives from differences of nearly equal integrals. The neighbouring piece's
-  // polynomial covers the sliver, off by the jerk step times its length cubed.
-  std::vector<double> merged;
-  merged.reserve(breaks.size());
-  for (double b : breaks)
-    if (merged.empty() || b - merged.back() > 1e-9 * w) merged.push_back(b);
-  merged.back() = std::max(merged.back(), breaks.back());
-  breaks = std::move(merged);
-  const double end = T1 + w;
+  // The averaged motion's acceleration is the input's averaged over [t − w, t]: between
+  // breakpoints (every piece boundary t_k, and each t_k + w) it changes at the constant jerk
+  // (a(t) − a(t − w))/w, a the input's constant acceleration in each piece. It is integrated
+  // forward from rest in long double, and the breakpoints are walked by their distances from the
+  // current one (G to the next t_i + w, H to the next t_j, each reset to a piece's own duration
+  // when passed), never by differences of absolute times: a window far shorter than the
+  // motion's clock resolves keeps its exact jerk and lands on its accelerations.
+  const std::size_t n = pieces.size();
+  std::vector<double> accel(n);
+  for (std::size_t k = 0; k < n; ++k)
+    accel[k] = 2.0 * pieces[k].c[2] / (pieces[k].dt * pieces[k].dt);
   std::vector<Piece> out;
-  out.reserve(breaks.size());
-  std::size_t hi = 0, lo = 0;
-  for (std::size_t b = 0; b + 1 < breaks.size() && breaks[b] < end; ++b) {
-    const double b0 = breaks[b], b1 = std::min(breaks[b + 1], end), dt = b1 - b0;
-    if (!(dt > 0.0)) continue;
-    const double mid = 0.5 * (b0 + b1);
-    while (hi + 1 < spans.size() && spans[hi + 1].t0 <= mid) ++hi;
-    while (lo + 1 < spans.size() && spans[lo + 1].t0 <= mid - w) ++lo;
-    const Span& H = spans[hi];
-    const Span& Lo = spans[lo];
-    const auto qh = antiderivative(H, (b0 - H.t0) / H.dt, dt / H.dt);
-    const auto ql = antiderivative(Lo, (b0 - w - Lo.t0) / Lo.dt, dt / Lo.dt);
-    Piece p{b0, dt, {}};
-    const long double base = H.before - Lo.before;
-    for (int k = 0; k < 5; ++k)
-      p.c[static_cast<std::size_t>(k)] =
-          static_cast<double>(((k == 0 ? base : 0.0L) + qh[k] - ql[k]) / w);
-    out.push_back(p);
+  out.reserve(2 * n + 2);
+  long double s = pieces.front().c[0], v = 0.0L, a = 0.0L, t = pieces.front().t_start;
+  constexpr long double kNever = std::numeric_limits<long double>::infinity();
+  std::size_t i = 0, j = 1;  // Next shifted boundary t_i + w, next boundary t_j.
+  long double G = w, H = pieces[0].dt;
+  while (i <= n) {
+    const long double dt = std::min(G, H);
+    const double a_hi = j >= 1 && j <= n ? accel[j - 1] : 0.0;
+    const double a_lo = i >= 1 ? accel[i - 1] : 0.0;
+    const long double jerk = (static_cast<long double>(a_hi) - a_lo) / w;
+    if (dt > 0.0L)
+      out.push_back({static_cast<double>(t),
+                     static_cast<double>(dt),
+                     {static_cast<double>(s), static_cast<double>(v * dt),
+                      static_cast<double>(0.5L * a * dt * dt),
+                      static_cast<double>(jerk * dt * dt * dt / 6.0L), 0.0}});
+    s += v * dt + 0.5L * a * dt * dt + jerk * dt * dt * dt / 6.0L;
+    v += a * dt + 0.5L * jerk * dt * dt;
+    a += jerk * dt;
+    t += dt;
+    // Distances within rounding of each other are one breakpoint.
+    const long double tie = 1e-15L * w;
+    G -= dt;
+    H -= dt;
+    if (H <= tie) {
+      H = j < n ? static_cast<long double>(pieces[j].dt) : kNever;
+      ++j;
+    }
+    if (G <= tie) {
+      G = i < n ? static_cast<long double>(pieces[i].dt) : 0.0L;
+      ++i;
+    }
   }
   return out;
 }

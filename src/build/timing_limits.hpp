@@ -49,10 +49,10 @@ SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
 std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
                                          double A, double t0);
 
-/// The acceleration of `pieces` (degree ≤ 2, starting and ending at rest or cruising) averaged
-/// over a sliding window of w seconds: each acceleration step becomes a ramp of jerk step/w,
-/// speed and distance are averaged alike (so they stay within the bounds they had over every
-/// window). The result starts at `pieces`' start time and lasts w longer; cubic pieces.
+/// The acceleration of `pieces` (degree ≤ 2, from rest to rest) averaged over a sliding window
+/// of w seconds: each acceleration step becomes a ramp of jerk step/w, speed and distance are
+/// averaged alike (so they stay within the bounds they had over every window). The result
+/// starts at `pieces`' start time and lasts w longer; cubic pieces.
 std::vector<Timeline::Piece> average_acceleration(const std::vector<Timeline::Piece>& pieces,
                                                   double w);
 
