@@ -764,16 +764,22 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       // D): its averages then stay under the caps themselves.
       double w = 2.0 * peak_of(pieces, false) / *o.max_jerk;
       // The distance a window spans around each node: its speed there times the window, with
-      // room for the speed to grow within it (the check below has the last word).
-      const std::vector<double> v_plain = v;
+      // room for the speed to grow within it (the check below has the last word). Cells longer
+      // than a window's reach are split near their ends, so that only the ends are eroded.
       for (int k = 0; k < 6; ++k) {
+        const double reach = *bound * scale * w;
+        const timing_detail::SpeedGrid fine = timing_detail::split_ends(capped, reach);
+        const std::vector<double> v_plain =
+            timing_detail::forward_backward(fine, A, rest, rest, scale);
         std::vector<double> D(v_plain.size());
         for (std::size_t i = 0; i < D.size(); ++i)
           D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
         // The caps (not the solved speeds, a request to slow down) are eroded.
-        timing_detail::SpeedGrid safe = timing_detail::eroded(g, D);
+        timing_detail::SpeedGrid safe = timing_detail::eroded(timing_detail::split_ends(g, reach), D);
         for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
-          safe.node_cap[i] = std::min(safe.node_cap[i], capped.node_cap[i]);
+          safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
+        for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
+          safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
         v = timing_detail::forward_backward(safe, A, rest, rest, scale);
         pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
         const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;

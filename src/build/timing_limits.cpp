@@ -185,16 +185,57 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
   const std::size_t cells = g.cell_cap.size();
   if (cells == 0) return out;
   const RangeMin cell_min(g.cell_cap), node_min(g.node_cap);
+  // The cells meeting the open interval (x0, x1): [first, last].
+  const auto meeting = [&](double x0, double x1, std::size_t* first, std::size_t* last) {
+    const std::size_t a = static_cast<std::size_t>(
+        std::upper_bound(g.s.begin(), g.s.end(), x0) - g.s.begin());
+    const std::size_t b =
+        static_cast<std::size_t>(std::lower_bound(g.s.begin(), g.s.end(), x1) - g.s.begin());
+    *first = a == 0 ? 0 : a - 1;
+    *last = std::min(std::max(b, std::size_t{1}) - 1, cells - 1);
+    *last = std::max(*last, *first);
+  };
   for (std::size_t i = 0; i < g.s.size(); ++i) {
     if (!(D[i] > 0.0)) continue;
-    // Nodes in [s_i − D, s_i + D], and the cells meeting it.
     const std::size_t a = static_cast<std::size_t>(
         std::lower_bound(g.s.begin(), g.s.end(), g.s[i] - D[i]) - g.s.begin());
     const std::size_t b = static_cast<std::size_t>(
         std::upper_bound(g.s.begin(), g.s.end(), g.s[i] + D[i]) - g.s.begin() - 1);
-    const std::size_t first_cell = a == 0 ? 0 : a - 1, last_cell = std::min(b, cells - 1);
+    std::size_t first, last;
+    meeting(g.s[i] - D[i], g.s[i] + D[i], &first, &last);
     out.node_cap[i] = std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)),
-                                cell_min(first_cell, std::max(first_cell, last_cell))});
+                                cell_min(first, last)});
+  }
+  // Inside a cell too: the least cap within D of any of its points.
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double d = std::max(D[c], D[c + 1]);
+    if (!(d > 0.0)) continue;
+    std::size_t first, last;
+    meeting(g.s[c] - d, g.s[c + 1] + d, &first, &last);
+    out.cell_cap[c] = std::min(g.cell_cap[c], cell_min(first, last));
+  }
+  return out;
+}
+
+SpeedGrid split_ends(const SpeedGrid& g, double D) {
+  if (!(D > 0.0) || g.cell_cap.empty()) return g;
+  SpeedGrid out;
+  out.s.reserve(g.s.size());
+  out.s.push_back(g.s[0]);
+  out.node_cap.push_back(g.node_cap[0]);
+  const auto add = [&](double s, double node_cap, double cell_cap, double kappa) {
+    out.s.push_back(s);
+    out.node_cap.push_back(node_cap);
+    out.cell_cap.push_back(cell_cap);
+    out.cell_curvature.push_back(kappa);
+  };
+  for (std::size_t c = 0; c < g.cell_cap.size(); ++c) {
+    const double cap = g.cell_cap[c], kappa = g.cell_curvature[c];
+    if (g.s[c + 1] - g.s[c] > 3.0 * D) {
+      add(g.s[c] + D, cap, cap, kappa);
+      add(g.s[c + 1] - D, cap, cap, kappa);
+    }
+    add(g.s[c + 1], g.node_cap[c + 1], cap, kappa);
   }
   return out;
 }
@@ -221,10 +262,10 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v,
         std::isfinite(A) ? std::min(cap2, 0.5 * (a * a + b * b + 2.0 * A * ds)) : cap2;
     const double peak = std::sqrt(peak2);
     if (!std::isfinite(A) || !(peak > std::max(a, b) * (1 + 1e-12))) {
-      // No peak inside: constant acceleration over the cell (within A, as the pass made it).
+      // No peak inside: constant acceleration over the cell, within A as the pass made it (in
+      // v², whose rounding on a short cell can put (b − a)/dt a little beyond A: clamped).
       const double dt = 2.0 * ds / (a + b);
-      out.push_back({t, dt, {g.s[i], a * dt, 0.5 * (b - a) * dt, 0.0, 0.0}});
-      t += dt;
+      push(g.s[i], a, std::clamp((b - a) / dt, -A, A), dt);
       continue;
     }
     const double d_up = (peak2 - a * a) / (2.0 * A), d_down = (peak2 - b * b) / (2.0 * A);
@@ -282,16 +323,26 @@ std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double
     v += a * dt + 0.5L * jerk * dt * dt;
     a += jerk * dt;
     t += dt;
-    // Distances within rounding of each other are one breakpoint.
+    // Distances within rounding of each other are one breakpoint. A distance walked down from a
+    // long piece carries that piece's rounding: when a breakpoint is passed the other distance
+    // is taken afresh from the durations in between (t_j − t_i, when at most two pieces), so
+    // each ramp lasts w to the rounding of w.
     const long double tie = 1e-15L * w;
+    const auto span = [&](std::size_t a0, std::size_t a1) {  // t_{a1} − t_{a0}, a0 ≤ a1 ≤ n.
+      long double sum = 0.0L;
+      for (std::size_t k = a0; k < a1; ++k) sum += pieces[k].dt;
+      return sum;
+    };
     G -= dt;
     H -= dt;
     if (H <= tie) {
+      if (i <= j && j - i <= 2) G = w - span(i, j);
       H = j < n ? static_cast<long double>(pieces[j].dt) : kNever;
       ++j;
     }
     if (G <= tie) {
       G = i < n ? static_cast<long double>(pieces[i].dt) : 0.0L;
+      if (j <= n && j > i && j - i <= 2) H = span(i, j) - w;
       ++i;
     }
   }

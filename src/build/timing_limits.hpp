@@ -36,11 +36,16 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_start,
                                      bool rest_end, double scale);
 
-/// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it:
-/// a motion under these caps, averaged over a window in which it travels at most D[i] around
-/// node i, stays under the original caps there (each averaged speed is a mean of speeds whose
-/// places lie within D of the averaged place).
+/// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it,
+/// and each cell's to the least within the larger D of its two nodes of any of its points: a
+/// motion under these caps, averaged over a window in which it travels at most D around a place,
+/// stays under the original caps there (each averaged speed is a mean of speeds whose places
+/// lie within D of the averaged place).
 SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
+
+/// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
+/// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
+SpeedGrid split_ends(const SpeedGrid& grid, double D);
 
 /// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
 /// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
