@@ -51,8 +51,7 @@ struct CellAccel {
 // is infinite and never active). Parameter blocks: v_0..v_last.
 class WindowHinge : public ceres::CostFunction {
  public:
-  WindowHinge(const std::vector<double>* s, std::size_t last, double lo, double hi,
-              double weight)
+  WindowHinge(const std::vector<double>* s, std::size_t last, double lo, double hi, double weight)
       : s_(s), last_(last), lo_(lo), hi_(hi), weight_(weight) {
     set_num_residuals(2);
     for (std::size_t i = 0; i <= last; ++i) mutable_parameter_block_sizes()->push_back(1);
@@ -61,7 +60,7 @@ class WindowHinge : public ceres::CostFunction {
     double time = 0.0;
     for (std::size_t i = 0; i < last_; ++i)
       time += 2.0 * ((*s_)[i + 1] - (*s_)[i]) / std::max(p[i][0] + p[i + 1][0], 1e-300);
-    const bool early = time < lo_, late = time > hi_;
+    const bool early = time<lo_, late = time> hi_;
     r[0] = early ? weight_ * (lo_ - time) : 0.0;
     r[1] = late ? weight_ * (time - hi_) : 0.0;
     if (!J) return true;
@@ -255,8 +254,8 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   timing_detail::SpeedGrid capped = g;
   for (std::size_t i = 0; i < n; ++i) capped.node_cap[i] = std::min(g.node_cap[i], v[i]);
   std::vector<double> solved = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
-  if (all_met(start) && (!all_met(solved) || motion_time(g.s, start, 0, n - 1) <=
-                                                 motion_time(g.s, solved, 0, n - 1)))
+  if (all_met(start) &&
+      (!all_met(solved) || motion_time(g.s, start, 0, n - 1) <= motion_time(g.s, solved, 0, n - 1)))
     return start;
   return solved;
 }

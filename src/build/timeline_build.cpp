@@ -724,120 +724,179 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());
   // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
   // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
-  // Mode fastest: the solved node speeds become the caps of the passes below.
-  timing_detail::SpeedGrid capped = g;
-  if (fastest) {
+  // `capped` is the grid or, in mode fastest, the grid under the solved node speeds.
+  const auto motion_under = [&](const timing_detail::SpeedGrid& capped) -> Result<Timeline> {
+    Timeline tl;
+    bool held = false;
+    const auto peak_of = [](const std::vector<Piece>& pieces, bool jerk) {
+      double peak = 0.0;
+      for (const Piece& p : pieces) {
+        const Extremes e = piece_extremes(p);
+        peak = std::max(peak, jerk ? e.max_abs_jerk : e.max_abs_accel);
+      }
+      return peak;
+    };
+    for (int attempt = 0; attempt < 20 && !held; ++attempt) {
+      const double scale = std::pow(0.97, attempt);
+      std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
+      std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
+      if (o.max_jerk) {
+        // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
+        // acceleration's change over any w seconds)/w ≤ 2·max|a|/w. The motion travels at most
+        // D = bound·w in a window, so it is planned under caps eroded by D (the least cap within
+        // D): its averages then stay under the caps themselves.
+        double w = 2.0 * peak_of(pieces, false) / *o.max_jerk;
+        // The distance a window spans around each node: its speed there times the window, with
+        // room for the speed to grow within it (the check below has the last word). Cells longer
+        // than a window's reach are split near their ends, so that only the ends are eroded.
+        for (int k = 0; k < 6; ++k) {
+          const double reach = *bound * scale * w;
+          const timing_detail::SpeedGrid fine = timing_detail::split_ends(capped, reach);
+          const std::vector<double> v_plain =
+              timing_detail::forward_backward(fine, A, rest, rest, scale);
+          std::vector<double> D(v_plain.size());
+          for (std::size_t i = 0; i < D.size(); ++i)
+            D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
+          // The caps (not the solved speeds, a request to slow down) are eroded.
+          timing_detail::SpeedGrid safe =
+              timing_detail::eroded(timing_detail::split_ends(g, reach), D);
+          for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
+            safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
+          for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
+            safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
+          v = timing_detail::forward_backward(safe, A, rest, rest, scale);
+          pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
+          const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
+          if (needed <= w) break;
+          w = needed;
+        }
+        std::vector<Piece> best = timing_detail::average_acceleration(pieces, w);
+        // Narrower windows (down to the jerk the averaged motion measures) while the limit holds:
+        // a narrower window moves less, so the eroded caps still cover it.
+        for (int k = 0; k < 4; ++k) {
+          const double jerk = peak_of(best, true);
+          if (!(jerk > 0.0) || jerk >= 0.999 * *o.max_jerk) break;
+          const double narrower = w * jerk / *o.max_jerk;
+          std::vector<Piece> trial = timing_detail::average_acceleration(pieces, narrower);
+          if (peak_of(trial, true) > *o.max_jerk * (1 + 1e-9)) break;
+          w = narrower;
+          best = std::move(trial);
+        }
+        pieces = std::move(best);
+      }
+      bool ok = true;
+      for (const Piece& p : pieces) {
+        const Extremes e = piece_extremes(p);
+        // Averaging rounds a speed at rest to within rounding of the motion's scale.
+        ok = ok && e.min_speed >= -kSlack * *bound &&
+             (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
+             (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
+      }
+      if (!ok) continue;
+      tl = Timeline(std::move(pieces));
+      held = failing_cell(tl, g) < 0;
+      for (std::size_t k = 0; held && k < S.size(); ++k)
+        held = tl.speed_at(tl.time_at_distance(S[k])) <= key_cap[k] * (1 + kSlack);
+    }
+    if (!held)
+      return Error::at(ErrorCode::kInternal, Location::option("timing"),
+                       "the timeline under the limits breaks a limit it was built to hold; please "
+                       "report it");
+    return tl;
+  };
+  // Windows are met to 10⁻¹² of the motion's duration (the rounding of its clock, which also
+  // resolves a nanosecond window on a motion of hours): the first key outside its window so
+  // widened, or -1.
+  const auto missed_window = [&](const Timeline& tl) {
+    const double slack = 1e-12 * std::max(1.0, tl.duration());
+    for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+      const double t = tl.time_at_distance(S[k]);
+      if ((keys[k].time_max && t > *keys[k].time_max + slack) ||
+          (keys[k].time_min && t < *keys[k].time_min - slack))
+        return static_cast<long>(k);
+    }
+    return -1L;
+  };
+  Result<Timeline> result = motion_under(g);
+  if (report && result && !(fastest && windows))
+    report->forward_backward_duration = result.value().duration();
+  if (fastest && windows && result) {
     const std::vector<double> warm = timing_detail::forward_backward(g, A, rest, rest, 1.0);
     if (report) {
       double t = 0.0;
       for (const Piece& p : timing_detail::grid_pieces(g, warm, A, 0.0)) t += p.dt;
       report->forward_backward_duration = t;
     }
-    Result<std::vector<double>> solved = fastest_node_speeds(g, S, keys, solve_options, warm, report);
-    if (!solved) return solved.error();
-    // The solve times each cell at constant acceleration between its nodes; capped by them,
-    // the cells keep that motion (no faster peak inside), so the keys keep their solved times.
-    const std::vector<double>& vs = solved.value();
-    for (std::size_t i = 1; windows && i + 1 < g.s.size(); ++i)
-      capped.node_cap[i] = std::min(g.node_cap[i], vs[i]);
-    for (std::size_t i = 0; windows && i + 1 < g.s.size(); ++i)
-      capped.cell_cap[i] = std::min(g.cell_cap[i], std::max(vs[i], vs[i + 1]));
-  }
-  Timeline tl;
-  bool held = false;
-  const auto peak_of = [](const std::vector<Piece>& pieces, bool jerk) {
-    double peak = 0.0;
-    for (const Piece& p : pieces) {
-      const Extremes e = piece_extremes(p);
-      peak = std::max(peak, jerk ? e.max_abs_jerk : e.max_abs_accel);
-    }
-    return peak;
-  };
-  for (int attempt = 0; attempt < 20 && !held; ++attempt) {
-    const double scale = std::pow(0.97, attempt);
-    std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
-    std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
-    if (o.max_jerk) {
-      // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
-      // acceleration's change over any w seconds)/w ≤ 2·max|a|/w. The motion travels at most
-      // D = bound·w in a window, so it is planned under caps eroded by D (the least cap within
-      // D): its averages then stay under the caps themselves.
-      double w = 2.0 * peak_of(pieces, false) / *o.max_jerk;
-      // The distance a window spans around each node: its speed there times the window, with
-      // room for the speed to grow within it (the check below has the last word). Cells longer
-      // than a window's reach are split near their ends, so that only the ends are eroded.
-      for (int k = 0; k < 6; ++k) {
-        const double reach = *bound * scale * w;
-        const timing_detail::SpeedGrid fine = timing_detail::split_ends(capped, reach);
-        const std::vector<double> v_plain =
-            timing_detail::forward_backward(fine, A, rest, rest, scale);
-        std::vector<double> D(v_plain.size());
-        for (std::size_t i = 0; i < D.size(); ++i)
-          D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
-        // The caps (not the solved speeds, a request to slow down) are eroded.
-        timing_detail::SpeedGrid safe = timing_detail::eroded(timing_detail::split_ends(g, reach), D);
-        for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
-          safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
-        for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
-          safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
-        v = timing_detail::forward_backward(safe, A, rest, rest, scale);
-        pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
-        const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
-        if (needed <= w) break;
-        w = needed;
+    // The solve times each key on the grid's motion; the timeline built from it passes the key
+    // a little later under a jerk limit (the averaging window delays it by about half its
+    // width). The windows the solve is given are shifted by that delay, measured, until the
+    // timeline meets them.
+    std::vector<KeyTiming> shifted = keys;
+    std::vector<double> shift(S.size(), 0.0);
+    std::vector<std::size_t> node(S.size());
+    for (std::size_t k = 0; k < S.size(); ++k)
+      node[k] =
+          static_cast<std::size_t>(std::lower_bound(g.s.begin(), g.s.end(), S[k]) - g.s.begin());
+    std::optional<Timeline> best;
+    // The default motion when it meets every window already (it is the fastest within the caps).
+    if (missed_window(result.value()) < 0) best = result.value();
+    for (int round = 0; round < 6 && !best; ++round) {
+      Result<std::vector<double>> solved =
+          fastest_node_speeds(g, S, shifted, solve_options, warm, report);
+      if (!solved) return solved.error();
+      // The solve times each cell at constant acceleration between its nodes; capped by them,
+      // the cells keep that motion (no faster peak inside).
+      const std::vector<double>& vs = solved.value();
+      timing_detail::SpeedGrid capped = g;
+      for (std::size_t i = 1; i + 1 < g.s.size(); ++i)
+        capped.node_cap[i] = std::min(g.node_cap[i], vs[i]);
+      for (std::size_t i = 0; i + 1 < g.s.size(); ++i)
+        capped.cell_cap[i] = std::min(g.cell_cap[i], std::max(vs[i], vs[i + 1]));
+      Result<Timeline> tl = motion_under(capped);
+      if (!tl) return tl;
+      result = std::move(tl);
+      if (missed_window(result.value()) < 0) break;
+      // First the delay itself; then its correction by what the last round still missed (each
+      // key aimed at the middle quarter of its window, or a millionth of the motion inside).
+      std::vector<double> solve_time(g.s.size(), 0.0);
+      for (std::size_t i = 0; i + 1 < g.s.size(); ++i)
+        solve_time[i + 1] = solve_time[i] + 2.0 * (g.s[i + 1] - g.s[i]) / (vs[i] + vs[i + 1]);
+      for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+        if (node[k] >= g.s.size() || (!keys[k].time_min && !keys[k].time_max)) continue;
+        const double t = result.value().time_at_distance(S[k]);
+        const double inside = keys[k].time_min && keys[k].time_max
+                                  ? 0.25 * (*keys[k].time_max - *keys[k].time_min)
+                                  : 1e-6 * result.value().duration();
+        const double aim = std::clamp(t, keys[k].time_min.value_or(-kInfinity) + inside,
+                                      keys[k].time_max.value_or(kInfinity) - inside);
+        shift[k] = round == 0 ? t - solve_time[node[k]] : shift[k] + (t - aim);
+        if (keys[k].time_min) shifted[k].time_min = *keys[k].time_min - shift[k];
+        if (keys[k].time_max) shifted[k].time_max = *keys[k].time_max - shift[k];
       }
-      std::vector<Piece> best = timing_detail::average_acceleration(pieces, w);
-      // Narrower windows (down to the jerk the averaged motion measures) while the limit holds:
-      // a narrower window moves less, so the eroded caps still cover it.
-      for (int k = 0; k < 4; ++k) {
-        const double jerk = peak_of(best, true);
-        if (!(jerk > 0.0) || jerk >= 0.999 * *o.max_jerk) break;
-        const double narrower = w * jerk / *o.max_jerk;
-        std::vector<Piece> trial = timing_detail::average_acceleration(pieces, narrower);
-        if (peak_of(trial, true) > *o.max_jerk * (1 + 1e-9)) break;
-        w = narrower;
-        best = std::move(trial);
-      }
-      pieces = std::move(best);
     }
-    bool ok = true;
-    for (const Piece& p : pieces) {
-      const Extremes e = piece_extremes(p);
-      // Averaging rounds a speed at rest to within rounding of the motion's scale.
-      ok = ok && e.min_speed >= -kSlack * *bound &&
-           (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
-           (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
-    }
-    if (!ok) continue;
-    tl = Timeline(std::move(pieces));
-    held = failing_cell(tl, g) < 0;
-    for (std::size_t k = 0; held && k < S.size(); ++k)
-      held = tl.speed_at(tl.time_at_distance(S[k])) <= key_cap[k] * (1 + kSlack);
+    if (best) result = std::move(*best);
   }
-  if (!held)
-    return Error::at(ErrorCode::kInternal, Location::option("timing"),
-                     "the timeline under the limits breaks a limit it was built to hold; please "
-                     "report it");
-  if (report && !fastest) report->forward_backward_duration = tl.duration();
+  if (!result) return result;
+  const Timeline& tl = result.value();
   // Windows: each key's time from the motion, checked.
-  for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+  const long missed = missed_window(tl);
+  if (missed >= 0) {
+    const std::size_t k = static_cast<std::size_t>(missed);
     const double t = tl.time_at_distance(S[k]);
     const int at = static_cast<int>(k);
-    const double slack = 1e-9 * std::max(1.0, std::abs(t));
-    if (keys[k].time_max && t > *keys[k].time_max + slack)
+    if (keys[k].time_max && t > *keys[k].time_max)
       return timing_error(Location::key(at, "time_max"),
                           std::string(fastest ? "the fastest motion" : "the motion") +
                               " within the limits passes this key at " + format_number(t) +
                               " s, after time_max " + format_number(*keys[k].time_max));
-    if (keys[k].time_min && t < *keys[k].time_min - slack)
-      return timing_error(Location::key(at, "time_min"),
-                          std::string(fastest ? "the fastest motion that meets the other windows"
-                                              : "the fastest motion within the limits") +
-                              " passes this key at " + format_number(t) + " s, before time_min " +
-                              format_number(*keys[k].time_min) +
-                              (fastest ? "" : " (mode \"fastest\" meets windows by waiting)"));
+    return timing_error(Location::key(at, "time_min"),
+                        std::string(fastest ? "the fastest motion that meets the other windows"
+                                            : "the fastest motion within the limits") +
+                            " passes this key at " + format_number(t) + " s, before time_min " +
+                            format_number(*keys[k].time_min) +
+                            (fastest ? "" : " (mode \"fastest\" meets windows by waiting)"));
   }
-  return tl;
+  return result;
 }
 
 }  // namespace flightpath

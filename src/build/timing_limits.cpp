@@ -187,8 +187,8 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
   const RangeMin cell_min(g.cell_cap), node_min(g.node_cap);
   // The cells meeting the open interval (x0, x1): [first, last].
   const auto meeting = [&](double x0, double x1, std::size_t* first, std::size_t* last) {
-    const std::size_t a = static_cast<std::size_t>(
-        std::upper_bound(g.s.begin(), g.s.end(), x0) - g.s.begin());
+    const std::size_t a =
+        static_cast<std::size_t>(std::upper_bound(g.s.begin(), g.s.end(), x0) - g.s.begin());
     const std::size_t b =
         static_cast<std::size_t>(std::lower_bound(g.s.begin(), g.s.end(), x1) - g.s.begin());
     *first = a == 0 ? 0 : a - 1;
@@ -203,8 +203,8 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
         std::upper_bound(g.s.begin(), g.s.end(), g.s[i] + D[i]) - g.s.begin() - 1);
     std::size_t first, last;
     meeting(g.s[i] - D[i], g.s[i] + D[i], &first, &last);
-    out.node_cap[i] = std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)),
-                                cell_min(first, last)});
+    out.node_cap[i] =
+        std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)), cell_min(first, last)});
   }
   // Inside a cell too: the least cap within D of any of its points.
   for (std::size_t c = 0; c < cells; ++c) {
