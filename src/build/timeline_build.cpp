@@ -574,9 +574,13 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
   if (!tl) return tl;
   // Every limit holds on the exact pieces (the constructions above are built to; this guards
   // them against rounding at the boundary of what fits).
+  // A speed at rest is judged against the motion's own scale: a ramp's last phase ends at rest
+  // to within rounding of the speed it left, not of its own tiny peak.
+  double v_scale = 1e-300;
+  for (const Piece& p : tl.value().pieces())
+    v_scale = std::max(v_scale, piece_extremes(p).max_speed);
   for (const Piece& p : tl.value().pieces()) {
     const Extremes e = piece_extremes(p);
-    const double v_scale = std::max(e.max_speed, 1e-300);
     if (e.min_speed < -kSlack * v_scale ||
         (o.max_speed && e.max_speed > *o.max_speed * (1 + 1e-6)) ||
         (o.max_accel && e.max_abs_accel > *o.max_accel * (1 + 1e-6)) ||

@@ -340,6 +340,172 @@ TEST(TimingLimits, FastestMeetsWindowsAndMatchesABruteForceProgram) {
   EXPECT_TRUE(build_timeline(*map, S, {}, o, keys).ok());
 }
 
+// A straight line under max_jerk (and max_accel or not): mode fastest is the double-S itself,
+// never slower than the default mode's; along a path with a tight turn, the same motion.
+TEST(TimingLimits, FastestIsNeverSlowerThanTheDefault) {
+  const auto line = keyed_map({Vec3(0, 0, 0), Vec3(10, 0, 0)});
+  for (double J : {1e2, 1e4, 1e6, 1e8}) {
+    for (bool accel : {false, true}) {
+      TimingOptions o;
+      o.max_speed = 10.0;
+      if (accel) o.max_accel = 1e3;
+      o.max_jerk = J;
+      const double plain = build_timeline(*line, joins(*line), {}, o, {}).value().duration();
+      o.mode = TimingOptions::Mode::kFastest;
+      const Timeline fast = build_timeline(*line, joins(*line), {}, o, {}).value();
+      EXPECT_LE(fast.duration(), plain * (1 + 1e-12)) << J << " " << accel;
+      // Rest to rest over 10 at most 10: 1 s of cruise plus one ramp's time, the ramp 2·sqrt(V/J)
+      // (jerk alone) or A/J + V/A.
+      const DoubleS d = textbook(10.0, 10.0, accel ? 1e3 : std::sqrt(10.0 * J), J);
+      EXPECT_NEAR(fast.duration(), 2 * d.Ta + d.Tv, 1e-9) << J << " " << accel;
+      expect_within_limits(fast, *line, o, 1000);
+    }
+  }
+  const auto map = tight_turn();
+  for (double J : {0.5, 4.0, 100.0}) {
+    TimingOptions o;
+    o.max_speed = 8.0;
+    o.max_accel = 3.0;
+    o.max_lateral_accel = 2.0;
+    o.max_jerk = J;
+    const double plain = build_timeline(*map, joins(*map), {}, o, {}).value().duration();
+    o.mode = TimingOptions::Mode::kFastest;
+    const Timeline fast = build_timeline(*map, joins(*map), {}, o, {}).value();
+    EXPECT_LE(fast.duration(), plain * (1 + 1e-12)) << J;
+    expect_within_limits(fast, *map, o, 10000);
+  }
+}
+
+// The time of the fastest motion over a straight of length d from speed v0 to v1 under V and A
+// (accelerate, cruise, brake; or a triangle when V is not reached).
+double trapezoid_time(double d, double v0, double v1, double V, double A) {
+  const double ramps = (2 * V * V - v0 * v0 - v1 * v1) / (2 * A);
+  if (d >= ramps) return (2 * V - v0 - v1) / A + (d - ramps) / V;
+  const double peak = std::sqrt(A * d + 0.5 * (v0 * v0 + v1 * v1));
+  return (2 * peak - v0 - v1) / A;
+}
+
+// Two quarter circles of radius R joined by a straight of length Ls: under max_jerk the time on
+// the straight is at most what averaging over w = 2A/J seconds can add to the motion planned
+// within caps eroded by D = V·w: the window (each place is reached at most w later), the two
+// eroded ends at the turn's speed, and the trapezoid between them (A = max_accel, or
+// sqrt(V·J) without it).
+TEST(TimingLimits, AJerkLimitAddsOnlyItsRampsOnAStraightBetweenTwoTurns) {
+  const double R = 5.0, Ls = 200.0, k = 0.5522847498307936 * R;
+  std::vector<BezierCurve> segs;
+  segs.emplace_back(
+      std::vector<Vec3>{Vec3(-R, R, 0), Vec3(-R, R - k, 0), Vec3(-k, 0, 0), Vec3(0, 0, 0)});
+  segs.emplace_back(
+      std::vector<Vec3>{Vec3(0, 0, 0), Vec3(Ls / 3, 0, 0), Vec3(2 * Ls / 3, 0, 0), Vec3(Ls, 0, 0)});
+  segs.emplace_back(std::vector<Vec3>{Vec3(Ls, 0, 0), Vec3(Ls + k, 0, 0), Vec3(Ls + R, R - k, 0),
+                                      Vec3(Ls + R, R, 0)});
+  const ArcLengthMap map =
+      build_arc_length_map(std::make_shared<const Path>(std::move(segs), false)).value();
+  const double a_lat = 2.0, V = 10.0;
+  // The cubic arcs' curvature is within 0.03% of 1/R; the grid's bound within 5% above it.
+  const double v_turn = 0.95 * std::sqrt(a_lat * R * (1 - 3e-4));
+  for (double J : {1.0, 5.0, 100.0}) {
+    for (bool accel : {false, true}) {
+      TimingOptions o;
+      o.max_speed = V;
+      o.max_lateral_accel = a_lat;
+      o.max_jerk = J;
+      if (accel) o.max_accel = 2.0;
+      const double A = accel ? 2.0 : std::sqrt(V * J);
+      const Timeline tl = build_timeline(map, joins(map), {}, o, {}).value();
+      const double on_straight =
+          tl.time_at_distance(map.distance_at(2)) - tl.time_at_distance(map.distance_at(1));
+      const double w = 2 * A / J, D = V * w;
+      ASSERT_LT(2 * D, Ls);
+      const double bound = w + 2 * D / v_turn + trapezoid_time(Ls - 2 * D, v_turn, v_turn, V, A);
+      EXPECT_LE(on_straight, bound) << J << " " << accel;
+      // And no faster than the same trapezoid at the turn's true speed without a jerk limit.
+      const double vt = std::sqrt(a_lat * R * (1 + 3e-4));
+      EXPECT_GE(on_straight, trapezoid_time(Ls, vt, vt, V, A) * (1 - 1e-9)) << J << " " << accel;
+      expect_within_limits(tl, map, o, 20000);
+    }
+  }
+}
+
+// Any valid limits give a timeline within them or an invalid-input error naming an option,
+// never an internal error: max_jerk from 10⁻⁶ to 10¹² times max_accel.
+TEST(TimingLimits, EveryJerkToAccelRatioIsBuiltOrRefusedClearly) {
+  const auto line = keyed_map({Vec3(0, 0, 0), Vec3(10, 0, 0)});
+  const auto turn = tight_turn();
+  for (int e = -6; e <= 12; ++e) {
+    for (int variant = 0; variant < 3; ++variant) {
+      TimingOptions o;
+      o.max_speed = 2.0;
+      o.max_accel = 1.0;
+      o.max_jerk = std::pow(10.0, e);
+      if (variant > 0) o.max_lateral_accel = 1.0;
+      if (variant == 2) o.mode = TimingOptions::Mode::kFastest;
+      const ArcLengthMap& map = variant == 0 ? *line : *turn;
+      const Result<Timeline> tl = build_timeline(map, joins(map), {}, o, {});
+      if (!tl) {
+        EXPECT_EQ(tl.error().code, ErrorCode::kInvalidInput) << e << " " << variant;
+        EXPECT_EQ(tl.error().location.to_string().rfind("option timing.", 0), 0u)
+            << tl.error().location.to_string();
+        continue;
+      }
+      expect_within_limits(tl.value(), map, o, 2000);
+      EXPECT_NEAR(tl.value().length(), map.length(), 1e-9 * map.length()) << e << " " << variant;
+    }
+  }
+}
+
+// A window met only by waiting, with another key's window trivial (met by any motion): the
+// trivial one does not constrain the solve, and the result is the one-window optimum.
+TEST(TimingLimits, AWaitingWindowIsMetBesideATrivialOne) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(20, 0, 0), Vec3(50, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 5.0;
+  o.max_accel = 1.0;
+  o.mode = TimingOptions::Mode::kFastest;
+  const double reference = brute_force_with_window(S[2], S[1], 5.0, 1.0, 9.0);
+  for (int trivial = 0; trivial < 2; ++trivial) {
+    std::vector<KeyTiming> keys(3);
+    keys[1].time_min = 9.0;
+    if (trivial == 0) keys[2].time_max = 1000.0;
+    if (trivial == 1) keys[2].time_min = 0.0;
+    const Result<Timeline> tl = build_timeline(*map, S, {}, o, keys);
+    ASSERT_TRUE(tl.ok()) << tl.error().message;
+    EXPECT_GE(tl.value().time_at_distance(S[1]), 9.0 - 1e-12 * tl.value().duration());
+    EXPECT_NEAR(tl.value().duration(), reference, 0.01 * reference);
+    expect_within_limits(tl.value(), *map, o, 1000);
+  }
+  // Two waiting windows: both met.
+  std::vector<KeyTiming> keys(3);
+  keys[1].time_min = 9.0;
+  keys[2].time_min = 18.0;
+  const Result<Timeline> both = build_timeline(*map, S, {}, o, keys);
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  EXPECT_GE(both.value().time_at_distance(S[1]), 9.0 - 1e-12 * both.value().duration());
+  EXPECT_GE(both.value().duration(), 18.0 - 1e-12 * both.value().duration());
+}
+
+// A window of a nanosecond under a jerk limit (whose averaging delays every key): met on the
+// final timeline to 10⁻¹² of the duration, as the check states.
+TEST(TimingLimits, ANanosecondWindowIsMet) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(20, 0, 0), Vec3(50, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 5.0;
+  o.max_accel = 1.0;
+  o.max_jerk = 2.0;
+  o.mode = TimingOptions::Mode::kFastest;
+  std::vector<KeyTiming> keys(3);
+  keys[1].time_min = 9.0;
+  keys[1].time_max = 9.0 + 1e-9;
+  const Result<Timeline> tl = build_timeline(*map, S, {}, o, keys);
+  ASSERT_TRUE(tl.ok()) << tl.error().message;
+  const double t = tl.value().time_at_distance(S[1]), slack = 1e-12 * tl.value().duration();
+  EXPECT_GE(t, 9.0 - slack);
+  EXPECT_LE(t, 9.0 + 1e-9 + slack);
+  expect_within_limits(tl.value(), *map, o, 1000);
+}
+
 TEST(TimingLimits, BadRequestsGetOneClearErrorEach) {
   const auto map = tight_turn();
   const std::vector<double> S = joins(*map);
