@@ -715,6 +715,11 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                         "needs a speed of " + format_number(*o.speed) + ", above max_speed " +
                             format_number(*o.max_speed));
 
+  const auto lap = [&](const char* what) {
+    auto T1 = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "%s %.3f\n", what, std::chrono::duration<double>(T1 - T0).count());
+    T0 = T1;
+  };
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
   const bool rest = o.max_accel || o.max_jerk;
@@ -742,20 +747,29 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     };
     for (int attempt = 0; attempt < 20 && !held; ++attempt) {
       const double scale = std::pow(0.97, attempt);
-      std::vector<double> v = timing_detail::forward_backward(capped, A, rest, rest, scale);
-      std::vector<Piece> pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
+      // (Under a jerk limit with A finite the pass below starts from the window 2·A/J alone.)
+      std::vector<double> v;
+      std::vector<Piece> pieces;
+      if (!o.max_jerk || !std::isfinite(A)) {
+        v = timing_detail::forward_backward(capped, A, rest, rest, scale);
+        pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
+      }
       if (o.max_jerk) {
         // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
         // acceleration's change over any w seconds)/w ≤ 2·max|a|/w. The motion travels at most
         // D = bound·w in a window, so it is planned under caps eroded by D (the least cap within
         // D): its averages then stay under the caps themselves.
-        double w = 2.0 * peak_of(pieces, false) / *o.max_jerk;
+        // (Within A, finite under a jerk limit, the largest step is at most 2·A.)
+        double w = 2.0 * (std::isfinite(A) ? A : peak_of(pieces, false)) / *o.max_jerk;
         // The distance a window spans around each node: its speed there times the window, with
         // room for the speed to grow within it (the check below has the last word). Cells longer
         // than a window's reach are split near their ends, so that only the ends are eroded.
         for (int k = 0; k < 6; ++k) {
           const double reach = *bound * scale * w;
-          const timing_detail::SpeedGrid fine = timing_detail::split_ends(capped, reach);
+          const bool split = timing_detail::has_cells_longer_than(capped, 3.0 * reach);
+          const timing_detail::SpeedGrid fine_copy =
+              split ? timing_detail::split_ends(capped, reach) : timing_detail::SpeedGrid{};
+          const timing_detail::SpeedGrid& fine = split ? fine_copy : capped;
           const std::vector<double> v_plain =
               timing_detail::forward_backward(fine, A, rest, rest, scale);
           std::vector<double> D(v_plain.size());
@@ -763,7 +777,8 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
             D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
           // The caps (not the solved speeds, a request to slow down) are eroded.
           timing_detail::SpeedGrid safe =
-              timing_detail::eroded(timing_detail::split_ends(g, reach), D);
+              split ? timing_detail::eroded(timing_detail::split_ends(g, reach), D)
+                    : timing_detail::eroded(g, D);
           for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
           for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
@@ -771,7 +786,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
           pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
           const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
-          if (needed <= w) break;
+          if (needed <= w * (1 + 1e-9)) break;
           w = needed;
         }
         std::vector<Piece> best = timing_detail::average_acceleration(pieces, w);

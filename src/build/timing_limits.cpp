@@ -109,7 +109,10 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
       stack.pop_back();
       CellBound bound_here;
       if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
-      if (bound_here.refine && cell.depth < kMaxDepth) {
+      // A cell whose bound leaves the lateral limit above the speed bound needs no refinement:
+      // the limit does not bind anywhere in it.
+      const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
+      if (bound_here.refine && binds && cell.depth < kMaxDepth) {
         const double mid = 0.5 * (cell.s0 + cell.s1);
         stack.push_back({mid, cell.s1, cell.depth + 1});
         stack.push_back({cell.s0, mid, cell.depth + 1});
@@ -157,64 +160,121 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
 
 namespace {
 
-// Range minima by a sparse table: level k holds the minima of 2^k consecutive values.
+// Range minima by a segment tree (bottom-up, 2·n values): O(n) to build, O(log n) a query.
 class RangeMin {
  public:
-  explicit RangeMin(const std::vector<double>& x) : table_{x} {
-    for (std::size_t span = 2; span <= x.size(); span *= 2) {
-      const std::vector<double>& prev = table_.back();
-      std::vector<double> next(x.size() - span + 1);
-      for (std::size_t i = 0; i < next.size(); ++i) next[i] = std::min(prev[i], prev[i + span / 2]);
-      table_.push_back(std::move(next));
-    }
+  explicit RangeMin(const std::vector<double>& x) : n_(x.size()), tree_(2 * x.size()) {
+    std::copy(x.begin(), x.end(), tree_.begin() + static_cast<std::ptrdiff_t>(n_));
+    for (std::size_t i = n_; i-- > 1;) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
   }
-  double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b.
-    std::size_t k = 0;
-    while ((std::size_t{2} << k) <= b - a + 1) ++k;
-    return std::min(table_[k][a], table_[k][b + 1 - (std::size_t{1} << k)]);
+  double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b < n.
+    double m = kInf;
+    for (std::size_t l = a + n_, r = b + n_ + 1; l < r; l /= 2, r /= 2) {
+      if (l & 1) m = std::min(m, tree_[l++]);
+      if (r & 1) m = std::min(m, tree_[--r]);
+    }
+    return m;
   }
 
  private:
-  std::vector<std::vector<double>> table_;
+  std::size_t n_;
+  std::vector<double> tree_;
 };
 
 }  // namespace
 
 SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
-  SpeedGrid out = g;
-  const std::size_t cells = g.cell_cap.size();
+  // The caps and nodes (the cells' curvature is not carried: nothing planned on this grid
+  // reads it).
+  SpeedGrid out;
+  out.s = g.s;
+  out.node_cap = g.node_cap;
+  out.cell_cap = g.cell_cap;
+  const std::size_t cells = g.cell_cap.size(), n = g.s.size();
   if (cells == 0) return out;
-  const RangeMin cell_min(g.cell_cap), node_min(g.node_cap);
-  // The cells meeting the open interval (x0, x1): [first, last].
-  const auto meeting = [&](double x0, double x1, std::size_t* first, std::size_t* last) {
-    const std::size_t a =
-        static_cast<std::size_t>(std::upper_bound(g.s.begin(), g.s.end(), x0) - g.s.begin());
-    const std::size_t b =
-        static_cast<std::size_t>(std::lower_bound(g.s.begin(), g.s.end(), x1) - g.s.begin());
-    *first = a == 0 ? 0 : a - 1;
-    *last = std::min(std::max(b, std::size_t{1}) - 1, cells - 1);
-    *last = std::max(*last, *first);
-  };
-  for (std::size_t i = 0; i < g.s.size(); ++i) {
-    if (!(D[i] > 0.0)) continue;
-    const std::size_t a = static_cast<std::size_t>(
-        std::lower_bound(g.s.begin(), g.s.end(), g.s[i] - D[i]) - g.s.begin());
-    const std::size_t b = static_cast<std::size_t>(
-        std::upper_bound(g.s.begin(), g.s.end(), g.s[i] + D[i]) - g.s.begin() - 1);
-    std::size_t first, last;
-    meeting(g.s[i] - D[i], g.s[i] + D[i], &first, &last);
-    out.node_cap[i] =
-        std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)), cell_min(first, last)});
+  // Each cell's cap, lowered by a node next to it whose own cap is lower than its cells' (a
+  // key's max_speed; a node's cap is otherwise the least of its cells' and the bound, which is
+  // no lower than theirs): the least over the cells meeting a window then covers its nodes
+  // (a key's a little more conservatively, from either cell next to it).
+  std::vector<double> with_nodes = g.cell_cap;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double left = i > 0 ? g.cell_cap[i - 1] : kInf, right = i < cells ? g.cell_cap[i] : kInf;
+    if (!(g.node_cap[i] < std::min(left, right))) continue;
+    if (i > 0) with_nodes[i - 1] = std::min(with_nodes[i - 1], g.node_cap[i]);
+    if (i < cells) with_nodes[i] = std::min(with_nodes[i], g.node_cap[i]);
   }
-  // Inside a cell too: the least cap within D of any of its points.
+  const RangeMin least(with_nodes);
+  // The first node at or after x (lower bound) and the first after x (upper bound), searched by
+  // galloping from the last answer: the windows move along with the nodes, so each search is
+  // short (O(log) of how far the answer moved).
+  const auto gallop = [&](std::size_t p, double x, bool strict) {
+    const auto before = [&](std::size_t k) { return strict ? g.s[k] <= x : g.s[k] < x; };
+    std::size_t lo, hi;  // The answer lies in (lo, hi]: before(lo) or lo = -1 as 0 with a flag.
+    if (p < n && before(p)) {
+      std::size_t step = 1;
+      lo = p;
+      hi = p + 1;
+      while (hi < n && before(hi)) {
+        lo = hi;
+        hi = std::min(n, hi + step);
+        step *= 2;
+      }
+      // before(lo), and hi == n or !before(hi).
+      return static_cast<std::size_t>(
+          std::partition_point(g.s.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
+                               g.s.begin() + static_cast<std::ptrdiff_t>(hi),
+                               [&](double y) { return strict ? y <= x : y < x; }) -
+          g.s.begin());
+    }
+    std::size_t step = 1;
+    hi = std::min(p, n);  // !before(hi) or hi == n.
+    lo = hi;
+    while (lo > 0 && !before(lo - 1)) {
+      hi = lo - 1;
+      lo = hi > step ? hi - step : 0;
+      step *= 2;
+      if (lo == 0) break;
+    }
+    return static_cast<std::size_t>(
+        std::partition_point(g.s.begin() + static_cast<std::ptrdiff_t>(lo),
+                             g.s.begin() + static_cast<std::ptrdiff_t>(hi),
+                             [&](double y) { return strict ? y <= x : y < x; }) -
+        g.s.begin());
+  };
+  const auto lower = [&](std::size_t p, double x) { return gallop(p, x, false); };
+  const auto upper = [&](std::size_t p, double x) { return gallop(p, x, true); };
+  // The cells meeting the open interval (x0, x1) are [upper(x0) − 1, lower(x1) − 1], clamped.
+  const auto cells_meeting = [&](std::size_t up, std::size_t low) {
+    const std::size_t first = up == 0 ? 0 : up - 1;
+    const std::size_t last = std::min(std::max(low, std::size_t{1}) - 1, cells - 1);
+    return std::pair{first, std::max(first, last)};
+  };
+  std::size_t up0 = 0, low1 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(D[i] > 0.0)) continue;
+    // The cells meeting (s_i − D, s_i + D), and so its nodes: the window closed by one node.
+    up0 = upper(up0, g.s[i] - D[i]);
+    low1 = lower(low1, g.s[i] + D[i]);
+    const auto [first, last] = cells_meeting(up0, low1);
+    out.node_cap[i] = std::min(g.node_cap[i], least(first, last));
+  }
+  // Inside a cell too: the least cap within the larger D of its two nodes of any of its points.
+  up0 = low1 = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     const double d = std::max(D[c], D[c + 1]);
     if (!(d > 0.0)) continue;
-    std::size_t first, last;
-    meeting(g.s[c] - d, g.s[c + 1] + d, &first, &last);
-    out.cell_cap[c] = std::min(g.cell_cap[c], cell_min(first, last));
+    up0 = upper(up0, g.s[c] - d);
+    low1 = lower(low1, g.s[c + 1] + d);
+    const auto [first, last] = cells_meeting(up0, low1);
+    out.cell_cap[c] = std::min(g.cell_cap[c], least(first, last));
   }
   return out;
+}
+
+bool has_cells_longer_than(const SpeedGrid& g, double length) {
+  for (std::size_t c = 0; c + 1 < g.s.size(); ++c)
+    if (g.s[c + 1] - g.s[c] > length) return true;
+  return false;
 }
 
 SpeedGrid split_ends(const SpeedGrid& g, double D) {
@@ -243,7 +303,7 @@ SpeedGrid split_ends(const SpeedGrid& g, double D) {
 std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double A,
                                double t0) {
   std::vector<Piece> out;
-  out.reserve(g.s.size());
+  out.reserve(g.s.size() + g.s.size() / 4);
   double t = t0;
   // A part of constant acceleration `acc` from speed v0 for dt (the acceleration given, not
   // taken from a difference of speeds, so a short part keeps its exact value).
@@ -263,9 +323,26 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v,
     const double peak = std::sqrt(peak2);
     if (!std::isfinite(A) || !(peak > std::max(a, b) * (1 + 1e-12))) {
       // No peak inside: constant acceleration over the cell, within A as the pass made it (in
-      // v², whose rounding on a short cell can put (b − a)/dt a little beyond A: clamped).
-      const double dt = 2.0 * ds / (a + b);
-      push(g.s[i], a, std::clamp((b - a) / dt, -A, A), dt);
+      // v², whose rounding on a short cell can put (b − a)/dt a little beyond A: clamped). A run
+      // of such cells on one line in v² (braking or accelerating at A, or cruising) is one
+      // piece: the same motion, each cell's speed between its nodes' and so under its cap.
+      const double slope = (b * b - a * a) / ds;
+      std::size_t j = i + 1;
+      while (j + 1 < g.s.size()) {
+        const double dj = g.s[j + 1] - g.s[j], c = v[j + 1];
+        const double slope_j = (c * c - v[j] * v[j]) / dj;
+        const double peak_j = std::isfinite(A) ? 0.5 * (v[j] * v[j] + c * c + 2.0 * A * dj) : kInf;
+        const bool inside = std::min(peak_j, g.cell_cap[j] * g.cell_cap[j]) >
+                            std::max(v[j], c) * std::max(v[j], c) * (1 + 2e-12);
+        const double tolerance = 1e-12 * (std::abs(slope) + (std::isfinite(A) ? 2.0 * A : 0.0));
+        if (inside || std::abs(slope_j - slope) > tolerance || (slope == 0.0) != (slope_j == 0.0))
+          break;
+        ++j;
+      }
+      const double span = g.s[j] - g.s[i], end_speed = v[j];
+      const double dt = 2.0 * span / (a + end_speed);
+      push(g.s[i], a, std::clamp((end_speed - a) / dt, -A, A), dt);
+      i = j - 1;
       continue;
     }
     const double d_up = (peak2 - a * a) / (2.0 * A), d_down = (peak2 - b * b) / (2.0 * A);

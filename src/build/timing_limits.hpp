@@ -46,6 +46,8 @@ SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
 SpeedGrid split_ends(const SpeedGrid& grid, double D);
+/// Whether split_ends(grid, D / 3) would split any cell.
+bool has_cells_longer_than(const SpeedGrid& grid, double length);
 
 /// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
 /// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
