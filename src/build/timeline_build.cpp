@@ -715,11 +715,6 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                         "needs a speed of " + format_number(*o.speed) + ", above max_speed " +
                             format_number(*o.max_speed));
 
-  const auto lap = [&](const char* what) {
-    auto T1 = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "%s %.3f\n", what, std::chrono::duration<double>(T1 - T0).count());
-    T0 = T1;
-  };
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
   const bool rest = o.max_accel || o.max_jerk;
