@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/parallel.hpp"
+
 namespace flightpath::timing_detail {
 
 namespace {
@@ -84,46 +86,72 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
   for (double s : key_s) cuts.push_back(std::clamp(s, 0.0, L));
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  std::size_t hint = 0;
-  g.s.push_back(0.0);
-  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-    const double a = cuts[c], b = cuts[c + 1];
-    if (!(b > a)) continue;
-    int seg = 0;
-    if (map) {
-      const double u = map->parameter_at(0.5 * (a + b), &hint);
-      seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
-    }
-    // Depth-first halving: a stack of (start, end, depth), left halves first.
-    struct Cell {
-      double s0, s1;
-      int depth;
-    };
-    std::vector<Cell> stack;
-    for (int k = kCellsPerSegment; k-- > 0;)
-      stack.push_back({a + (b - a) * k / kCellsPerSegment,
-                       k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
-                       0});
-    while (!stack.empty()) {
-      const Cell cell = stack.back();
-      stack.pop_back();
-      CellBound bound_here;
-      if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
-      // A cell whose bound leaves the lateral limit above the speed bound needs no refinement:
-      // the limit does not bind anywhere in it.
-      const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
-      if (bound_here.refine && binds && cell.depth < kMaxDepth) {
-        const double mid = 0.5 * (cell.s0 + cell.s1);
-        stack.push_back({mid, cell.s1, cell.depth + 1});
-        stack.push_back({cell.s0, mid, cell.depth + 1});
-        continue;
+  // The intervals between cuts are independent: split over the workers, each filling its own
+  // cells in order, then joined in order (the same grid whatever the worker count).
+  struct Part {
+    std::vector<double> s, kappa, cap;
+  };
+  const std::size_t intervals = cuts.size() - 1;
+  const unsigned workers =
+      intervals >= 256 && map && max_lateral_accel ? detail::worker_count() : 1u;
+  std::vector<Part> parts(workers);
+  detail::for_each_range(intervals, workers, [&](unsigned worker, std::size_t lo, std::size_t hi) {
+    Part& part = parts[worker];
+    std::size_t hint = 0;
+    part.s.reserve((hi - lo) * kCellsPerSegment * 4);
+    part.kappa.reserve(part.s.capacity());
+    part.cap.reserve(part.s.capacity());
+    for (std::size_t c = lo; c < hi; ++c) {
+      const double a = cuts[c], b = cuts[c + 1];
+      if (!(b > a)) continue;
+      int seg = 0;
+      if (map) {
+        const double u = map->parameter_at(0.5 * (a + b), &hint);
+        seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
       }
-      g.s.push_back(cell.s1);
-      g.cell_curvature.push_back(bound_here.kappa);
-      const double cap =
-          bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
-      g.cell_cap.push_back(std::min(cap, bound));
+      // Depth-first halving: a stack of (start, end, depth), left halves first.
+      struct Cell {
+        double s0, s1;
+        int depth;
+      };
+      std::vector<Cell> stack;
+      for (int k = kCellsPerSegment; k-- > 0;)
+        stack.push_back({a + (b - a) * k / kCellsPerSegment,
+                         k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
+                         0});
+      while (!stack.empty()) {
+        const Cell cell = stack.back();
+        stack.pop_back();
+        CellBound bound_here;
+        if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
+        // A cell whose bound leaves the lateral limit above the speed bound needs no
+        // refinement: the limit does not bind anywhere in it.
+        const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
+        if (bound_here.refine && binds && cell.depth < kMaxDepth) {
+          const double mid = 0.5 * (cell.s0 + cell.s1);
+          stack.push_back({mid, cell.s1, cell.depth + 1});
+          stack.push_back({cell.s0, mid, cell.depth + 1});
+          continue;
+        }
+        const double cap =
+            bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
+        part.s.push_back(cell.s1);
+        part.kappa.push_back(bound_here.kappa);
+        part.cap.push_back(std::min(cap, bound));
+      }
     }
+  });
+  std::size_t total = 1;
+  for (const Part& part : parts) total += part.s.size();
+  g.s.reserve(total);
+  g.cell_curvature.reserve(total - 1);
+  g.cell_cap.reserve(total - 1);
+  g.s.push_back(0.0);
+  for (Part& part : parts) {
+    g.s.insert(g.s.end(), part.s.begin(), part.s.end());
+    g.cell_curvature.insert(g.cell_curvature.end(), part.kappa.begin(), part.kappa.end());
+    g.cell_cap.insert(g.cell_cap.end(), part.cap.begin(), part.cap.end());
+    part = {};
   }
   const std::size_t n = g.s.size();
   g.node_cap.assign(n, bound);
