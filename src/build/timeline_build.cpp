@@ -765,11 +765,8 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           const timing_detail::SpeedGrid fine_copy =
               split ? timing_detail::split_ends(capped, reach) : timing_detail::SpeedGrid{};
           const timing_detail::SpeedGrid& fine = split ? fine_copy : capped;
-          const std::vector<double> v_plain =
-              timing_detail::forward_backward(fine, A, rest, rest, scale);
-          std::vector<double> D(v_plain.size());
-          for (std::size_t i = 0; i < D.size(); ++i)
-            D[i] = std::min(*bound * scale, 1.5 * v_plain[i] + 0.5 * A * w) * w;
+          std::vector<double> D = timing_detail::forward_backward(fine, A, rest, rest, scale);
+          for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
           // The caps (not the solved speeds, a request to slow down) are eroded.
           timing_detail::SpeedGrid safe =
               split ? timing_detail::eroded(timing_detail::split_ends(g, reach), D)

@@ -38,23 +38,31 @@ struct CellBound {
   bool refine = false;  // The samples spread too much: halve the cell.
 };
 
-// Samples the curvature of segment `seg` over [s0, s1] (distances inside it).
-CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint) {
+using Samples = std::array<double, kSamplesPerCell>;
+
+// Samples the curvature of segment `seg` over [s0, s1] (distances inside it) into `kappa`; with
+// `inherited`, the even samples are already there (a half of a refined cell shares them with
+// the cell: its ends and every other sample).
+CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint,
+                     bool inherited, Samples* kappa) {
   const Path& path = map.path();
   double lo = kInf, hi = 0.0;
   bool singular = false;
   for (int k = 0; k < kSamplesPerCell; ++k) {
-    const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
-    const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
-    const double kappa = curvature_on(path, seg, t);
+    double& x = (*kappa)[static_cast<std::size_t>(k)];
+    if (!inherited || k % 2 == 1) {
+      const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
+      const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
+      x = curvature_on(path, seg, t);
+    }
     // Where the speed vanishes the curvature is unbounded at that point alone; the other samples
     // of the (refined) cell bound it around the point.
-    if (!std::isfinite(kappa)) {
+    if (!std::isfinite(x)) {
       singular = true;
       continue;
     }
-    lo = std::min(lo, kappa);
-    hi = std::max(hi, kappa);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
   }
   if (!(hi >= lo)) return {0.0, singular};
   // The largest value between samples exceeds the largest sample by less than the spread of
@@ -113,24 +121,37 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
       struct Cell {
         double s0, s1;
         int depth;
+        bool inherited;
+        Samples kappa;
       };
       std::vector<Cell> stack;
       for (int k = kCellsPerSegment; k-- > 0;)
         stack.push_back({a + (b - a) * k / kCellsPerSegment,
                          k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
-                         0});
+                         0,
+                         false,
+                         {}});
       while (!stack.empty()) {
-        const Cell cell = stack.back();
+        Cell cell = stack.back();
         stack.pop_back();
         CellBound bound_here;
-        if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
+        if (map && max_lateral_accel)
+          bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint, cell.inherited, &cell.kappa);
         // A cell whose bound leaves the lateral limit above the speed bound needs no
         // refinement: the limit does not bind anywhere in it.
         const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
         if (bound_here.refine && binds && cell.depth < kMaxDepth) {
+          // Each half's even samples are the cell's samples on it (the same points, up to the
+          // rounding of s).
           const double mid = 0.5 * (cell.s0 + cell.s1);
-          stack.push_back({mid, cell.s1, cell.depth + 1});
-          stack.push_back({cell.s0, mid, cell.depth + 1});
+          Cell left{cell.s0, mid, cell.depth + 1, true, {}},
+              right{mid, cell.s1, cell.depth + 1, true, {}};
+          for (std::size_t k = 0; k < 5; ++k) {
+            left.kappa[2 * k] = cell.kappa[k];
+            right.kappa[2 * k] = cell.kappa[4 + k];
+          }
+          stack.push_back(right);
+          stack.push_back(left);
           continue;
         }
         const double cap =
@@ -172,7 +193,8 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_start, bool rest_end,
                                      double scale) {
   const std::size_t n = g.s.size();
-  // In v²: a cell of length Δs changes v² by at most 2·A·Δs (constant acceleration A).
+  // In v² (in place, then its root): a cell of length Δs changes v² by at most 2·A·Δs
+  // (constant acceleration A).
   std::vector<double> w(n);
   for (std::size_t i = 0; i < n; ++i) w[i] = std::pow(scale * g.node_cap[i], 2);
   if (rest_start) w[0] = 0.0;
@@ -181,9 +203,8 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
     w[i + 1] = std::min(w[i + 1], w[i] + 2.0 * A * (g.s[i + 1] - g.s[i]));
   for (std::size_t i = n - 1; i-- > 0;)
     w[i] = std::min(w[i], w[i + 1] + 2.0 * A * (g.s[i + 1] - g.s[i]));
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = std::sqrt(w[i]);
-  return v;
+  for (double& x : w) x = std::sqrt(x);
+  return w;
 }
 
 namespace {
