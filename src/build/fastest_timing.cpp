@@ -23,6 +23,7 @@ namespace flightpath {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kMaxSolvedNodes = 1000;
 
 struct CellTime {
   double ds;
@@ -123,7 +124,6 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
             [](const Window& a, const Window& b) { return a.node < b.node; });
   // Without windows the forward–backward speeds are the fastest (pointwise the largest within
   // the caps and max_accel): nothing to solve.
-  if (report) report->iterations = 0;
   const auto all_met = [&](const std::vector<double>& speeds) {
     bool met = true;
     for (const Window& w : windows) {
@@ -156,11 +156,14 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   for (const Window& w : windows) {
     const double lo = narrowed(*w.key).first;
     if (w.node > previous + 1 && motion_time(g.s, start, 0, w.node) < lo) {
-      // The cap c, rising within A towards the key (v² ≤ c² + 2·A·(s_key − s)), so that the
-      // key is passed as fast as before: a single window is then met at its least total time,
-      // time_min plus the fastest motion on from the key's fastest speed.
+      // The cap c, rising within A over the last d = v_key²/(2·A) before the key (v² ≤ c² +
+      // 2·A·(d − (s_key − s))), so that the key is still passed as fast as before: a single
+      // window is then met at its least total time, time_min plus the fastest motion on from
+      // the key's fastest speed. Farther away the flat cap can wait as long as asked.
+      const double d = std::isfinite(A) ? start[w.node] * start[w.node] / (2.0 * A) : 0.0;
       const auto wait_cap = [&](std::size_t i, double c) {
-        return std::isfinite(A) ? std::sqrt(c * c + 2.0 * A * (g.s[w.node] - g.s[i])) : c;
+        const double rise = std::max(0.0, d - (g.s[w.node] - g.s[i]));
+        return std::isfinite(A) ? std::sqrt(c * c + 2.0 * A * rise) : c;
       };
       const auto arrival = [&](double c, std::vector<double>* speeds) {
         timing_detail::SpeedGrid trial = waiting;
@@ -183,6 +186,10 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     }
     previous = w.node;
   }
+  // Each hinge's Jacobian row spans every cell before its key, so the normal equations are
+  // dense over them: on a larger grid the waiting start is the answer (the least time for one
+  // window, and meeting every window it can).
+  if (n > kMaxSolvedNodes) return start;
   v = start;
   ceres::Solver::Options options;
   if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
@@ -238,7 +245,8 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     if (report) {
-      if (round == 0) report->initial_cost = summary.initial_cost;
+      // Summed over the caller's rounds too; the first cost is the first solve's.
+      if (round == 0 && report->iterations == 0) report->initial_cost = summary.initial_cost;
       report->iterations += static_cast<int>(summary.iterations.size()) - 1;
       report->final_cost = summary.final_cost;
     }

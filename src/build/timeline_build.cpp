@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -648,6 +649,11 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                                 const std::vector<double>& T, const TimingOptions& o,
                                 const std::vector<KeyTiming>& keys, TimingReport* report) {
   if (report) *report = {};
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const Clock::time_point started = Clock::now();
   const double L = map.length();
   bool windows = false, key_speeds = false;
   std::vector<double> key_cap(S.size(), kInfinity);
@@ -717,6 +723,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
 
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
+  if (report) report->grid_seconds = seconds_since(started);
   const bool rest = o.max_accel || o.max_jerk;
   // Under a jerk limit the grid's motion is planned within A ≤ sqrt(bound·max_jerk): its ramps,
   // averaged over A/max_jerk seconds, then reach the bound in 2·sqrt(bound/max_jerk), the
@@ -852,8 +859,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
     for (int round = 0; round < 6 && !best; ++round) {
+      const Clock::time_point solve_start = Clock::now();
       Result<std::vector<double>> solved =
           fastest_node_speeds(g, S, shifted, solve_options, warm, report);
+      if (report) report->solve_seconds += seconds_since(solve_start);
       if (!solved) return solved.error();
       // The solve times each cell at constant acceleration between its nodes; capped by them,
       // the cells keep that motion (no faster peak inside).
@@ -887,6 +896,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     }
     if (best) result = std::move(*best);
   }
+  if (report) report->seconds = seconds_since(started);
   if (!result) return result;
   const Timeline& tl = result.value();
   // Windows: each key's time from the motion, checked.

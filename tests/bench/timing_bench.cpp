@@ -1,7 +1,10 @@
 // Mode "fastest" with every path limit on (max_speed, max_accel, max_lateral_accel, max_jerk and
-// a key speed limit on every 10th key; no windows, which the solve handles on small paths only)
-// for random walks of 10^3 and 10^4 keys: the timeline build alone (the arc-length map is built
-// once, outside the loop), with the grid's cells and the Ceres iterations as counters.
+// a key speed limit on every 10th key) for random walks of 10^3 and 10^4 keys, no windows: the
+// timeline build alone (the arc-length map is built once, outside the loop), with the grid's
+// cells, the Ceres iterations and the time split (grid, solve, whole build) as counters. And
+// windows (time_min 10% after the default motion passes every 5th key) on walks of 8 keys (a
+// grid the Ceres solve takes, up to 1000 nodes) and 20 keys
+// (over 1000 nodes: met by the waiting start alone).
 //   build/tests/bench/timing_bench --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
@@ -75,8 +78,32 @@ void BM_FastestTiming(benchmark::State& state) {
   state.counters["cells"] = report.grid_cells;
   state.counters["ceres_iterations"] = report.iterations;
   state.counters["fb_duration_s"] = report.forward_backward_duration;
+  state.counters["grid_s"] = report.grid_seconds;
+  state.counters["solve_s"] = report.solve_seconds;
+  state.counters["build_s"] = report.seconds;
 }
 BENCHMARK(BM_FastestTiming)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_FastestTimingWindows(benchmark::State& state) {
+  Case c = walk(static_cast<int>(state.range(0)));
+  flightpath::TimingOptions plain = c.options;
+  plain.mode = flightpath::TimingOptions::Mode::kDefault;
+  const flightpath::Timeline fb =
+      flightpath::build_timeline(*c.map, c.key_s, {}, plain, c.keys).value();
+  for (size_t k = 5; k < c.keys.size(); k += 5)
+    c.keys[k].time_min = 1.1 * fb.time_at_distance(c.key_s[k]);
+  flightpath::TimingReport report;
+  for (auto _ : state) {
+    auto tl = flightpath::build_timeline(*c.map, c.key_s, {}, c.options, c.keys, &report);
+    if (!tl) state.SkipWithError(tl.error().message.c_str());
+    benchmark::DoNotOptimize(tl);
+  }
+  state.counters["cells"] = report.grid_cells;
+  state.counters["ceres_iterations"] = report.iterations;
+  state.counters["solve_s"] = report.solve_seconds;
+  state.counters["build_s"] = report.seconds;
+}
+BENCHMARK(BM_FastestTimingWindows)->Arg(8)->Arg(20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -57,6 +57,9 @@ struct TimingReport {
   double initial_cost = 0;               ///< Ceres cost of the warm start (mode fastest).
   double final_cost = 0;                 ///< Ceres cost at the end (mode fastest).
   double forward_backward_duration = 0;  ///< Seconds of the forward–backward pass's motion.
+  /// Wall seconds of the build: the grid (curvature sampled), the solve (mode fastest with
+  /// windows, every round) and the whole call.
+  double grid_seconds = 0, solve_seconds = 0, seconds = 0;
 };
 
 /// Times a path of length L (world units). `key_distance` are the keyframes' distances along the
