@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 namespace flightpath {
 
@@ -24,6 +25,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxSolvedNodes = 1000;
+constexpr double kMaxWindowWork = 2e7;
 
 struct CellTime {
   double ds;
@@ -134,6 +136,18 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     return met;
   };
   if (all_met(warm)) return warm;
+  // The waiting start bisects with a pass over the grid per step and window: its work is
+  // bounded up front rather than left to run for hours.
+  if (static_cast<double>(windows.size()) * static_cast<double>(n) > kMaxWindowWork) {
+    const KeyTiming& first = *windows.front().key;
+    return Error::at(ErrorCode::kLimitExceeded,
+                     Location::key(static_cast<int>(&first - keys.data()),
+                                   first.time_min ? "time_min" : "time_max"),
+                     std::to_string(windows.size()) + " key windows over a grid of " +
+                         std::to_string(n - 1) +
+                         " cells are more than the fastest timing meets (windows times cells at "
+                         "most 2e7)");
+  }
   // The penalty leaves a window off by about total/weight²: the windows are narrowed by a
   // millionth of the motion so that what it leaves stays inside them (a window narrower than
   // that keeps a quarter of its width on each side).

@@ -17,7 +17,8 @@ namespace flightpath {
 /// max_accel exactly (the solver's speeds are taken as caps of a last forward–backward pass,
 /// which only slows it); windows are met to the solver's tolerance and checked by the caller.
 /// Grids of more than 1000 nodes are not solved: the waiting start is returned. `report` (may
-/// be null) adds the iterations and receives the costs. Errors: kSolverFailed.
+/// be null) adds the iterations and receives the costs. Errors: kSolverFailed; kLimitExceeded
+/// (at the first windowed key) when windows times cells exceed 2·10⁷.
 Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& grid,
                                                 const std::vector<double>& key_s,
                                                 const std::vector<KeyTiming>& keys,

@@ -506,6 +506,28 @@ TEST(TimingLimits, ANanosecondWindowIsMet) {
   expect_within_limits(tl.value(), *map, o, 1000);
 }
 
+// Windows on every key of a long path: refused up front (the waiting start's work is windows
+// times cells), at the first windowed key, not left to run.
+TEST(TimingLimits, TooManyWindowsForTheGridAreRefusedUpFront) {
+  std::vector<Vec3> points;
+  for (int k = 0; k < 500; ++k) points.emplace_back(10.0 * k, 8.0 * (k % 2), 3.0 * (k % 3));
+  const auto map = keyed_map(points);
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 20.0;
+  o.max_accel = 5.0;
+  o.max_lateral_accel = 8.0;
+  o.mode = TimingOptions::Mode::kFastest;
+  std::vector<KeyTiming> keys(S.size());
+  for (size_t k = 1; k < keys.size(); ++k) keys[k].time_min = 1000.0 + k;
+  TimingReport report;
+  const Result<Timeline> tl = build_timeline(*map, S, {}, o, keys, &report);
+  ASSERT_GT(double(report.grid_cells) * double(S.size() - 1), 2e7);
+  ASSERT_FALSE(tl.ok());
+  EXPECT_EQ(tl.error().code, ErrorCode::kLimitExceeded);
+  EXPECT_EQ(tl.error().location.to_string(), "key 1 time_min");
+}
+
 TEST(TimingLimits, BadRequestsGetOneClearErrorEach) {
   const auto map = tight_turn();
   const std::vector<double> S = joins(*map);
