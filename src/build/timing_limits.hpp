@@ -36,20 +36,30 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_start,
                                      bool rest_end, double scale);
 
-/// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it:
-/// a motion under these caps, averaged over a window in which it travels at most D[i] around
-/// node i, stays under the original caps there (each averaged speed is a mean of speeds whose
-/// places lie within D of the averaged place).
+/// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it,
+/// and each cell's to the least within the larger D of its two nodes of any of its points: a
+/// motion under these caps, averaged over a window in which it travels at most D around a place,
+/// stays under the original caps there (each averaged speed is a mean of speeds whose places
+/// lie within D of the averaged place).
 SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
 
-/// The motion through the nodes at speeds v (constant acceleration in each cell), from time t0.
-std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
-                                         double t0);
+/// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
+/// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
+SpeedGrid split_ends(const SpeedGrid& grid, double D);
+/// Whether split_ends(grid, D / 3) would split any cell.
+bool has_cells_longer_than(const SpeedGrid& grid, double length);
 
-/// The acceleration of `pieces` (degree ≤ 2, starting and ending at rest or cruising) averaged
-/// over a sliding window of w seconds: each acceleration step becomes a ramp of jerk step/w,
-/// speed and distance are averaged alike (so they stay within the bounds they had over every
-/// window). The result starts at `pieces`' start time and lasts w longer; cubic pieces.
+/// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
+/// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
+/// (the cap, or where the two curves meet), cruise, −A down (exactly the pass's v²(s) between
+/// the nodes). With A infinite, constant acceleration from node to node.
+std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
+                                         double A, double t0);
+
+/// The acceleration of `pieces` (degree ≤ 2, from rest to rest) averaged over a sliding window
+/// of w seconds: each acceleration step becomes a ramp of jerk step/w, speed and distance are
+/// averaged alike (so they stay within the bounds they had over every window). The result
+/// starts at `pieces`' start time and lasts w longer; cubic pieces.
 std::vector<Timeline::Piece> average_acceleration(const std::vector<Timeline::Piece>& pieces,
                                                   double w);
 
