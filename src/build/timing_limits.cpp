@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/parallel.hpp"
+
 namespace flightpath::timing_detail {
 
 namespace {
@@ -36,23 +38,31 @@ struct CellBound {
   bool refine = false;  // The samples spread too much: halve the cell.
 };
 
-// Samples the curvature of segment `seg` over [s0, s1] (distances inside it).
-CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint) {
+using Samples = std::array<double, kSamplesPerCell>;
+
+// Samples the curvature of segment `seg` over [s0, s1] (distances inside it) into `kappa`; with
+// `inherited`, the even samples are already there (a half of a refined cell shares them with
+// the cell: its ends and every other sample).
+CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint,
+                     bool inherited, Samples* kappa) {
   const Path& path = map.path();
   double lo = kInf, hi = 0.0;
   bool singular = false;
   for (int k = 0; k < kSamplesPerCell; ++k) {
-    const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
-    const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
-    const double kappa = curvature_on(path, seg, t);
+    double& x = (*kappa)[static_cast<std::size_t>(k)];
+    if (!inherited || k % 2 == 1) {
+      const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
+      const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
+      x = curvature_on(path, seg, t);
+    }
     // Where the speed vanishes the curvature is unbounded at that point alone; the other samples
     // of the (refined) cell bound it around the point.
-    if (!std::isfinite(kappa)) {
+    if (!std::isfinite(x)) {
       singular = true;
       continue;
     }
-    lo = std::min(lo, kappa);
-    hi = std::max(hi, kappa);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
   }
   if (!(hi >= lo)) return {0.0, singular};
   // The largest value between samples exceeds the largest sample by less than the spread of
@@ -84,43 +94,85 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
   for (double s : key_s) cuts.push_back(std::clamp(s, 0.0, L));
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  std::size_t hint = 0;
-  g.s.push_back(0.0);
-  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-    const double a = cuts[c], b = cuts[c + 1];
-    if (!(b > a)) continue;
-    int seg = 0;
-    if (map) {
-      const double u = map->parameter_at(0.5 * (a + b), &hint);
-      seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
-    }
-    // Depth-first halving: a stack of (start, end, depth), left halves first.
-    struct Cell {
-      double s0, s1;
-      int depth;
-    };
-    std::vector<Cell> stack;
-    for (int k = kCellsPerSegment; k-- > 0;)
-      stack.push_back({a + (b - a) * k / kCellsPerSegment,
-                       k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
-                       0});
-    while (!stack.empty()) {
-      const Cell cell = stack.back();
-      stack.pop_back();
-      CellBound bound_here;
-      if (map && max_lateral_accel) bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint);
-      if (bound_here.refine && cell.depth < kMaxDepth) {
-        const double mid = 0.5 * (cell.s0 + cell.s1);
-        stack.push_back({mid, cell.s1, cell.depth + 1});
-        stack.push_back({cell.s0, mid, cell.depth + 1});
-        continue;
+  // The intervals between cuts are independent: split over the workers, each filling its own
+  // cells in order, then joined in order (the same grid whatever the worker count).
+  struct Part {
+    std::vector<double> s, kappa, cap;
+  };
+  const std::size_t intervals = cuts.size() - 1;
+  const unsigned workers =
+      intervals >= 256 && map && max_lateral_accel ? detail::worker_count() : 1u;
+  std::vector<Part> parts(workers);
+  detail::for_each_range(intervals, workers, [&](unsigned worker, std::size_t lo, std::size_t hi) {
+    Part& part = parts[worker];
+    std::size_t hint = 0;
+    part.s.reserve((hi - lo) * kCellsPerSegment * 4);
+    part.kappa.reserve(part.s.capacity());
+    part.cap.reserve(part.s.capacity());
+    for (std::size_t c = lo; c < hi; ++c) {
+      const double a = cuts[c], b = cuts[c + 1];
+      if (!(b > a)) continue;
+      int seg = 0;
+      if (map) {
+        const double u = map->parameter_at(0.5 * (a + b), &hint);
+        seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
       }
-      g.s.push_back(cell.s1);
-      g.cell_curvature.push_back(bound_here.kappa);
-      const double cap =
-          bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
-      g.cell_cap.push_back(std::min(cap, bound));
+      // Depth-first halving: a stack of (start, end, depth), left halves first.
+      struct Cell {
+        double s0, s1;
+        int depth;
+        bool inherited;
+        Samples kappa;
+      };
+      std::vector<Cell> stack;
+      for (int k = kCellsPerSegment; k-- > 0;)
+        stack.push_back({a + (b - a) * k / kCellsPerSegment,
+                         k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
+                         0,
+                         false,
+                         {}});
+      while (!stack.empty()) {
+        Cell cell = stack.back();
+        stack.pop_back();
+        CellBound bound_here;
+        if (map && max_lateral_accel)
+          bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint, cell.inherited, &cell.kappa);
+        // A cell whose bound leaves the lateral limit above the speed bound needs no
+        // refinement: the limit does not bind anywhere in it.
+        const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
+        if (bound_here.refine && binds && cell.depth < kMaxDepth) {
+          // Each half's even samples are the cell's samples on it (the same points, up to the
+          // rounding of s).
+          const double mid = 0.5 * (cell.s0 + cell.s1);
+          Cell left{cell.s0, mid, cell.depth + 1, true, {}},
+              right{mid, cell.s1, cell.depth + 1, true, {}};
+          for (std::size_t k = 0; k < 5; ++k) {
+            left.kappa[2 * k] = cell.kappa[k];
+            right.kappa[2 * k] = cell.kappa[4 + k];
+          }
+          stack.push_back(right);
+          stack.push_back(left);
+          continue;
+        }
+        const double cap =
+            bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
+        part.s.push_back(cell.s1);
+        part.kappa.push_back(bound_here.kappa);
+        part.cap.push_back(std::min(cap, bound));
+      }
     }
+  });
+  std::size_t total = 1;
+  for (const Part& part : parts) total += part.s.size();
+  g.s.reserve(total);
+  g.cell_curvature.reserve(total - 1);
+  g.cell_cap.reserve(total - 1);
+  g.s.push_back(0.0);
+  for (Part& part : parts) {
+    g.s.insert(g.s.end(), part.s.begin(), part.s.end());
+    g.cell_curvature.insert(g.cell_curvature.end(), part.kappa.begin(), part.kappa.end());
+    g.cell_cap.insert(g.cell_cap.end(), part.cap.begin(), part.cap.end());
+    part = {};
   }
   const std::size_t n = g.s.size();
   g.node_cap.assign(n, bound);
@@ -141,7 +193,8 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_start, bool rest_end,
                                      double scale) {
   const std::size_t n = g.s.size();
-  // In v²: a cell of length Δs changes v² by at most 2·A·Δs (constant acceleration A).
+  // In v² (in place, then its root): a cell of length Δs changes v² by at most 2·A·Δs
+  // (constant acceleration A).
   std::vector<double> w(n);
   for (std::size_t i = 0; i < n; ++i) w[i] = std::pow(scale * g.node_cap[i], 2);
   if (rest_start) w[0] = 0.0;
@@ -150,65 +203,202 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
     w[i + 1] = std::min(w[i + 1], w[i] + 2.0 * A * (g.s[i + 1] - g.s[i]));
   for (std::size_t i = n - 1; i-- > 0;)
     w[i] = std::min(w[i], w[i + 1] + 2.0 * A * (g.s[i + 1] - g.s[i]));
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = std::sqrt(w[i]);
-  return v;
+  for (double& x : w) x = std::sqrt(x);
+  return w;
 }
 
 namespace {
 
-// Range minima by a sparse table: level k holds the minima of 2^k consecutive values.
+// Range minima by a segment tree (bottom-up, 2·n values): O(n) to build, O(log n) a query.
 class RangeMin {
  public:
-  explicit RangeMin(const std::vector<double>& x) : table_{x} {
-    for (std::size_t span = 2; span <= x.size(); span *= 2) {
-      const std::vector<double>& prev = table_.back();
-      std::vector<double> next(x.size() - span + 1);
-      for (std::size_t i = 0; i < next.size(); ++i) next[i] = std::min(prev[i], prev[i + span / 2]);
-      table_.push_back(std::move(next));
-    }
+  explicit RangeMin(const std::vector<double>& x) : n_(x.size()), tree_(2 * x.size()) {
+    std::copy(x.begin(), x.end(), tree_.begin() + static_cast<std::ptrdiff_t>(n_));
+    for (std::size_t i = n_; i-- > 1;) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
   }
-  double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b.
-    std::size_t k = 0;
-    while ((std::size_t{2} << k) <= b - a + 1) ++k;
-    return std::min(table_[k][a], table_[k][b + 1 - (std::size_t{1} << k)]);
+  double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b < n.
+    double m = kInf;
+    for (std::size_t l = a + n_, r = b + n_ + 1; l < r; l /= 2, r /= 2) {
+      if (l & 1) m = std::min(m, tree_[l++]);
+      if (r & 1) m = std::min(m, tree_[--r]);
+    }
+    return m;
   }
 
  private:
-  std::vector<std::vector<double>> table_;
+  std::size_t n_;
+  std::vector<double> tree_;
 };
 
 }  // namespace
 
 SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
-  SpeedGrid out = g;
-  const std::size_t cells = g.cell_cap.size();
+  // The caps and nodes (the cells' curvature is not carried: nothing planned on this grid
+  // reads it).
+  SpeedGrid out;
+  out.s = g.s;
+  out.node_cap = g.node_cap;
+  out.cell_cap = g.cell_cap;
+  const std::size_t cells = g.cell_cap.size(), n = g.s.size();
   if (cells == 0) return out;
-  const RangeMin cell_min(g.cell_cap), node_min(g.node_cap);
-  for (std::size_t i = 0; i < g.s.size(); ++i) {
+  // Each cell's cap, lowered by a node next to it whose own cap is lower than its cells' (a
+  // key's max_speed; a node's cap is otherwise the least of its cells' and the bound, which is
+  // no lower than theirs): the least over the cells meeting a window then covers its nodes
+  // (a key's a little more conservatively, from either cell next to it).
+  std::vector<double> with_nodes = g.cell_cap;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double left = i > 0 ? g.cell_cap[i - 1] : kInf, right = i < cells ? g.cell_cap[i] : kInf;
+    if (!(g.node_cap[i] < std::min(left, right))) continue;
+    if (i > 0) with_nodes[i - 1] = std::min(with_nodes[i - 1], g.node_cap[i]);
+    if (i < cells) with_nodes[i] = std::min(with_nodes[i], g.node_cap[i]);
+  }
+  const RangeMin least(with_nodes);
+  // The first node at or after x (lower bound) and the first after x (upper bound), searched by
+  // galloping from the last answer: the windows move along with the nodes, so each search is
+  // short (O(log) of how far the answer moved).
+  const auto gallop = [&](std::size_t p, double x, bool strict) {
+    const auto before = [&](std::size_t k) { return strict ? g.s[k] <= x : g.s[k] < x; };
+    std::size_t lo, hi;  // The answer lies in (lo, hi]: before(lo) or lo = -1 as 0 with a flag.
+    if (p < n && before(p)) {
+      std::size_t step = 1;
+      lo = p;
+      hi = p + 1;
+      while (hi < n && before(hi)) {
+        lo = hi;
+        hi = std::min(n, hi + step);
+        step *= 2;
+      }
+      // before(lo), and hi == n or !before(hi).
+      return static_cast<std::size_t>(
+          std::partition_point(g.s.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
+                               g.s.begin() + static_cast<std::ptrdiff_t>(hi),
+                               [&](double y) { return strict ? y <= x : y < x; }) -
+          g.s.begin());
+    }
+    std::size_t step = 1;
+    hi = std::min(p, n);  // !before(hi) or hi == n.
+    lo = hi;
+    while (lo > 0 && !before(lo - 1)) {
+      hi = lo - 1;
+      lo = hi > step ? hi - step : 0;
+      step *= 2;
+      if (lo == 0) break;
+    }
+    return static_cast<std::size_t>(
+        std::partition_point(g.s.begin() + static_cast<std::ptrdiff_t>(lo),
+                             g.s.begin() + static_cast<std::ptrdiff_t>(hi),
+                             [&](double y) { return strict ? y <= x : y < x; }) -
+        g.s.begin());
+  };
+  const auto lower = [&](std::size_t p, double x) { return gallop(p, x, false); };
+  const auto upper = [&](std::size_t p, double x) { return gallop(p, x, true); };
+  // The cells meeting the open interval (x0, x1) are [upper(x0) − 1, lower(x1) − 1], clamped.
+  const auto cells_meeting = [&](std::size_t up, std::size_t low) {
+    const std::size_t first = up == 0 ? 0 : up - 1;
+    const std::size_t last = std::min(std::max(low, std::size_t{1}) - 1, cells - 1);
+    return std::pair{first, std::max(first, last)};
+  };
+  std::size_t up0 = 0, low1 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     if (!(D[i] > 0.0)) continue;
-    // Nodes in [s_i − D, s_i + D], and the cells meeting it.
-    const std::size_t a = static_cast<std::size_t>(
-        std::lower_bound(g.s.begin(), g.s.end(), g.s[i] - D[i]) - g.s.begin());
-    const std::size_t b = static_cast<std::size_t>(
-        std::upper_bound(g.s.begin(), g.s.end(), g.s[i] + D[i]) - g.s.begin() - 1);
-    const std::size_t first_cell = a == 0 ? 0 : a - 1, last_cell = std::min(b, cells - 1);
-    out.node_cap[i] = std::min({g.node_cap[i], node_min(std::min(a, i), std::max(b, i)),
-                                cell_min(first_cell, std::max(first_cell, last_cell))});
+    // The cells meeting (s_i − D, s_i + D), and so its nodes: the window closed by one node.
+    up0 = upper(up0, g.s[i] - D[i]);
+    low1 = lower(low1, g.s[i] + D[i]);
+    const auto [first, last] = cells_meeting(up0, low1);
+    out.node_cap[i] = std::min(g.node_cap[i], least(first, last));
+  }
+  // Inside a cell too: the least cap within the larger D of its two nodes of any of its points.
+  up0 = low1 = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double d = std::max(D[c], D[c + 1]);
+    if (!(d > 0.0)) continue;
+    up0 = upper(up0, g.s[c] - d);
+    low1 = lower(low1, g.s[c + 1] + d);
+    const auto [first, last] = cells_meeting(up0, low1);
+    out.cell_cap[c] = std::min(g.cell_cap[c], least(first, last));
   }
   return out;
 }
 
-std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double t0) {
+bool has_cells_longer_than(const SpeedGrid& g, double length) {
+  for (std::size_t c = 0; c + 1 < g.s.size(); ++c)
+    if (g.s[c + 1] - g.s[c] > length) return true;
+  return false;
+}
+
+SpeedGrid split_ends(const SpeedGrid& g, double D) {
+  if (!(D > 0.0) || g.cell_cap.empty()) return g;
+  SpeedGrid out;
+  out.s.reserve(g.s.size());
+  out.s.push_back(g.s[0]);
+  out.node_cap.push_back(g.node_cap[0]);
+  const auto add = [&](double s, double node_cap, double cell_cap, double kappa) {
+    out.s.push_back(s);
+    out.node_cap.push_back(node_cap);
+    out.cell_cap.push_back(cell_cap);
+    out.cell_curvature.push_back(kappa);
+  };
+  for (std::size_t c = 0; c < g.cell_cap.size(); ++c) {
+    const double cap = g.cell_cap[c], kappa = g.cell_curvature[c];
+    if (g.s[c + 1] - g.s[c] > 3.0 * D) {
+      add(g.s[c] + D, cap, cap, kappa);
+      add(g.s[c + 1] - D, cap, cap, kappa);
+    }
+    add(g.s[c + 1], g.node_cap[c + 1], cap, kappa);
+  }
+  return out;
+}
+
+std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double A,
+                               double t0) {
   std::vector<Piece> out;
-  out.reserve(g.s.size());
+  out.reserve(g.s.size() + g.s.size() / 4);
   double t = t0;
-  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
-    const double ds = g.s[i + 1] - g.s[i];
-    // Constant acceleration from v_i to v_{i+1} over ds: dt = 2·ds/(v_i + v_{i+1}).
-    const double dt = 2.0 * ds / (v[i] + v[i + 1]);
-    out.push_back({t, dt, {g.s[i], v[i] * dt, 0.5 * (v[i + 1] - v[i]) * dt, 0.0, 0.0}});
+  // A part of constant acceleration `acc` from speed v0 for dt (the acceleration given, not
+  // taken from a difference of speeds, so a short part keeps its exact value).
+  const auto push = [&](double s0, double v0, double acc, double dt) {
+    if (!(dt > 0.0)) return;
+    out.push_back({t, dt, {s0, v0 * dt, 0.5 * acc * dt * dt, 0.0, 0.0}});
     t += dt;
+  };
+  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
+    const double ds = g.s[i + 1] - g.s[i], a = v[i], b = v[i + 1];
+    // Within a cell the fastest motion under its cap and A is the least of the forward curve
+    // from v_i, the backward curve to v_{i+1} and the cap (in v², lines of slope ±2A and a
+    // constant): accelerate at A, cruise at the peak, brake at A, each part where it is there.
+    const double cap2 = g.cell_cap[i] * g.cell_cap[i];
+    const double peak2 =
+        std::isfinite(A) ? std::min(cap2, 0.5 * (a * a + b * b + 2.0 * A * ds)) : cap2;
+    const double peak = std::sqrt(peak2);
+    if (!std::isfinite(A) || !(peak > std::max(a, b) * (1 + 1e-12))) {
+      // No peak inside: constant acceleration over the cell, within A as the pass made it (in
+      // v², whose rounding on a short cell can put (b − a)/dt a little beyond A: clamped). A run
+      // of such cells on one line in v² (braking or accelerating at A, or cruising) is one
+      // piece: the same motion, each cell's speed between its nodes' and so under its cap.
+      const double slope = (b * b - a * a) / ds;
+      std::size_t j = i + 1;
+      while (j + 1 < g.s.size()) {
+        const double dj = g.s[j + 1] - g.s[j], c = v[j + 1];
+        const double slope_j = (c * c - v[j] * v[j]) / dj;
+        const double peak_j = std::isfinite(A) ? 0.5 * (v[j] * v[j] + c * c + 2.0 * A * dj) : kInf;
+        const bool inside = std::min(peak_j, g.cell_cap[j] * g.cell_cap[j]) >
+                            std::max(v[j], c) * std::max(v[j], c) * (1 + 2e-12);
+        const double tolerance = 1e-12 * (std::abs(slope) + (std::isfinite(A) ? 2.0 * A : 0.0));
+        if (inside || std::abs(slope_j - slope) > tolerance || (slope == 0.0) != (slope_j == 0.0))
+          break;
+        ++j;
+      }
+      const double span = g.s[j] - g.s[i], end_speed = v[j];
+      const double dt = 2.0 * span / (a + end_speed);
+      push(g.s[i], a, std::clamp((end_speed - a) / dt, -A, A), dt);
+      i = j - 1;
+      continue;
+    }
+    const double d_up = (peak2 - a * a) / (2.0 * A), d_down = (peak2 - b * b) / (2.0 * A);
+    const double d_cruise = std::max(0.0, ds - d_up - d_down);
+    push(g.s[i], a, A, (peak - a) / A);
+    push(g.s[i] + d_up, peak, 0.0, d_cruise / peak);
+    push(g.s[i] + d_up + d_cruise, peak, -A, (peak - b) / A);
   }
   return out;
 }
@@ -227,83 +417,60 @@ double largest_acceleration_step(const std::vector<Piece>& pieces) {
 
 std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double w) {
   if (pieces.empty() || !(w > 0.0)) return pieces;
-  // The motion extended by rest before and after; S(t) = ∫ s from the extended start, per piece
-  // the integral up to its start (long double: the window's integral is the difference of two
-  // of them) and its own antiderivative in its τ.
-  struct Span {
-    double t0, dt;
-    std::array<double, 5> c;  // s in τ (degree ≤ 3).
-    long double before;       // ∫ s dt from the extended start to t0.
-  };
-  std::vector<Span> spans;
-  spans.reserve(pieces.size() + 2);
-  const double T0 = pieces.front().t_start;
-  const Piece& last = pieces.back();
-  const double T1 = last.t_start + last.dt;
-  const double s_end = last.c[0] + last.c[1] + last.c[2] + last.c[3] + last.c[4];
-  spans.push_back({T0 - w, w, {pieces.front().c[0], 0, 0, 0, 0}, 0.0L});
-  for (const Piece& p : pieces) spans.push_back({p.t_start, p.dt, p.c, 0.0L});
-  spans.push_back({T1, w, {s_end, 0, 0, 0, 0}, 0.0L});
-  for (std::size_t i = 1; i < spans.size(); ++i) {
-    const Span& q = spans[i - 1];
-    long double integral = 0.0L;
-    for (int k = 0; k < 5; ++k) integral += static_cast<long double>(q.c[k]) / (k + 1);
-    spans[i].before = q.before + integral * q.dt;
-  }
-  // The antiderivative of span q as a polynomial in τ' where its τ = α + β τ'.
-  const auto antiderivative = [](const Span& q, double alpha, double beta) {
-    std::array<long double, 6> a{};  // ∫_0^τ s dτ · dt, in τ.
-    for (int k = 0; k < 5; ++k) a[k + 1] = static_cast<long double>(q.c[k]) * q.dt / (k + 1);
-    // Horner on polynomials: r = Σ a_k (α + β τ')^k.
-    std::array<long double, 6> r{};
-    for (int k = 5; k >= 0; --k) {
-      std::array<long double, 6> next{};
-      for (int j = 0; j < 5; ++j) {
-        next[j] += r[j] * alpha;
-        next[j + 1] += r[j] * beta;
-      }
-      next[0] += a[k];
-      r = next;
-    }
-    return r;
-  };
-  // Breakpoints of s̄(t) = (S(t) - S(t - w))/w: every piece boundary and every one shifted by w.
-  std::vector<double> breaks;
-  breaks.reserve(2 * spans.size());
-  for (std::size_t i = 1; i < spans.size(); ++i) {
-    breaks.push_back(spans[i].t0);
-    breaks.push_back(spans[i].t0 + w);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  // Breakpoints closer than a billionth of the window are one: a sliver between them would take
-  // its derivatives from differences of nearly equal integrals. The neighbouring piece's
-  // polynomial covers the sliver, off by the jerk step times its length cubed.
-  std::vector<double> merged;
-  merged.reserve(breaks.size());
-  for (double b : breaks)
-    if (merged.empty() || b - merged.back() > 1e-9 * w) merged.push_back(b);
-  merged.back() = std::max(merged.back(), breaks.back());
-  breaks = std::move(merged);
-  const double end = T1 + w;
+  // The averaged motion's acceleration is the input's averaged over [t − w, t]: between
+  // breakpoints (every piece boundary t_k, and each t_k + w) it changes at the constant jerk
+  // (a(t) − a(t − w))/w, a the input's constant acceleration in each piece. It is integrated
+  // forward from rest in long double, and the breakpoints are walked by their distances from the
+  // current one (G to the next t_i + w, H to the next t_j, each reset to a piece's own duration
+  // when passed), never by differences of absolute times: a window far shorter than the
+  // motion's clock resolves keeps its exact jerk and lands on its accelerations.
+  const std::size_t n = pieces.size();
+  std::vector<double> accel(n);
+  for (std::size_t k = 0; k < n; ++k)
+    accel[k] = 2.0 * pieces[k].c[2] / (pieces[k].dt * pieces[k].dt);
   std::vector<Piece> out;
-  out.reserve(breaks.size());
-  std::size_t hi = 0, lo = 0;
-  for (std::size_t b = 0; b + 1 < breaks.size() && breaks[b] < end; ++b) {
-    const double b0 = breaks[b], b1 = std::min(breaks[b + 1], end), dt = b1 - b0;
-    if (!(dt > 0.0)) continue;
-    const double mid = 0.5 * (b0 + b1);
-    while (hi + 1 < spans.size() && spans[hi + 1].t0 <= mid) ++hi;
-    while (lo + 1 < spans.size() && spans[lo + 1].t0 <= mid - w) ++lo;
-    const Span& H = spans[hi];
-    const Span& Lo = spans[lo];
-    const auto qh = antiderivative(H, (b0 - H.t0) / H.dt, dt / H.dt);
-    const auto ql = antiderivative(Lo, (b0 - w - Lo.t0) / Lo.dt, dt / Lo.dt);
-    Piece p{b0, dt, {}};
-    const long double base = H.before - Lo.before;
-    for (int k = 0; k < 5; ++k)
-      p.c[static_cast<std::size_t>(k)] =
-          static_cast<double>(((k == 0 ? base : 0.0L) + qh[k] - ql[k]) / w);
-    out.push_back(p);
+  out.reserve(2 * n + 2);
+  long double s = pieces.front().c[0], v = 0.0L, a = 0.0L, t = pieces.front().t_start;
+  constexpr long double kNever = std::numeric_limits<long double>::infinity();
+  std::size_t i = 0, j = 1;  // Next shifted boundary t_i + w, next boundary t_j.
+  long double G = w, H = pieces[0].dt;
+  while (i <= n) {
+    const long double dt = std::min(G, H);
+    const double a_hi = j >= 1 && j <= n ? accel[j - 1] : 0.0;
+    const double a_lo = i >= 1 ? accel[i - 1] : 0.0;
+    const long double jerk = (static_cast<long double>(a_hi) - a_lo) / w;
+    if (dt > 0.0L)
+      out.push_back({static_cast<double>(t),
+                     static_cast<double>(dt),
+                     {static_cast<double>(s), static_cast<double>(v * dt),
+                      static_cast<double>(0.5L * a * dt * dt),
+                      static_cast<double>(jerk * dt * dt * dt / 6.0L), 0.0}});
+    s += v * dt + 0.5L * a * dt * dt + jerk * dt * dt * dt / 6.0L;
+    v += a * dt + 0.5L * jerk * dt * dt;
+    a += jerk * dt;
+    t += dt;
+    // Distances within rounding of each other are one breakpoint. A distance walked down from a
+    // long piece carries that piece's rounding: when a breakpoint is passed the other distance
+    // is taken afresh from the durations in between (t_j − t_i, when at most two pieces), so
+    // each ramp lasts w to the rounding of w.
+    const long double tie = 1e-15L * w;
+    const auto span = [&](std::size_t a0, std::size_t a1) {  // t_{a1} − t_{a0}, a0 ≤ a1 ≤ n.
+      long double sum = 0.0L;
+      for (std::size_t k = a0; k < a1; ++k) sum += pieces[k].dt;
+      return sum;
+    };
+    G -= dt;
+    H -= dt;
+    if (H <= tie) {
+      if (i <= j && j - i <= 2) G = w - span(i, j);
+      H = j < n ? static_cast<long double>(pieces[j].dt) : kNever;
+      ++j;
+    }
+    if (G <= tie) {
+      G = i < n ? static_cast<long double>(pieces[i].dt) : 0.0L;
+      if (j <= n && j > i && j - i <= 2) H = span(i, j) - w;
+      ++i;
+    }
   }
   return out;
 }

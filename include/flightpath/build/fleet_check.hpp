@@ -36,13 +36,17 @@ struct SafetyOptions {
 };
 
 /// The closest approach of a pair (or of the whole fleet): `value` is the distance at `time`
-/// (attained), `lower_bound` ≤ the distance at every time of the fleet's clock, and
-/// value − lower_bound ≤ the tolerance unless `certified` is false (a work limit was reached).
+/// (attained), `lower_bound` ≤ the distance at every time of the fleet's clock (rounding of the
+/// positions included), and value − lower_bound ≤ the tolerance when `certified`.
 struct Approach {
   double lower_bound = 0.0, value = 0.0, time = 0.0;
   std::size_t a = 0, b = 0;  ///< Path indices, a < b.
   std::array<Vec3, 2> positions{Vec3::Zero(), Vec3::Zero()};
   bool certified = true;
+  /// Why not certified: "rounding" (the positions at the fleet's coordinates are rounded by
+  /// more than the tolerance: FleetReport::rounding), "work limit reached", or "clock
+  /// resolution" (time intervals could not be halved further). Empty when certified.
+  std::string reason;
 };
 
 /// A pair that comes closer than the separation: its closest approach and the time intervals
@@ -63,10 +67,25 @@ struct Violation {
   double first = 0.0, last = 0.0;
 };
 
-/// One path's peaks, from the exact polynomials.
+/// One path's peaks on the exact polynomials: the attained values (at times found by dense
+/// sampling refined by search and by the bounds' refinement) and certified bounds of the same
+/// quantities: the horizontal speed never exceeds bound_speed_horizontal, the altitude stays
+/// within [bound_min_altitude, bound_max_altitude], and so on. Unless `uncertified` names it,
+/// a bound is within 1e-6 of the larger of its limit and its peak (of 1 when both are below 1)
+/// of the attained peak. A limit is violated when the attained peak exceeds it, or when that
+/// quantity's bound is uncertified, finite and above it.
 struct PathReport {
   double peak_speed_horizontal = 0.0, peak_speed_up = 0.0, peak_speed_down = 0.0;
   double peak_accel = 0.0, min_altitude = 0.0, max_altitude = 0.0;
+  double bound_speed_horizontal = 0.0, bound_speed_up = 0.0, bound_speed_down = 0.0;
+  double bound_accel = 0.0, bound_min_altitude = 0.0, bound_max_altitude = 0.0;
+  /// The largest distance outside the geofence the bounds allow (negative: inside), when set.
+  double bound_geofence = 0.0;
+  /// The quantities (Violation kinds) whose bound did not close to the tolerance: the work
+  /// limit, or a key where the path stops with a zero tangent on a curved segment (P' = 0 makes
+  /// the curvature bound infinite there). Empty: every bound is certified.
+  std::vector<std::string> uncertified;
+  std::size_t intervals = 0;  ///< Time intervals bounded (the work of the bounds).
   std::vector<Violation> violations;
 };
 
@@ -76,6 +95,7 @@ struct CheckWork {
   std::size_t candidates = 0;        ///< Pair windows the broad phase could not clear.
   std::size_t pair_intervals = 0;    ///< Pair intervals bounded in the narrow phase.
   std::size_t path_evaluations = 0;  ///< Per-path bounds on a time interval.
+  std::size_t peak_intervals = 0;    ///< Intervals of the per-path peaks' bounds, all paths.
 };
 
 struct FleetReport {
@@ -83,6 +103,9 @@ struct FleetReport {
   std::vector<PairWithin> pairs_within;
   std::vector<PathReport> paths;  ///< One per path, in the fleet's order.
   CheckWork work;
+  /// The largest bound on the rounding of one path's evaluated positions, m: the refinement
+  /// works to max(tolerance, 8·rounding), and no result is certified below that.
+  double rounding = 0.0;
   /// True when some limit is violated (a pair within the separation, a path's limit).
   bool violated() const noexcept;
 };
