@@ -196,6 +196,39 @@ Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
       if (std::abs(p.t_start - end) > 1e-9 * std::max(1.0, std::abs(end)))
         return bad("timeline", "piece " + std::to_string(i) + " does not follow the one before");
     }
+    // The distance runs from 0 to L without a break or a step back: each piece starts where
+    // the last ended and its speed c1 + 2c2τ + 3c3τ² + 4c4τ³ is nowhere negative on [0, 1]
+    // (its least value is at an end or where 2c2 + 6c3τ + 12c4τ² vanishes).
+    double scale = length;
+    for (double c : p.c) scale = std::max(scale, std::abs(c));
+    const double s_tol = 1e-9 * std::max(scale, 1e-300);
+    double end = 0.0;
+    for (double c : p.c) end += c;
+    const double start_expected = i == 0 ? 0.0 : [&] {
+      double e = 0.0;
+      for (double c : t.pieces[i - 1].c) e += c;
+      return e;
+    }();
+    const auto speed = [&](double x) {
+      return p.c[1] + x * (2 * p.c[2] + x * (3 * p.c[3] + x * 4 * p.c[4]));
+    };
+    double least = std::min(speed(0.0), speed(1.0));
+    const double qa = 12 * p.c[4], qb = 6 * p.c[3], qc = 2 * p.c[2];
+    if (qa != 0.0) {
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc >= 0.0)
+        for (double sign : {-1.0, 1.0}) {
+          const double x = (-qb + sign * std::sqrt(disc)) / (2 * qa);
+          if (x > 0.0 && x < 1.0) least = std::min(least, speed(x));
+        }
+    } else if (qb != 0.0) {
+      const double x = -qc / qb;
+      if (x > 0.0 && x < 1.0) least = std::min(least, speed(x));
+    }
+    if (std::abs(p.c[0] - start_expected) > s_tol || end > length + s_tol || least < -s_tol ||
+        (i + 1 == t.pieces.size() && std::abs(end - length) > s_tol))
+      return bad("timeline", "piece " + std::to_string(i) +
+                                 ": the distance breaks, steps back or leaves [0, L]");
   }
   Timeline timeline = t.pieces.empty() ? Timeline() : Timeline(std::move(t.pieces));
 

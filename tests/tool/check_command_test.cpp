@@ -74,6 +74,23 @@ const char* kTwo =
   {"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0}, {"position": [10, 0, 5], "time": 10}]},
   {"id": "b", "keyframes": [{"position": [0, 9, 5], "time": 0}, {"position": [10, 9, 5], "time": 10}]}]}})";
 
+TEST(CheckCommand, TheFrameChecksCostIsBoundedLikeEveryOther) {
+  // Two paths over ten seconds: 10 000 fps is 10^5 frames, well within the bound (the report
+  // is written, whatever it finds)...
+  const test::CliRun quick = test::run({"check", "-", "--frame-check", "10000"}, kTwo);
+  EXPECT_TRUE(quick.code == 0 || quick.code == 5) << quick.err;
+  EXPECT_FALSE(quick.out.empty());
+  // ...and over 10^6 s it is 10^10 frames, refused before any is computed (exit 3).
+  const std::string long_show = R"({"fleet": {"paths": [
+  {"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0}, {"position": [10, 0, 5], "time": 1e6}]},
+  {"id": "b", "keyframes": [{"position": [0, 9, 5], "time": 0}, {"position": [10, 9, 5], "time": 1e6}]}]}})";
+  const test::CliRun r = test::run({"check", "-", "--frame-check", "10000"}, long_show);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("flightpath: error: --frame-check: the frame check would cost ", 0), 0u)
+      << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
 TEST(CheckCommand, PlanWritesEveryPathOfAFleet) {
   const test::CliRun j = test::run({"plan", "-", "--per-segment", "4"}, kTwo);
   ASSERT_EQ(j.code, 0) << j.err;
@@ -107,6 +124,11 @@ TEST(CheckCommand, PlanSplitsAFleetIntoOneCsvAPathAndDrawsItAsSvg) {
   const test::CliRun bad =
       test::run({"plan", test::source_path("examples/camera_timed.json"), "--split", dir});
   EXPECT_EQ(bad.code, 3);
+  // One CSV a path into the folder, or one file: both asked for is a conflict, not one ignored.
+  const test::CliRun both = test::run({"plan", "-", "--split", dir, "-o", dir + "/all.json"}, kTwo);
+  EXPECT_EQ(both.code, 3);
+  EXPECT_EQ(both.err.rfind("flightpath: error: --split: ", 0), 0u) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/all.json"));
   const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, kTwo);
   ASSERT_EQ(svg.code, 0) << svg.err;
   EXPECT_EQ(svg.out.rfind("<svg", 0), 0u);

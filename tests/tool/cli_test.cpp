@@ -201,7 +201,10 @@ TEST(Cli, ClosestPrintsTheGlobalNearestPoint) {
   EXPECT_EQ(far["position"], nlohmann::json::array({1, 0, 0}));
   EXPECT_NEAR(far["distance"].get<double>(), 4.0, 1e-15);
   EXPECT_GT(far["s"].get<double>(), 1.0);
-  EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "1,x,0"}).code, 2);
+  EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "1,x,0"}).code, 3);
+  // Beyond the coordinate limits, as a document's point would be (README, Limits).
+  EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "1e16,0,0"}).code, 3);
+  EXPECT_EQ(run({"closest", example("seed_piecewise_1.json"), "--point", "nan,0,0"}).code, 3);
 }
 
 TEST(Cli, ClosestSearchesAnAssetAsItsDocument) {
@@ -226,6 +229,40 @@ TEST(Cli, ClosestSearchesAnAssetAsItsDocument) {
   const CliRun refused = run({"closest", binary, "--closed", "false", "--point", "0,0,0"});
   EXPECT_EQ(refused.code, 3);
   EXPECT_NE(refused.err.find("already built"), std::string::npos) << refused.err;
+}
+
+// A timeline edited by hand must still move forward along the path: the loader refuses a
+// break, a step back or a distance beyond the length, as the build never makes them.
+TEST(Cli, ABakedTimelineThatStepsBackIsRefused) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_baked_timeline";
+  std::filesystem::create_directories(dir);
+  const CliRun baked = run({"plan", example("camera_timed.json"), "--format", "baked"});
+  ASSERT_EQ(baked.code, 0) << baked.err;
+  // In the order written: a baked document is recognized by its first member.
+  const auto good = nlohmann::ordered_json::parse(baked.out);
+  ASSERT_GE(good["timeline"].size(), 3u);
+  const auto plays = [&](const nlohmann::ordered_json& doc) {
+    const std::string file = (dir / "edited.json").string();
+    std::ofstream(file) << doc.dump();
+    return run({"plan", file, "--fps", "10"});
+  };
+  EXPECT_EQ(plays(good).code, 0);
+  // Row: t_start, dt, then s(τ) = c0 + c1 τ + ... + c4 τ⁴.
+  nlohmann::ordered_json broken = good, backwards = good, beyond = good;
+  broken["timeline"][1][2] = good["timeline"][1][2].get<double>() + 0.5;
+  // The same end, but leaving backwards: c1 < 0 with c2 making up for it.
+  backwards["timeline"][1][3] = -3.0;
+  backwards["timeline"][1][4] =
+      good["timeline"][1][4].get<double>() + good["timeline"][1][3].get<double>() + 3.0;
+  const size_t last = good["timeline"].size() - 1;
+  beyond["timeline"][last][5] = good["timeline"][last][5].get<double>() + 1.0;
+  for (const auto* doc : {&broken, &backwards, &beyond}) {
+    const CliRun r = plays(*doc);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find("/timeline: piece "), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
 }
 
 TEST(Cli, BakedFormatLoadsBack) {

@@ -180,7 +180,7 @@ TEST(SafeOutput, ASignalDuringTheWriteRemovesTheTemporary) {
 
 TEST(FiniteOutput, ClosestRefusesPointsBeyondTheCoordinateLimit) {
   const std::string ex = test::source_path("examples/seed_piecewise_1.json");
-  expect_one_line_error(run({"closest", ex, "--point", "1e308,1e308,1e308"}), 2, "--point ");
+  expect_one_line_error(run({"closest", ex, "--point", "1e308,1e308,1e308"}), 3, "--point ");
   const CliRun r = run({"closest", ex, "--point", "1e15,-1e15,1e15"});
   ASSERT_EQ(r.code, 0) << r.err;
   const double d = nlohmann::json::parse(r.out)["points"][0]["distance"].get<double>();

@@ -343,8 +343,21 @@ int run_check(const CheckCommand& c, const CommandIo& io, std::ostream& err) {
   if (!report)
     return fail(err, locate_fleet_error(report.error(), loaded.value().doc, fleet.ids.size()));
   std::optional<Approach> frames;
-  if (c.frame_check_fps > 0 && fleet.ids.size() >= 2)
+  if (c.frame_check_fps > 0 && fleet.ids.size() >= 2) {
+    // Bounded as every other cost is: a frame evaluates each path (about 50 pair distances'
+    // time) and every pair; about 25 s of one core at the cap, which 1000 paths over 5 minutes
+    // at 24 fps stay under.
+    constexpr double kMaxFrameWork = 5e9;
+    const double n = static_cast<double>(fleet.ids.size());
+    const double work =
+        ((fleet.end_time - fleet.start_time) * c.frame_check_fps + 2) * (50 * n + n * (n - 1) / 2);
+    if (!(work <= kMaxFrameWork))
+      return fail(err, Error{ErrorCode::kLimitExceeded, "--frame-check",
+                             "the frame check would cost " + num(std::round(work)) +
+                                 " units (a pair distance each), more than " + num(kMaxFrameWork) +
+                                 " (check at fewer frames per second)"});
     frames = frame_check(fleet, c.frame_check_fps);
+  }
   Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
     if (c.format == "json")
       write_json(fleet, safety, report.value(), frames, c.frame_check_fps, os);

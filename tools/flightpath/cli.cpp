@@ -424,9 +424,14 @@ Result<Plan> plan_from_asset(const std::string& bytes, const Common& c, Document
                 reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
   if (!asset) {
     Error e = asset.error();
-    e.where = source_name(c.input) + ": " + e.where;
+    const std::string source = source_name(c.input);
+    if (e.where.rfind(source, 0) != 0) e.where = source + ": " + e.where;  // Not twice.
     return e;
   }
+  // The strategy is only reported, but a name the tool does not know is not an asset it wrote.
+  if (!asset.value().strategy.empty() && !parse_strategy(asset.value().strategy))
+    return Error{ErrorCode::kInvalidInput, source_name(c.input),
+                 "the asset names a tangent strategy this tool does not know"};
   if (!c.strategy.empty() || c.closed)
     return Error{ErrorCode::kInvalidInput, source_name(c.input),
                  "an asset is already built: --strategy and --closed cannot change it"};
@@ -479,6 +484,9 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     fields = parsed.value();
   }
   if (!asset && looks_like_fleet(text.value())) {
+    if (!c.split.empty() && !c.output.empty())
+      return report(err, Error{ErrorCode::kInvalidInput, "--split",
+                               "writes one CSV per path into its folder; -o names one file"});
     if (c.fields)
       return report(err, Error{ErrorCode::kInvalidInput, "--fields",
                                "chooses the fields of single paths; a fleet's are fixed"});
@@ -630,9 +638,11 @@ int run_closest(const Common& c, std::istream& in, std::ostream& out, std::ostre
   for (size_t k = 0; k < c.points.size(); ++k) {
     const std::optional<Vec3> p = parse_point(c.points[k]);
     if (!p) {
+      // A point beyond the coordinate limits is refused as a document's would be (README,
+      // Limits).
       err << "flightpath: error: --point " << c.points[k]
           << ": expected three numbers X,Y,Z within ±" << format_double(kMaxCoordinate) << '\n';
-      return kExitUsage;
+      return kExitInvalidInput;
     }
     queries.push_back(*p);
   }
