@@ -294,7 +294,8 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
   const auto upper = [&](std::size_t p, double x) { return gallop(p, x, true); };
   // The cells meeting the open interval (x0, x1) are [upper(x0) − 1, lower(x1) − 1], clamped.
   const auto cells_meeting = [&](std::size_t up, std::size_t low) {
-    const std::size_t first = up == 0 ? 0 : up - 1;
+    // A window starting past the last node meets the last cell only (up = n is one past it).
+    const std::size_t first = std::min(up == 0 ? 0 : up - 1, cells - 1);
     const std::size_t last = std::min(std::max(low, std::size_t{1}) - 1, cells - 1);
     return std::pair{first, std::max(first, last)};
   };
