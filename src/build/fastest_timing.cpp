@@ -174,9 +174,14 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
       // 2·A·(d − (s_key − s))), so that the key is still passed as fast as before: a single
       // window is then met at its least total time, time_min plus the fastest motion on from
       // the key's fastest speed. Farther away the flat cap can wait as long as asked.
+      // Likewise it falls within A over the first v_previous²/(2·A) after the previous windowed
+      // key, so that that key too is passed as before (not braked for).
       const double d = std::isfinite(A) ? start[w.node] * start[w.node] / (2.0 * A) : 0.0;
+      const double d_previous =
+          std::isfinite(A) && previous > 0 ? start[previous] * start[previous] / (2.0 * A) : 0.0;
       const auto wait_cap = [&](std::size_t i, double c) {
-        const double rise = std::max(0.0, d - (g.s[w.node] - g.s[i]));
+        const double rise =
+            std::max({0.0, d - (g.s[w.node] - g.s[i]), d_previous - (g.s[i] - g.s[previous])});
         return std::isfinite(A) ? std::sqrt(c * c + 2.0 * A * rise) : c;
       };
       const auto arrival = [&](double c, std::vector<double>* speeds) {

@@ -736,7 +736,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
   // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
   // `capped` is the grid or, in mode fastest, the grid under the solved node speeds.
-  const auto motion_under = [&](const timing_detail::SpeedGrid& capped) -> Result<Timeline> {
+  const auto motion_under = [&](const timing_detail::SpeedGrid& base,
+                                const timing_detail::SpeedGrid& capped,
+                                bool as_motion) -> Result<Timeline> {
     Timeline tl;
     bool held = false;
     const auto peak_of = [](const std::vector<Piece>& pieces, bool jerk) {
@@ -747,14 +749,19 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       }
       return peak;
     };
+    // A cell the averaged motion still breaks (its window reaches past the eroded caps) lowers
+    // the caps around it alone, by 3% a time: the motion elsewhere keeps its speed. A limit broken
+    // otherwise lowers every cap.
+    const timing_detail::SpeedGrid* current = &capped;
+    timing_detail::SpeedGrid lowered;
+    double scale = 1.0, reach_used = 0.0;
     for (int attempt = 0; attempt < 20 && !held; ++attempt) {
-      const double scale = std::pow(0.97, attempt);
       // (Under a jerk limit with A finite the pass below starts from the window 2·A/J alone.)
       std::vector<double> v;
       std::vector<Piece> pieces;
       if (!o.max_jerk || !std::isfinite(A)) {
-        v = timing_detail::forward_backward(capped, A, rest, rest, scale);
-        pieces = timing_detail::grid_pieces(capped, v, A, 0.0);
+        v = timing_detail::forward_backward(*current, A, rest, rest, scale);
+        pieces = timing_detail::grid_pieces(*current, v, A, 0.0, as_motion);
       }
       if (o.max_jerk) {
         // A window of w seconds turns each acceleration step into a ramp of jerk at most (the
@@ -768,22 +775,24 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         // than a window's reach are split near their ends, so that only the ends are eroded.
         for (int k = 0; k < 6; ++k) {
           const double reach = *bound * scale * w;
-          const bool split = timing_detail::has_cells_longer_than(capped, 3.0 * reach);
+          const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
+          reach_used = reach;
           const timing_detail::SpeedGrid fine_copy =
-              split ? timing_detail::split_ends(capped, reach) : timing_detail::SpeedGrid{};
-          const timing_detail::SpeedGrid& fine = split ? fine_copy : capped;
+              split ? timing_detail::split_ends(*current, reach, as_motion)
+                    : timing_detail::SpeedGrid{};
+          const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
           std::vector<double> D = timing_detail::forward_backward(fine, A, rest, rest, scale);
           for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
           // The caps (not the solved speeds, a request to slow down) are eroded.
           timing_detail::SpeedGrid safe =
-              split ? timing_detail::eroded(timing_detail::split_ends(g, reach), D)
-                    : timing_detail::eroded(g, D);
+              split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D)
+                    : timing_detail::eroded(base, D);
           for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
           for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
             safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
-          pieces = timing_detail::grid_pieces(safe, v, A, 0.0);
+          pieces = timing_detail::grid_pieces(safe, v, A, 0.0, as_motion);
           const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
           if (needed <= w * (1 + 1e-9)) break;
           w = needed;
@@ -810,11 +819,29 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
              (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
              (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
       }
-      if (!ok) continue;
+      if (!ok) {
+        scale *= 0.97;
+        continue;
+      }
       tl = Timeline(std::move(pieces));
-      held = failing_cell(tl, g) < 0;
+      const long failing = failing_cell(tl, g);
+      held = failing < 0;
+      if (!held) {
+        if (current != &lowered) lowered = capped, current = &lowered;
+        const std::size_t f = static_cast<std::size_t>(failing);
+        const double s0 = g.s[f] - 2.0 * reach_used, s1 = g.s[f + 1] + 2.0 * reach_used;
+        const auto first = std::upper_bound(lowered.s.begin(), lowered.s.end(), s0);
+        std::size_t i = static_cast<std::size_t>(first - lowered.s.begin());
+        for (i = i > 0 ? i - 1 : 0; i < lowered.cell_cap.size() && lowered.s[i] <= s1; ++i) {
+          lowered.cell_cap[i] *= 0.97;
+          lowered.node_cap[i] *= 0.97;
+          lowered.node_cap[i + 1] *= 0.97;
+        }
+        continue;
+      }
       for (std::size_t k = 0; held && k < S.size(); ++k)
         held = tl.speed_at(tl.time_at_distance(S[k])) <= key_cap[k] * (1 + kSlack);
+      if (!held) scale *= 0.97;
     }
     if (!held)
       return Error::at(ErrorCode::kInternal, Location::option("timing"),
@@ -835,16 +862,31 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     }
     return -1L;
   };
-  Result<Timeline> result = motion_under(g);
+  Result<Timeline> result = motion_under(g, g, false);
   if (report && result && !(fastest && windows))
     report->forward_backward_duration = result.value().duration();
   if (fastest && windows && result) {
-    const std::vector<double> warm = timing_detail::forward_backward(g, A, rest, rest, 1.0);
+    const std::vector<double> fb = timing_detail::forward_backward(g, A, rest, rest, 1.0);
     if (report) {
       double t = 0.0;
-      for (const Piece& p : timing_detail::grid_pieces(g, warm, A, 0.0)) t += p.dt;
+      for (const Piece& p : timing_detail::grid_pieces(g, fb, A, 0.0)) t += p.dt;
       report->forward_backward_duration = t;
     }
+    // The solve's model is constant acceleration between nodes: the grid gets nodes where the
+    // forward–backward motion changes its acceleration inside a cell, and where a waiting motion
+    // starts rising to a windowed key's fastest speed or ends falling from it, so that the model
+    // holds both exactly.
+    std::vector<double> rise;
+    for (std::size_t k = 0; k < keys.size() && k < S.size() && std::isfinite(A); ++k) {
+      if (!keys[k].time_min && !keys[k].time_max) continue;
+      const auto at = std::lower_bound(g.s.begin(), g.s.end(), S[k]);
+      if (at == g.s.end()) continue;
+      const double v_key = fb[static_cast<std::size_t>(at - g.s.begin())];
+      rise.push_back(S[k] - v_key * v_key / (2.0 * A));
+      rise.push_back(S[k] + v_key * v_key / (2.0 * A));
+    }
+    const timing_detail::SpeedGrid gs = timing_detail::motion_nodes(g, fb, A, std::move(rise));
+    const std::vector<double> warm = timing_detail::forward_backward(gs, A, rest, rest, 1.0);
     // The solve times each key on the grid's motion; the timeline built from it passes the key
     // a little later under a jerk limit (the averaging window delays it by about half its
     // width). The windows the solve is given are shifted by that delay, measured, until the
@@ -854,38 +896,65 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     std::vector<std::size_t> node(S.size());
     for (std::size_t k = 0; k < S.size(); ++k)
       node[k] =
-          static_cast<std::size_t>(std::lower_bound(g.s.begin(), g.s.end(), S[k]) - g.s.begin());
+          static_cast<std::size_t>(std::lower_bound(gs.s.begin(), gs.s.end(), S[k]) - gs.s.begin());
     std::optional<Timeline> best;
+    // Each round's correction leaves the delay's change with what it corrects (a few percent
+    // once the keys stay put): ten rounds resolve a nanosecond window on a motion of minutes.
+    constexpr int kWindowRounds = 10;
+    // A motion slowed uniformly in time, s(t/λ) with λ ≥ 1, keeps every limit (speed scales by
+    // 1/λ, acceleration 1/λ², jerk 1/λ³, lateral acceleration 1/λ²) and passes each key at λ
+    // times its time: the fallback when the rounds below do not settle, from whichever motion
+    // they saw that, so slowed, meets every window soonest.
+    std::optional<Timeline> slowed;
+    const auto consider = [&](const Timeline& tl) {
+      double lo = 1.0, hi = kInfinity;
+      for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+        if (!keys[k].time_min && !keys[k].time_max) continue;
+        const double t = tl.time_at_distance(S[k]);
+        if (!(t > 0.0)) continue;  // The start, passed at 0 by any motion (checked at the end).
+        if (keys[k].time_min) lo = std::max(lo, *keys[k].time_min / t);
+        if (keys[k].time_max) hi = std::min(hi, *keys[k].time_max / t);
+      }
+      if (!(lo <= hi)) return;
+      const double lambda = lo + 0.25 * std::min(hi - lo, 1e-12 * lo);
+      if (slowed && slowed->duration() <= lambda * tl.duration()) return;
+      std::vector<Piece> pieces = tl.pieces();
+      for (Piece& p : pieces) p.t_start *= lambda, p.dt *= lambda;
+      slowed = Timeline(std::move(pieces));
+    };
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
-    for (int round = 0; round < 6 && !best; ++round) {
+    if (!best) consider(result.value());
+    for (int round = 0; round < kWindowRounds && !best; ++round) {
       const Clock::time_point solve_start = Clock::now();
       Result<std::vector<double>> solved =
-          fastest_node_speeds(g, S, shifted, solve_options, warm, report);
+          fastest_node_speeds(gs, S, shifted, solve_options, warm, report);
       if (report) report->solve_seconds += seconds_since(solve_start);
       if (!solved) return solved.error();
       // The solve times each cell at constant acceleration between its nodes; capped by them,
       // the cells keep that motion (no faster peak inside).
       const std::vector<double>& vs = solved.value();
-      timing_detail::SpeedGrid capped = g;
-      for (std::size_t i = 1; i + 1 < g.s.size(); ++i)
-        capped.node_cap[i] = std::min(g.node_cap[i], vs[i]);
-      for (std::size_t i = 0; i + 1 < g.s.size(); ++i)
-        capped.cell_cap[i] = std::min(g.cell_cap[i], std::max(vs[i], vs[i + 1]));
-      Result<Timeline> tl = motion_under(capped);
+      timing_detail::SpeedGrid capped = gs;
+      for (std::size_t i = 0; i < gs.s.size(); ++i)
+        capped.node_cap[i] = std::min(gs.node_cap[i], vs[i]);
+      for (std::size_t i = 0; i + 1 < gs.s.size(); ++i)
+        capped.cell_cap[i] = std::min(gs.cell_cap[i], std::max(vs[i], vs[i + 1]));
+      Result<Timeline> tl = motion_under(gs, capped, true);
       if (!tl) return tl;
       result = std::move(tl);
+      consider(result.value());
       if (missed_window(result.value()) < 0) break;
       // First the delay itself; then its correction by what the last round still missed (each
       // key aimed at the middle quarter of its window, or a millionth of the motion inside).
-      std::vector<double> solve_time(g.s.size(), 0.0);
-      for (std::size_t i = 0; i + 1 < g.s.size(); ++i)
-        solve_time[i + 1] = solve_time[i] + 2.0 * (g.s[i + 1] - g.s[i]) / (vs[i] + vs[i + 1]);
+      std::vector<double> solve_time(gs.s.size(), 0.0);
+      for (std::size_t i = 0; i + 1 < gs.s.size(); ++i)
+        solve_time[i + 1] = solve_time[i] + 2.0 * (gs.s[i + 1] - gs.s[i]) / (vs[i] + vs[i + 1]);
       for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
-        if (node[k] >= g.s.size() || (!keys[k].time_min && !keys[k].time_max)) continue;
+        if (node[k] >= gs.s.size() || (!keys[k].time_min && !keys[k].time_max)) continue;
         const double t = result.value().time_at_distance(S[k]);
         const double inside = keys[k].time_min && keys[k].time_max
-                                  ? 0.25 * (*keys[k].time_max - *keys[k].time_min)
+                                  ? std::min(0.25 * (*keys[k].time_max - *keys[k].time_min),
+                                             1e-6 * result.value().duration())
                                   : 1e-6 * result.value().duration();
         const double aim = std::clamp(t, keys[k].time_min.value_or(-kInfinity) + inside,
                                       keys[k].time_max.value_or(kInfinity) - inside);
@@ -895,6 +964,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       }
     }
     if (best) result = std::move(*best);
+    if (missed_window(result.value()) >= 0 && slowed) result = std::move(*slowed);
   }
   if (report) report->seconds = seconds_since(started);
   if (!result) return result;

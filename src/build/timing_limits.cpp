@@ -327,7 +327,7 @@ bool has_cells_longer_than(const SpeedGrid& g, double length) {
   return false;
 }
 
-SpeedGrid split_ends(const SpeedGrid& g, double D) {
+SpeedGrid split_ends(const SpeedGrid& g, double D, bool as_motion) {
   if (!(D > 0.0) || g.cell_cap.empty()) return g;
   SpeedGrid out;
   out.s.reserve(g.s.size());
@@ -340,8 +340,20 @@ SpeedGrid split_ends(const SpeedGrid& g, double D) {
     out.cell_curvature.push_back(kappa);
   };
   for (std::size_t c = 0; c < g.cell_cap.size(); ++c) {
-    const double cap = g.cell_cap[c], kappa = g.cell_curvature[c];
-    if (g.s[c + 1] - g.s[c] > 3.0 * D) {
+    const double cap = g.cell_cap[c], kappa = g.cell_curvature.empty() ? 0.0 : g.cell_curvature[c];
+    const double ds = g.s[c + 1] - g.s[c];
+    if (ds > 3.0 * D) {
+      if (as_motion) {
+        // Constant acceleration between the nodes: v² linear in s. Each part is capped by its
+        // faster node, so that its fastest motion is that line and not a peak above it.
+        const double a2 = g.node_cap[c] * g.node_cap[c], b2 = g.node_cap[c + 1] * g.node_cap[c + 1];
+        const double m1 = std::min(cap, std::sqrt(a2 + (b2 - a2) * (D / ds)));
+        const double m2 = std::min(cap, std::sqrt(b2 + (a2 - b2) * (D / ds)));
+        add(g.s[c] + D, m1, std::min(cap, std::max(g.node_cap[c], m1)), kappa);
+        add(g.s[c + 1] - D, m2, std::min(cap, std::max(m1, m2)), kappa);
+        add(g.s[c + 1], g.node_cap[c + 1], std::min(cap, std::max(m2, g.node_cap[c + 1])), kappa);
+        continue;
+      }
       add(g.s[c] + D, cap, cap, kappa);
       add(g.s[c + 1] - D, cap, cap, kappa);
     }
@@ -350,8 +362,80 @@ SpeedGrid split_ends(const SpeedGrid& g, double D) {
   return out;
 }
 
+namespace {
+
+// The fastest motion inside a cell of length ds from speed a to b under `cap` and A (finite):
+// the least of the forward curve from a, the backward curve to b and the cap, in v² lines of
+// slope ±2A and a constant. Its peak² and whether it is one piece of constant acceleration (the
+// line from a² to b² itself: accelerating or braking at A, or cruising at the cap), up to the
+// rounding of the pass that made a and b.
+struct CellMotion {
+  double peak2;
+  bool single;
+};
+CellMotion cell_motion(double a, double b, double ds, double cap, double A) {
+  const double peak2 = std::min(cap * cap, 0.5 * (a * a + b * b + 2.0 * A * ds));
+  const bool no_peak = !(std::sqrt(peak2) > std::max(a, b) * (1 + 1e-12));
+  // Without a peak above both ends the motion still accelerates (or brakes) at A to the cap and
+  // cruises, unless the ends' line already takes the whole cell at A or is flat.
+  const bool line = std::abs(b * b - a * a) >= 2.0 * A * ds * (1 - 1e-9) ||
+                    std::abs(b - a) <= 1e-12 * std::max(a, b);
+  // A cap below an end (lowered after the pass) leaves the ends' line too.
+  const bool below = std::sqrt(peak2) < std::max(a, b) * (1 - 1e-12);
+  if (!no_peak || (!line && !below)) return {std::max(peak2, std::max(a * a, b * b)), false};
+  return {peak2, true};
+}
+
+}  // namespace
+
+SpeedGrid motion_nodes(const SpeedGrid& g, const std::vector<double>& v, double A,
+                       std::vector<double> extra) {
+  std::sort(extra.begin(), extra.end());
+  SpeedGrid out;
+  out.s.reserve(g.s.size() + g.s.size() / 4);
+  out.node_cap.reserve(out.s.capacity());
+  out.cell_cap.reserve(out.s.capacity());
+  out.s.push_back(g.s[0]);
+  out.node_cap.push_back(g.node_cap[0]);
+  std::size_t e = 0;
+  const auto add = [&](double s, double node_cap, double cell_cap, double kappa) {
+    // Only strictly inside the cell (a node at a rounding distance from another is none).
+    const double last = out.s.back();
+    if (!(s > last + 1e-12 * std::max(1.0, std::abs(last)))) return;
+    out.s.push_back(s);
+    out.node_cap.push_back(node_cap);
+    out.cell_cap.push_back(cell_cap);
+    out.cell_curvature.push_back(kappa);
+  };
+  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
+    const double cap = g.cell_cap[i], kappa = g.cell_curvature.empty() ? 0.0 : g.cell_curvature[i];
+    const double s0 = g.s[i], s1 = g.s[i + 1], ds = s1 - s0, a = v[i], b = v[i + 1];
+    std::vector<double> inside;
+    for (; e < extra.size() && extra[e] < s1; ++e)
+      if (extra[e] > s0) inside.push_back(extra[e]);
+    // The same parts as grid_pieces: where the motion is not one piece, their ends are nodes.
+    if (std::isfinite(A)) {
+      const auto [peak2, single] = cell_motion(a, b, ds, cap, A);
+      if (!single) {
+        const double d_up = (peak2 - a * a) / (2.0 * A), d_down = (peak2 - b * b) / (2.0 * A);
+        inside.push_back(s0 + std::min(d_up, ds));
+        inside.push_back(s1 - std::min(d_down, ds));
+      }
+    }
+    std::sort(inside.begin(), inside.end());
+    for (double x : inside)
+      if (x < s1 - 1e-12 * std::max(1.0, std::abs(s1))) add(x, cap, cap, kappa);
+    // The end node itself, exactly (never dropped for closeness).
+    out.s.push_back(s1);
+    out.node_cap.push_back(g.node_cap[i + 1]);
+    out.cell_cap.push_back(cap);
+    out.cell_curvature.push_back(kappa);
+  }
+  return out;
+}
+
 std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double A,
-                               double t0) {
+                               double t0, bool lines) {
   std::vector<Piece> out;
   out.reserve(g.s.size() + g.s.size() / 4);
   double t = t0;
@@ -367,11 +451,11 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v,
     // Within a cell the fastest motion under its cap and A is the least of the forward curve
     // from v_i, the backward curve to v_{i+1} and the cap (in v², lines of slope ±2A and a
     // constant): accelerate at A, cruise at the peak, brake at A, each part where it is there.
-    const double cap2 = g.cell_cap[i] * g.cell_cap[i];
-    const double peak2 =
-        std::isfinite(A) ? std::min(cap2, 0.5 * (a * a + b * b + 2.0 * A * ds)) : cap2;
-    const double peak = std::sqrt(peak2);
-    if (!std::isfinite(A) || !(peak > std::max(a, b) * (1 + 1e-12))) {
+    const CellMotion m = std::isfinite(A) && !lines
+                             ? cell_motion(a, b, ds, g.cell_cap[i], A)
+                             : CellMotion{g.cell_cap[i] * g.cell_cap[i], true};
+    const double peak2 = m.peak2, peak = std::sqrt(peak2);
+    if (m.single) {
       // No peak inside: constant acceleration over the cell, within A as the pass made it (in
       // v², whose rounding on a short cell can put (b − a)/dt a little beyond A: clamped). A run
       // of such cells on one line in v² (braking or accelerating at A, or cruising) is one
@@ -381,9 +465,8 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v,
       while (j + 1 < g.s.size()) {
         const double dj = g.s[j + 1] - g.s[j], c = v[j + 1];
         const double slope_j = (c * c - v[j] * v[j]) / dj;
-        const double peak_j = std::isfinite(A) ? 0.5 * (v[j] * v[j] + c * c + 2.0 * A * dj) : kInf;
-        const bool inside = std::min(peak_j, g.cell_cap[j] * g.cell_cap[j]) >
-                            std::max(v[j], c) * std::max(v[j], c) * (1 + 2e-12);
+        const bool inside =
+            std::isfinite(A) && !lines && !cell_motion(v[j], c, dj, g.cell_cap[j], A).single;
         const double tolerance = 1e-12 * (std::abs(slope) + (std::isfinite(A) ? 2.0 * A : 0.0));
         if (inside || std::abs(slope_j - slope) > tolerance || (slope == 0.0) != (slope_j == 0.0))
           break;

@@ -45,16 +45,28 @@ SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
 
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
-SpeedGrid split_ends(const SpeedGrid& grid, double D);
+/// With `as_motion` the node caps are a motion's node speeds at constant acceleration in each
+/// cell (v² linear in s, each cell capped by its faster node): the new nodes and parts are capped
+/// by that motion, so the split grid's fastest motion is the same.
+SpeedGrid split_ends(const SpeedGrid& grid, double D, bool as_motion = false);
 /// Whether split_ends(grid, D / 3) would split any cell.
 bool has_cells_longer_than(const SpeedGrid& grid, double length);
+
+/// The grid with nodes added where the fastest motion through its nodes at speeds v within A
+/// (grid_pieces') changes its acceleration inside a cell (the ends of a peak at the cell's cap or
+/// where accelerating and braking meet) and at each distance of `extra` inside a cell, each
+/// capped by its cell: that motion is then constant acceleration between nodes, the model of the
+/// fastest timing's solve, which so starts from it exactly.
+SpeedGrid motion_nodes(const SpeedGrid& grid, const std::vector<double>& v, double A,
+                       std::vector<double> extra);
 
 /// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
 /// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
 /// (the cap, or where the two curves meet), cruise, −A down (exactly the pass's v²(s) between
-/// the nodes). With A infinite, constant acceleration from node to node.
+/// the nodes). With A infinite or `lines`, constant acceleration from node to node (the fastest
+/// timing's model).
 std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
-                                         double A, double t0);
+                                         double A, double t0, bool lines = false);
 
 /// The acceleration of `pieces` (degree ≤ 2, from rest to rest) averaged over a sliding window
 /// of w seconds: each acceleration step becomes a ramp of jerk step/w, speed and distance are

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "detail/numerics.hpp"
 #include "flightpath/build/arc_length_build.hpp"
@@ -504,6 +506,86 @@ TEST(TimingLimits, ANanosecondWindowIsMet) {
   EXPECT_GE(t, 9.0 - slack);
   EXPECT_LE(t, 9.0 + 1e-9 + slack);
   expect_within_limits(tl.value(), *map, o, 1000);
+}
+
+// Windows met only by waiting under a jerk limit (found by a red team: a nanosecond window, a
+// tenth of a second, two windows, a lateral limit beside them; and a second window whose waiting
+// once braked into the first key): each key is reached inside its window on the exact pieces
+// (the distance at the window's ends brackets the key's, to 10⁻¹² of the duration) and no limit
+// is exceeded. The solve's model (constant acceleration between nodes) once differed from the
+// timeline's cells (accelerating to the cap, then cruising), so the shift it was corrected by
+// never settled.
+TEST(TimingLimits, WaitingWindowsUnderAJerkLimitAreMet) {
+  const std::vector<std::string> documents = {
+      R"json({"keyframes": [{"position": [-17.64964414405377, 6.116397097381988, 2.7309973233714935]})json"
+      R"json(, {"position": [-10.935338830209478, 15.019646857929516, 1.062659826455249], "time_min":)json"
+      R"json( 22.345958623736912, "time_max": 22.345958624736912}, {"position": [0.8945066143571978, )json"
+      R"json(14.15772028739488, 2.448319779690169]}], "timing": {"max_speed": 0.8336003290600122, "ma)json"
+      R"json(x_accel": 6.6202233094273035, "max_jerk": 147.6235261407194, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-1.6347307235732664, -9.228820902343152, 5.479963094662489])json"
+      R"json(}, {"position": [18.284651258409077, -19.771634821984282, 7.836552326153898], "time_min")json"
+      R"json(: 12.787889658816606, "time_max": 17.787889658816606}, {"position": [12.81943647701928, )json"
+      R"json(15.447183233040327, 7.4050341183319635]}, {"position": [12.365596034899184, 0.7471313409)json"
+      R"json(20081, 5.61357864778379], "time_min": 27.78996059066802, "time_max": 27.88996059066802},)json"
+      R"json( {"position": [-2.956372812473994, -17.755068099170384, 8.700101551766398]}], "timing": )json"
+      R"json({"max_speed": 4.36514493180738, "max_accel": 0.6306074980127987, "max_jerk": 12.05698456)json"
+      R"json(1231541, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-1.6347307235732664, -9.228820902343152, 5.479963094662489])json"
+      R"json(}, {"position": [18.284651258409077, -19.771634821984282, 7.836552326153898], "time_min")json"
+      R"json(: 12.787889658816606, "time_max": 17.787889658816606}, {"position": [12.81943647701928, )json"
+      R"json(15.447183233040327, 7.4050341183319635]}, {"position": [12.365596034899184, 0.7471313409)json"
+      R"json(20081, 5.61357864778379], "time_min": 27.78996059066802, "time_max": 27.78996059166802},)json"
+      R"json( {"position": [-2.956372812473994, -17.755068099170384, 8.700101551766398]}], "timing": )json"
+      R"json({"max_speed": 4.36514493180738, "max_accel": 0.6306074980127987, "max_jerk": 12.05698456)json"
+      R"json(1231541, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-17.64964414405377, 6.116397097381988, 2.7309973233714935]})json"
+      R"json(, {"position": [-10.935338830209478, 15.019646857929516, 1.062659826455249], "time_min":)json"
+      R"json( 22.345958623736912, "time_max": 22.345958624736912}, {"position": [0.8945066143571978, )json"
+      R"json(14.15772028739488, 2.448319779690169]}], "timing": {"max_speed": 0.8336003290600122, "ma)json"
+      R"json(x_accel": 6.6202233094273035, "max_lateral_accel": 3.762198001215275, "max_jerk": 147.62)json"
+      R"json(35261407194, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [3.9231200497196106, 14.619732767003711, 15.71173496103934]})json"
+      R"json(, {"position": [-2.9822369062323375, 7.024013509500101, 1.779052589125211], "time_min": )json"
+      R"json(70.503299636605, "time_max": 70.50429963660501}, {"position": [17.78940951491161, 11.926)json"
+      R"json(429713415558, 9.032740018574323], "time_min": 241.99611057791776}, {"position": [12.5612)json"
+      R"json(94985056527, 19.926398091406426, -9.737552581038958]}], "timing": {"max_speed": 0.252771)json"
+      R"json(00857349516, "max_accel": 3.115771689539769, "mode": "fastest", "max_jerk": 11.037008909)json"
+      R"json(621822, "max_lateral_accel": 1.2753065954729017}})json",
+  };
+  for (const std::string& json : documents) {
+    const Result<Document> doc = read_document(json, "window.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    const Result<Plan> plan = build_plan(doc.value());
+    ASSERT_TRUE(plan.ok()) << locate(plan.error(), doc.value()).where << ": "
+                           << plan.error().message;
+    const Timeline& tl = plan.value().timeline();
+    const double slack = 1e-12 * tl.duration();
+    int windows = 0;
+    for (std::size_t k = 0; k < doc.value().keyframes.size(); ++k) {
+      const Keyframe& key = doc.value().keyframes[k];
+      const double s = plan.value().keyframe_s()[k];
+      if (key.time_min) {
+        EXPECT_LE(tl.distance_at(*key.time_min - slack), s) << k;
+        ++windows;
+      }
+      if (key.time_max) {
+        EXPECT_GE(tl.distance_at(*key.time_max + slack), s) << k;
+        ++windows;
+      }
+    }
+    EXPECT_GE(windows, 2);
+    expect_within_limits(tl, plan.value().trajectory().map(), plan.value().timing(), 20000);
+  }
+  // A window no motion meets (before the fastest arrival) still names the key and the limit.
+  Result<Document> early = read_document(documents[0], "window.json");
+  ASSERT_TRUE(early.ok());
+  early.value().keyframes[1].time_min = 1.0;
+  early.value().keyframes[1].time_max = 1.0 + 1e-9;
+  const Result<Plan> refused = build_plan(early.value());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(locate(refused.error(), early.value()).where, "/keyframes/1/time_max");
+  EXPECT_NE(refused.error().message.find("after time_max 1.000000001"), std::string::npos)
+      << refused.error().message;
 }
 
 // Windows on every key of a long path: refused up front (the waiting start's work is windows
