@@ -777,19 +777,22 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           const double reach = *bound * scale * w;
           const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
           reach_used = reach;
-          const timing_detail::SpeedGrid fine_copy =
+          timing_detail::SpeedGrid fine_copy =
               split ? timing_detail::split_ends(*current, reach, as_motion)
                     : timing_detail::SpeedGrid{};
           const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
           std::vector<double> D = timing_detail::forward_backward(fine, A, rest, rest, scale);
           for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
-          // The caps (not the solved speeds, a request to slow down) are eroded.
+          // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
+          // planned on is the base itself, its split is `fine` already, and eroding only lowers.
+          const bool own = current == &base;
           timing_detail::SpeedGrid safe =
-              split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D)
-                    : timing_detail::eroded(base, D);
-          for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
+              own     ? timing_detail::eroded(split ? std::move(fine_copy) : base, D)
+              : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D)
+                      : timing_detail::eroded(base, D);
+          for (std::size_t i = 0; !own && i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
-          for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
+          for (std::size_t i = 0; !own && i < safe.cell_cap.size(); ++i)
             safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
           pieces = timing_detail::grid_pieces(safe, v, A, 0.0, as_motion);

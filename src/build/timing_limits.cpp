@@ -232,13 +232,12 @@ class RangeMin {
 
 }  // namespace
 
-SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D) {
-  // The caps and nodes (the cells' curvature is not carried: nothing planned on this grid
-  // reads it).
-  SpeedGrid out;
-  out.s = g.s;
-  out.node_cap = g.node_cap;
-  out.cell_cap = g.cell_cap;
+SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D) {
+  // In place: the range minima below read a copy of the cell caps (with their nodes'), and each
+  // node or cell reads only its own cap otherwise. (The cells' curvature is not carried: nothing
+  // planned on this grid reads it.)
+  const SpeedGrid& g = out;
+  out.cell_curvature = {};
   const std::size_t cells = g.cell_cap.size(), n = g.s.size();
   if (cells == 0) return out;
   // Each cell's cap, lowered by a node next to it whose own cap is lower than its cells' (a

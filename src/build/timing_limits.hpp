@@ -41,7 +41,7 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// motion under these caps, averaged over a window in which it travels at most D around a place,
 /// stays under the original caps there (each averaged speed is a mean of speeds whose places
 /// lie within D of the averaged place).
-SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D);
+SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D);
 
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
