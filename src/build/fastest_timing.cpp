@@ -166,6 +166,22 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   // the motion speed up again to the key. Later keys only arrive later.
   timing_detail::SpeedGrid waiting = g;
   std::vector<double> start = warm;
+  // The waiting motion's forward and backward passes alone (v², at rest where asked) and its
+  // arrival at each node.
+  std::vector<double> F(n), B(n), before(n, 0.0), F_new(n), B_new(n);
+  const auto passes = [&] {
+    for (std::size_t i = 0; i < n; ++i) F[i] = B[i] = waiting.node_cap[i] * waiting.node_cap[i];
+    if (rest) F[0] = B[0] = F[n - 1] = B[n - 1] = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      F[i + 1] = std::min(F[i + 1], F[i] + 2.0 * A * (g.s[i + 1] - g.s[i]));
+    for (std::size_t i = n - 1; i-- > 0;)
+      B[i] = std::min(B[i], B[i + 1] + 2.0 * A * (g.s[i + 1] - g.s[i]));
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      before[i + 1] = before[i] + 2.0 * (g.s[i + 1] - g.s[i]) /
+                                      (std::sqrt(std::min(F[i], B[i])) +
+                                       std::sqrt(std::min(F[i + 1], B[i + 1])));
+  };
+  passes();
   std::size_t previous = 0;
   for (const Window& w : windows) {
     const double lo = narrowed(*w.key).first;
@@ -184,23 +200,57 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
             std::max({0.0, d - (g.s[w.node] - g.s[i]), d_previous - (g.s[i] - g.s[previous])});
         return std::isfinite(A) ? std::sqrt(c * c + 2.0 * A * rise) : c;
       };
-      const auto arrival = [&](double c, std::vector<double>* speeds) {
-        timing_detail::SpeedGrid trial = waiting;
-        for (std::size_t i = previous + 1; i < w.node; ++i)
-          trial.node_cap[i] = std::min(trial.node_cap[i], wait_cap(i, c));
-        *speeds = timing_detail::forward_backward(trial, A, rest, rest, 1.0);
-        return motion_time(g.s, *speeds, 0, w.node);
+      // The arrival at the key under the cap c on (previous, key), from the waiting motion's
+      // own passes: the forward–backward speeds are v² = min(F, B), F the forward pass alone
+      // and B the backward one. F changes only on (previous, key] and B only below the key, down
+      // to where it meets its old value (a braking distance before the previous key at most),
+      // and the arrival is the old one up to there: each step costs the stretch, not the grid.
+      const auto arrival = [&](double c) {
+        const std::size_t p = previous, m = w.node;
+        double F_last = F[p];
+        for (std::size_t i = p + 1; i <= m; ++i) {
+          const double cap = i < m ? std::min(waiting.node_cap[i], wait_cap(i, c))
+                                   : (rest && i + 1 == n ? 0.0 : waiting.node_cap[i]);
+          F_last = std::min(cap * cap, F_last + 2.0 * A * (g.s[i] - g.s[i - 1]));
+          F_new[i] = F_last;
+        }
+        B_new[m] = B[m];
+        std::size_t j = m;  // B_new = B from j up; below j unchanged.
+        while (j > 0) {
+          const std::size_t i = j - 1;
+          const double cap =
+              i > p ? std::min(waiting.node_cap[i], wait_cap(i, c)) : waiting.node_cap[i];
+          const double b =
+              std::min(rest && i == 0 ? 0.0 : cap * cap, B_new[j] + 2.0 * A * (g.s[j] - g.s[i]));
+          if (i <= p && !(b < B[i])) break;
+          B_new[i] = b;
+          j = i;
+        }
+        const auto speed = [&](std::size_t i) {
+          const double f = i > p ? F_new[i] : F[i];
+          return std::sqrt(std::min(f, i >= j ? B_new[i] : B[i]));
+        };
+        // Node j − 1 is unchanged; the cell after it is not.
+        const std::size_t first = j > 0 ? j - 1 : 0;
+        double t = before[first];
+        double v_i = speed(first);
+        for (std::size_t i = first; i < m; ++i) {
+          const double v_next = speed(i + 1);
+          t += 2.0 * (g.s[i + 1] - g.s[i]) / (v_i + v_next);
+          v_i = v_next;
+        }
+        return t;
       };
-      std::vector<double> speeds;
       double c_lo = 1e-12 * top, c_hi = top;  // arrival(c_lo) ≥ lo > arrival(c_hi).
-      if (arrival(c_lo, &speeds) >= lo) {
+      if (arrival(c_lo) >= lo) {
         for (int k = 0; k < 60; ++k) {
           const double mid = std::sqrt(c_lo * c_hi);
-          (arrival(mid, &speeds) >= lo ? c_lo : c_hi) = mid;
+          (arrival(mid) >= lo ? c_lo : c_hi) = mid;
         }
         for (std::size_t i = previous + 1; i < w.node; ++i)
           waiting.node_cap[i] = std::min(waiting.node_cap[i], wait_cap(i, c_lo));
         start = timing_detail::forward_backward(waiting, A, rest, rest, 1.0);
+        passes();
       }
     }
     previous = w.node;
