@@ -903,7 +903,18 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     std::optional<Timeline> best;
     // Each round's correction leaves the delay's change with what it corrects (a few percent
     // once the keys stay put): ten rounds resolve a nanosecond window on a motion of minutes.
-    constexpr int kWindowRounds = 10;
+    // Past them, up to 30 while each round at least halves the largest miss.
+    constexpr int kWindowRounds = 10, kMoreRounds = 30;
+    double last_miss = kInfinity;
+    const auto largest_miss = [&](const Timeline& tl) {
+      double miss = 0.0;
+      for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+        if (!keys[k].time_min && !keys[k].time_max) continue;
+        const double t = tl.time_at_distance(S[k]);
+        miss = std::max({miss, keys[k].time_min.value_or(t) - t, t - keys[k].time_max.value_or(t)});
+      }
+      return miss;
+    };
     // A motion slowed uniformly in time, s(t/λ) with λ ≥ 1, keeps every limit (speed scales by
     // 1/λ, acceleration 1/λ², jerk 1/λ³, lateral acceleration 1/λ²) and passes each key at λ
     // times its time: the fallback when the rounds below do not settle, from whichever motion
@@ -928,7 +939,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
     if (!best) consider(result.value());
-    for (int round = 0; round < kWindowRounds && !best; ++round) {
+    for (int round = 0; round < kMoreRounds && !best; ++round) {
       const Clock::time_point solve_start = Clock::now();
       Result<std::vector<double>> solved =
           fastest_node_speeds(gs, S, shifted, solve_options, warm, report);
@@ -947,6 +958,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       result = std::move(tl);
       consider(result.value());
       if (missed_window(result.value()) < 0) break;
+      const double miss = largest_miss(result.value());
+      if (round + 1 >= kWindowRounds && !(miss < 0.5 * last_miss)) break;
+      last_miss = miss;
       // First the delay itself; then its correction by what the last round still missed (each
       // key aimed at the middle quarter of its window, or a millionth of the motion inside).
       std::vector<double> solve_time(gs.s.size(), 0.0);

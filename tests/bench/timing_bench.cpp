@@ -3,8 +3,8 @@
 // timeline build alone (the arc-length map is built once, outside the loop), with the grid's
 // cells, the Ceres iterations and the time split (grid, solve, whole build) as counters. And
 // windows (time_min 10% after the default motion passes every 5th key) on walks of 8 keys (a
-// grid the Ceres solve takes, up to 1000 nodes) and 20 keys
-// (over 1000 nodes: met by the waiting start alone).
+// grid the Ceres solve takes, up to 1000 nodes), 20 and 1000 keys, and on every 500th key of
+// 10^4 (over 1000 nodes: met by the waiting start alone).
 //   build/tests/bench/timing_bench --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
@@ -90,7 +90,8 @@ void BM_FastestTimingWindows(benchmark::State& state) {
   plain.mode = flightpath::TimingOptions::Mode::kDefault;
   const flightpath::Timeline fb =
       flightpath::build_timeline(*c.map, c.key_s, {}, plain, c.keys).value();
-  for (size_t k = 5; k < c.keys.size(); k += 5)
+  const size_t every = static_cast<size_t>(state.range(1));
+  for (size_t k = every; k < c.keys.size(); k += every)
     c.keys[k].time_min = 1.1 * fb.time_at_distance(c.key_s[k]);
   flightpath::TimingReport report;
   for (auto _ : state) {
@@ -102,8 +103,14 @@ void BM_FastestTimingWindows(benchmark::State& state) {
   state.counters["ceres_iterations"] = report.iterations;
   state.counters["solve_s"] = report.solve_seconds;
   state.counters["build_s"] = report.seconds;
+  state.counters["windows"] = static_cast<double>((c.keys.size() - 1) / every);
 }
-BENCHMARK(BM_FastestTimingWindows)->Arg(8)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastestTimingWindows)
+    ->Args({8, 5})
+    ->Args({20, 5})
+    ->Args({1000, 5})
+    ->Args({10000, 500})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
