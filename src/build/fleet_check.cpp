@@ -26,6 +26,7 @@
 #include "flightpath/build/fleet_check.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,15 +44,20 @@ constexpr double kUnit = std::numeric_limits<double>::epsilon();
 // The rounding term's multiple of the unit roundoff (Horner and de Casteljau chains of the
 // three polynomials each lose a few units; 64 covers them with a margin).
 constexpr double kRoundingUnits = 64.0;
-// Branch and bound stops after this many pair intervals (the result is then marked
-// uncertified): a pair that keeps exactly the same distance while both turn could otherwise
-// be halved far below any useful resolution.
-constexpr std::size_t kMaxPairIntervals = 20'000'000;
-constexpr std::size_t kMaxLeavesPerPair = 2'000'000;
+// The broad phase's leaf windows: halved until no path's distance along its curve strays more
+// than this fraction of the threshold (or of the part of its radius no halving shrinks) from
+// the window's centre.
+constexpr double kLeafSpread = 0.5;
+// Paths a sphere is compared with along the sweep axis, at a window that is still to be halved,
+// before the path is kept without looking further (a crowd of large spheres costs n·this).
+constexpr std::size_t kTouchScan = 8;
 // The per-path peaks' bounds are refined to this fraction of the larger of the limit and the
 // peak (of 1 m, m/s or m/s² when both are smaller), in at most this many intervals a quantity.
 constexpr double kPeakTolerance = 1e-6;
 constexpr std::size_t kMaxPeakIntervals = 20'000;
+// The first and last times over a limit are certified to within this many seconds (or the
+// clock's resolution), in at most kMaxPeakIntervals bounds each.
+constexpr double kViolationWidth = 1e-6;
 
 // p(τ) = Σ_{k≤n} c_k τ^k (n ≤ 7) restricted to τ ∈ [a, b] ⊂ [−1, 1]: the range of p over
 // it, from the convex hull of the Bernstein coefficients of p(a + (b − a)σ), σ ∈ [0, 1],
@@ -63,15 +69,18 @@ std::pair<double, double> poly_range(const double* c, int n, double a, double b)
       {1, 6, 15, 20, 15, 6, 1, 0}, {1, 7, 21, 35, 35, 21, 7, 1}};
   const double w = b - a;
   double q[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  double scale = 0.0;
-  for (int k = 0; k <= n; ++k) scale += std::ldexp(std::fabs(c[k]), k);
-  for (int j = 0; j <= n; ++j) {
+  double scale = 0.0, two = 1.0;
+  for (int k = 0; k <= n; ++k, two *= 2) scale += two * std::fabs(c[k]);
+  // w^j by repeated products (at most 7 roundings, within the pad below; pow is most of the
+  // check's time otherwise).
+  double wpow = 1.0;
+  for (int j = 0; j <= n; ++j, wpow *= w) {
     double sum = 0.0, apow = 1.0;
     for (int k = j; k <= n; ++k) {
       sum += kBinomial[k][j] * c[k] * apow;
       apow *= a;
     }
-    q[j] = sum * std::pow(w, j);
+    q[j] = sum * wpow;
   }
   double lo = kInf, hi = -kInf;
   for (int i = 0; i <= n; ++i) {
@@ -92,6 +101,17 @@ double horner(const double* c, int n, double x) {
   for (int k = n - 1; k >= 0; --k) v = v * x + c[k];
   return v;
 }
+
+// The check's work, shared by every phase and thread: one unit is one bound of a path or of a
+// pair on a time interval. Spending past the limit stops every loop; the check then fails
+// (whether it does depends only on the fleet, not on the threads: a loop stops only once the
+// total is already over the limit).
+struct Budget {
+  std::size_t limit = 0;
+  std::atomic<std::size_t> used{0};
+  bool spend(std::size_t n) { return used.fetch_add(n, std::memory_order_relaxed) + n <= limit; }
+  bool exhausted() const { return used.load(std::memory_order_relaxed) > limit; }
+};
 
 // What the check needs to know about one path once.
 struct PathInfo {
@@ -164,6 +184,7 @@ struct Bound {
   Vec3 p = Vec3::Zero();  // The computed position at the centre.
   Vec3 v = Vec3::Zero();  // ṗ at the centre (used with a finite accel only).
   double rho = 0.0;       // First-order radius, rounding included.
+  double spread = 0.0;    // How far s strays from s(tm) on the interval (what halving shrinks).
   double vmax = 0.0;      // max ṡ.
   double accel = kInf;    // A; infinite where the second order is invalid.
   double extra = 0.0;     // What the second order adds for this path: rounding, steps.
@@ -205,6 +226,7 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
   }
   smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
   const double spread = std::max(sm - smin, smax - sm);
+  b.spread = spread;
   b.rho = spread + 2 * info.eps + 2 * info.round;
   if (!second_order) return b;
   if (b.vmax == 0.0) {  // ṡ ≡ 0: s and so p hold still on the whole interval.
@@ -315,10 +337,10 @@ struct Best {
 
 // Branch and bound over `items` (each with its lower bound): halves the item of lowest bound
 // until every bound is within `tol` of the best attained value. `floor` is a lower bound for
-// everything outside the items. Returns the best, sets `*lower` and sets `*capped` when the work
-// limit cut the refinement short.
+// everything outside the items. Returns the best and sets `*lower`; stops early when `budget`
+// runs out (the check then fails).
 Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items, Best best,
-                      double floor, double tol, double* lower, bool* capped,
+                      double floor, double tol, double* lower, Budget* budget,
                       std::size_t* evaluated) {
   double frontier = floor;
   std::priority_queue<Item, std::vector<Item>, ByLowerBound> heap(ByLowerBound{}, std::move(items));
@@ -333,11 +355,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       frontier = std::min(frontier, top.lb);  // Cannot be halved further.
       continue;
     }
-    if (count >= kMaxPairIntervals) {
-      *capped = true;
-      frontier = std::min(frontier, top.lb);
-      continue;
-    }
+    if (!budget->spend(2)) break;
     for (int side = 0; side < 2; ++side) {
       const double t0 = side == 0 ? top.t0 : mid, t1 = side == 0 ? mid : top.t1;
       const PathInfo& ia = info[top.a];
@@ -367,49 +385,55 @@ struct WindowResult {
   std::size_t swept = 0;
 };
 
+// Sorts `paths` along the axis of widest spread of their spheres' centres (by the spheres'
+// low ends): the order both sweeps below walk.
+int sort_along_axis(const std::vector<Bound>& bounds, std::vector<std::uint32_t>* paths) {
+  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+  for (std::uint32_t i : *paths) lo = lo.cwiseMin(bounds[i].p), hi = hi.cwiseMax(bounds[i].p);
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::sort(paths->begin(), paths->end(), [&](std::uint32_t x, std::uint32_t y) {
+    const double lx = bounds[x].p[axis] - bounds[x].rho, ly = bounds[y].p[axis] - bounds[y].rho;
+    return lx != ly ? lx < ly : x < y;
+  });
+  return axis;
+}
+
+// The broad phase of one leaf window over `paths` (their first-order bounds in `*bounds`,
+// indexed by path): every pair whose first-order bound is below `threshold`, with its full
+// bound; the kept ones are those below the separation or the best value less the tolerance.
 WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t1, double threshold,
-                          double separation, double tol, std::vector<Bound>* bounds,
-                          std::vector<std::uint32_t>* order) {
-  const std::size_t n = info.size();
-  bounds->resize(n);
-  for (std::size_t i = 0; i < n; ++i) (*bounds)[i] = bound_path(info[i], t0, t1, false);
-  std::vector<char> full(n, 0);
+                          double separation, double tol, std::vector<std::uint32_t> paths,
+                          std::vector<Bound>* bounds, Budget* budget) {
+  const std::size_t n = paths.size();
+  std::vector<char> full(info.size(), 0);
   const auto complete = [&](std::uint32_t i) {
     if (!full[i]) (*bounds)[i] = bound_path(info[i], t0, t1), full[i] = 1;
   };
-  // Sweep along the axis of widest spread.
-  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
-  for (const Bound& b : *bounds) lo = lo.cwiseMin(b.p), hi = hi.cwiseMax(b.p);
-  int axis = 0;
-  (hi - lo).maxCoeff(&axis);
-  order->resize(n);
-  std::iota(order->begin(), order->end(), 0u);
+  const int axis = sort_along_axis(*bounds, &paths);
   const auto low = [&](std::uint32_t i) { return (*bounds)[i].p[axis] - (*bounds)[i].rho; };
-  std::sort(order->begin(), order->end(), [&](std::uint32_t x, std::uint32_t y) {
-    const double lx = low(x), ly = low(y);
-    return lx != ly ? lx < ly : x < y;
-  });
   WindowResult r;
-  std::vector<std::pair<Item, double>> swept;  // With the attained value.
+  std::vector<Item> swept;
   const double h = t1 - t0, tm = 0.5 * (t0 + t1);
   for (std::size_t x = 0; x < n; ++x) {
-    const std::uint32_t i = (*order)[x];
-    const Bound& bi = (*bounds)[i];
-    const double reach = bi.p[axis] + bi.rho + threshold;
+    const std::uint32_t i = paths[x];
+    const double reach = (*bounds)[i].p[axis] + (*bounds)[i].rho + threshold;
     for (std::size_t y = x + 1; y < n; ++y) {
-      const std::uint32_t j = (*order)[y];
-      const Bound& bj = (*bounds)[j];
+      const std::uint32_t j = paths[y];
       if (low(j) >= reach) break;
-      if ((bi.p - bj.p).norm() - bi.rho - bj.rho >= threshold) continue;
+      if (((*bounds)[i].p - (*bounds)[j].p).norm() - (*bounds)[i].rho - (*bounds)[j].rho >=
+          threshold)
+        continue;
+      if (!budget->spend(1)) return r;
       const std::uint32_t a = std::min(i, j), b = std::max(i, j);
-      complete(i), complete(j);
-      const PairBound pb = a == i ? bound_pair(bi, bj, h) : bound_pair(bj, bi, h);
+      complete(a), complete(b);
+      const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
-      swept.push_back({Item{pb.lb, t0, t1, a, b}, pb.value});
+      swept.push_back(Item{pb.lb, t0, t1, a, b});
     }
   }
   r.swept = swept.size();
-  for (const auto& [item, value] : swept) {
+  for (const Item& item : swept) {
     if (item.lb < separation || item.lb < r.best.value - tol)
       r.kept.push_back(item);
     else
@@ -420,16 +444,126 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
   return r;
 }
 
+// A window of the broad phase still to be looked at, with the paths that may come within the
+// threshold of another one in it.
+struct Window {
+  double t0 = 0.0, t1 = 0.0;
+  std::vector<std::uint32_t> paths;
+};
+
+// The paths of `paths` whose sphere comes within `threshold` of another's (first-order bounds in
+// `bounds`), a superset: a path whose scan along the axis meets more than kTouchScan spheres
+// before it is settled is kept, and so are the paths within its reach.
+std::vector<std::uint32_t> touching(const std::vector<Bound>& bounds,
+                                    std::vector<std::uint32_t> paths, double threshold) {
+  const int axis = sort_along_axis(bounds, &paths);
+  const std::size_t n = paths.size();
+  std::vector<double> lows(n);
+  for (std::size_t x = 0; x < n; ++x) lows[x] = bounds[paths[x]].p[axis] - bounds[paths[x]].rho;
+  std::vector<char> keep(n, 0);
+  std::size_t keep_to = 0;  // Every index below it is kept.
+  for (std::size_t x = 0; x < n; ++x) {
+    if (x < keep_to) keep[x] = 1;
+    const Bound& bi = bounds[paths[x]];
+    const double reach = bi.p[axis] + bi.rho + threshold;
+    std::size_t scanned = 0;
+    for (std::size_t y = x + 1; y < n && lows[y] < reach; ++y) {
+      if (scanned++ == kTouchScan) {
+        keep[x] = 1;
+        const auto end =
+            std::lower_bound(lows.begin() + static_cast<std::ptrdiff_t>(y), lows.end(), reach);
+        keep_to = std::max(keep_to, static_cast<std::size_t>(end - lows.begin()));
+        break;
+      }
+      const Bound& bj = bounds[paths[y]];
+      if ((bi.p - bj.p).norm() - bi.rho - bj.rho < threshold) keep[x] = keep[y] = 1;
+    }
+  }
+  std::vector<std::uint32_t> out;
+  for (std::size_t x = 0; x < n; ++x)
+    if (keep[x]) out.push_back(paths[x]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The broad phase: the show is halved, level by level, keeping in each half only the paths
+// whose spheres come within the threshold of another's, until no kept path's distance strays
+// more than kLeafSpread·threshold from the window's centre (or the window cannot be halved);
+// each such leaf is swept for its pairs. The windows follow the motion where paths are close,
+// not the clock: a show of 10^15 s costs what its geometry asks, and empty stretches and
+// lonely paths drop out at the first level that separates them.
+std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double t_begin,
+                                      double t_end, double threshold, double separation, double tol,
+                                      unsigned workers, Budget* budget, CheckWork* work) {
+  std::vector<Window> level(1);
+  level[0].t0 = t_begin, level[0].t1 = t_end;
+  level[0].paths.resize(info.size());
+  std::iota(level[0].paths.begin(), level[0].paths.end(), 0u);
+  std::vector<WindowResult> results;
+  struct Out {
+    bool leaf = false;
+    WindowResult result;
+    std::vector<std::uint32_t> kept;
+  };
+  while (!level.empty() && !budget->exhausted()) {
+    std::vector<Out> outs(level.size());
+    std::size_t evaluations = 0;
+    for (const Window& w : level) evaluations += w.paths.size();
+    work->windows += level.size();
+    work->path_evaluations += evaluations;
+    if (!budget->spend(evaluations)) break;
+    detail::for_each_range(
+        level.size(), std::min<unsigned>(workers, static_cast<unsigned>(level.size())),
+        [&](unsigned, std::size_t lo, std::size_t hi) {
+          std::vector<Bound> bounds(info.size());
+          for (std::size_t k = lo; k < hi && !budget->exhausted(); ++k) {
+            const Window& w = level[k];
+            // Halving stops where the motion is small against the threshold or against what
+            // no halving shrinks (the map's error and the rounding in the first-order radius).
+            bool small = true;
+            for (std::uint32_t i : w.paths) {
+              const Bound& b = bounds[i] = bound_path(info[i], w.t0, w.t1, false);
+              small = small && b.spread <= kLeafSpread * std::max(threshold, b.rho - b.spread);
+            }
+            const double mid = 0.5 * (w.t0 + w.t1);
+            const bool leaf = small || !(mid > w.t0 && mid < w.t1);
+            if (leaf) {
+              outs[k].leaf = true;
+              outs[k].result = sweep_window(info, w.t0, w.t1, threshold, separation, tol, w.paths,
+                                            &bounds, budget);
+            } else {
+              outs[k].kept = touching(bounds, w.paths, threshold);
+            }
+          }
+        });
+    std::vector<Window> next;
+    for (std::size_t k = 0; k < level.size(); ++k) {
+      Out& o = outs[k];
+      if (o.leaf) {
+        results.push_back(std::move(o.result));
+        continue;
+      }
+      if (o.kept.size() < 2) continue;
+      const double mid = 0.5 * (level[k].t0 + level[k].t1);
+      next.push_back(Window{level[k].t0, mid, o.kept});
+      next.push_back(Window{mid, level[k].t1, std::move(o.kept)});
+    }
+    level = std::move(next);
+  }
+  return results;
+}
+
 // The time intervals a pair spends closer than `separation` inside [t0, t1], appended to
 // `*leaves` as [enter, exit] pieces in time order.
 void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint32_t b, double t0,
                    double t1, double separation, double tol,
                    std::vector<std::array<double, 2>>* leaves, std::size_t* evaluated,
-                   bool* capped) {
+                   Budget* budget) {
   std::vector<std::array<double, 2>> stack{{t0, t1}};
   while (!stack.empty()) {
     const auto [lo, hi] = stack.back();
     stack.pop_back();
+    if (!budget->spend(1)) return;
     const Bound ba = bound_path(info[a], lo, hi), bb = bound_path(info[b], lo, hi);
     const PairBound pb = bound_pair(ba, bb, hi - lo);
     ++*evaluated;
@@ -440,9 +574,7 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
     }
     const double closing = std::max(ba.vmax + bb.vmax, 1e-300);
     const double mid = 0.5 * (lo + hi);
-    if (hi - lo <= tol / closing || !(mid > lo && mid < hi) ||
-        leaves->size() >= kMaxLeavesPerPair) {
-      if (leaves->size() >= kMaxLeavesPerPair) *capped = true;
+    if (hi - lo <= tol / closing || !(mid > lo && mid < hi)) {
       if (pb.value < separation || pb.lb < separation - tol) leaves->push_back({lo, hi});
       continue;
     }
@@ -451,19 +583,18 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
   }
 }
 
-// Certified only when nothing cut the refinement short and the bound is within the requested
-// tolerance `tol` of the attained value; otherwise `reason` says why not (the rounding floor
-// `rounding` of the positions above the tolerance, the work limit, or the clock's resolution).
-Approach make_approach(const Fleet& fleet, const Best& best, double lower, bool capped, double tol,
+// Certified only when the bound is within the requested tolerance `tol` of the attained value;
+// otherwise `reason` says why not (the rounding floor `rounding` of the positions above the
+// tolerance, or the clock's resolution).
+Approach make_approach(const Fleet& fleet, const Best& best, double lower, double tol,
                        double rounding) {
   Approach ap;
   ap.lower_bound = lower;
   ap.value = best.value;
   ap.time = best.time;
   ap.a = best.a, ap.b = best.b;
-  ap.certified = !capped && best.value - lower <= tol;
-  if (!ap.certified)
-    ap.reason = capped ? "work limit reached" : rounding > tol ? "rounding" : "clock resolution";
+  ap.certified = best.value - lower <= tol;
+  if (!ap.certified) ap.reason = rounding > tol ? "rounding" : "clock resolution";
   if (std::isfinite(best.value)) {
     ap.positions[0] = fleet.trajectories[best.a]->position_at_time(best.time);
     ap.positions[1] = fleet.trajectories[best.b]->position_at_time(best.time);
@@ -489,7 +620,8 @@ std::pair<double, double> maximize(const F& f, double lo, double hi) {
   return f1 >= f2 ? std::make_pair(x1, f1) : std::make_pair(x2, f2);
 }
 
-// The time in [lo, hi] where `over` turns (bisection; `over(lo) != over(hi)`).
+// The time in [lo, hi] where `over` turns (bisection; `over(lo) != over(hi)`): the last time
+// over or the first, whichever end is, so that the time returned is over.
 template <class F>
 double crossing(const F& over, double lo, double hi) {
   const bool at_lo = over(lo);
@@ -498,7 +630,7 @@ double crossing(const F& over, double lo, double hi) {
     if (!(mid > lo && mid < hi)) break;
     (over(mid) == at_lo ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  return at_lo ? lo : hi;  // The side that is over.
 }
 
 // The quantities of a path's state that have limits, each to be maximized (minima as maxima of
@@ -673,6 +805,33 @@ Values peak_bounds(const PathInfo& info, const std::vector<SegmentCurves>& curve
   return ub;
 }
 
+// The certified end of the stretch within `limit` that starts at `lo` (toward `hi`, or that ends
+// at `hi` toward `lo` when `backward`): halving, nearest end first, clears every interval whose
+// bound of quantity q is within the limit, until the first one that is not is narrower than
+// `width`; returns that interval's near end (`hi`, or `lo` backward, when every interval
+// clears). Stops, returning the near end of the interval it is at, after `max_count` bounds.
+template <class B>
+double clear_from(const B& bound_of, double lo, double hi, double limit, double width,
+                  bool backward, std::size_t max_count, std::size_t* count) {
+  std::vector<std::array<double, 2>> stack{{lo, hi}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    ++*count;
+    if (bound_of(a, b) <= limit) continue;
+    const double mid = 0.5 * (a + b);
+    if (b - a <= width || !(mid > a && mid < b) || *count >= max_count) return backward ? b : a;
+    if (backward) {
+      stack.push_back({a, mid});
+      stack.push_back({mid, b});
+    } else {
+      stack.push_back({mid, b});
+      stack.push_back({a, mid});
+    }
+  }
+  return backward ? lo : hi;
+}
+
 PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
   const Trajectory& tr = *info.tr;
   Trajectory::Cursor cursor;  // The samples come in time order: O(1) lookups.
@@ -698,10 +857,12 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
     return v;
   };
   const auto value = [&](double t, int q) { return values(t)[static_cast<std::size_t>(q)]; };
-  // Sample times: every timeline piece at least 8 times and every 0.1 s, both ends of each.
+  // Sample times: every timeline piece 8 to 64 times, every 0.1 s between, both ends of each.
   std::vector<double> times;
   for (const Timeline::Piece& p : tr.timeline().pieces()) {
-    const int steps = std::max(8, static_cast<int>(std::ceil(p.dt / 0.1)));
+    // Capped so that a long piece costs what a short one does: the bounds' refinement below
+    // finds what sparse samples miss.
+    const int steps = static_cast<int>(std::clamp(std::ceil(p.dt / 0.1), 8.0, 64.0));
     for (int k = 0; k < steps; ++k) times.push_back(p.t_start + p.dt * k / steps);
   }
   times.push_back(tr.end_time());
@@ -857,6 +1018,25 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
       viol.first = std::min(viol.first, when[q]);
       viol.last = std::max(viol.last, when[q]);
     }
+    // Certified brackets of the first and last times over the limit: the bounds clear
+    // [start, first_lower) and (last_upper, end]; `first` and `last` are over it (attained).
+    {
+      const auto bound_of = [&](double a, double b) {
+        return peak_bounds(info, curves, safety, a, b)[qi];
+      };
+      const double t_start = times.front(), t_end = times.back();
+      const double width = std::max(kViolationWidth, 4 * kUnit * std::max(1.0, std::fabs(t_end)));
+      std::size_t count = 0;
+      viol.first_lower = viol.first > t_start ? clear_from(bound_of, t_start, viol.first, limit,
+                                                           width, false, kMaxPeakIntervals, &count)
+                                              : t_start;
+      viol.last_upper = viol.last < t_end ? clear_from(bound_of, viol.last, t_end, limit, width,
+                                                       true, kMaxPeakIntervals, &count)
+                                          : t_end;
+      viol.first_lower = std::min(viol.first_lower, viol.first);
+      viol.last_upper = std::max(viol.last_upper, viol.last);
+      r.intervals += count;
+    }
     r.violations.push_back(viol);
   }
   // A path that starts or stops at speed changes its velocity in no time (the clock holds it
@@ -866,10 +1046,11 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
   const double still = 1e-9 * std::max(1.0, tr.length() / std::max(tr.duration(), 1e-300));
   if (start_speed > still)
     r.violations.push_back(Violation{"start_speed", 0.0, start_speed, tr.start_time(),
-                                     tr.start_time(), tr.start_time()});
+                                     tr.start_time(), tr.start_time(), tr.start_time(),
+                                     tr.start_time()});
   if (end_speed > still)
-    r.violations.push_back(
-        Violation{"end_speed", 0.0, end_speed, tr.end_time(), tr.end_time(), tr.end_time()});
+    r.violations.push_back(Violation{"end_speed", 0.0, end_speed, tr.end_time(), tr.end_time(),
+                                     tr.end_time(), tr.end_time(), tr.end_time()});
   return r;
 }
 
@@ -891,7 +1072,16 @@ Result<bool> check_options(const SafetyOptions& s) {
     return bad("min_altitude", "expected a number below max_altitude");
   if (s.geofence && !(s.geofence->min.array() < s.geofence->max.array()).all())
     return bad("geofence", "expected min below max on every axis");
+  if (s.max_work < 1) return bad("max_work", "expected at least 1");
   return true;
+}
+
+// The check's work ran past `budget.limit`.
+Error out_of_work(const Budget& budget) {
+  return Error::at(ErrorCode::kLimitExceeded, Location::option("safety.max_work"),
+                   "the check needs more than " + std::to_string(budget.limit) +
+                       " units of work (one bound of a path or a pair on a time interval "
+                       "each): too many pairs stay close for too long");
 }
 
 }  // namespace
@@ -914,12 +1104,18 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
       [&](unsigned, std::size_t lo, std::size_t hi) {
         for (std::size_t i = lo; i < hi; ++i) info[i] = make_info(*fleet.trajectories[i]);
       });
+  Budget budget;
+  budget.limit = safety.max_work;
   report.paths.resize(n);
   detail::for_each_range(
       n, std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(n, 1))),
       [&](unsigned, std::size_t lo, std::size_t hi) {
-        for (std::size_t i = lo; i < hi; ++i) report.paths[i] = check_path(info[i], safety);
+        for (std::size_t i = lo; i < hi && !budget.exhausted(); ++i) {
+          report.paths[i] = check_path(info[i], safety);
+          budget.spend(report.paths[i].intervals);
+        }
       });
+  if (budget.exhausted()) return out_of_work(budget);
   for (const PathReport& p : report.paths) report.work.peak_intervals += p.intervals;
   // The requested tolerance, and the one the refinement works to: a bound cannot come closer
   // to the attained value than the rounding of the positions it compares (twice each path's
@@ -931,35 +1127,16 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     report.min_separation.lower_bound = report.min_separation.value = kInf;
     return report;
   }
-  // Windows short enough that a path moves little within one (a quarter second), at most
-  // 2^16 of them.
   const double t_begin = fleet.start_time, t_end = fleet.end_time;
-  const double duration = t_end - t_begin;
-  const std::size_t windows =
-      duration > 0 ? static_cast<std::size_t>(std::clamp(std::ceil(duration / 0.25), 1.0, 65536.0))
-                   : 1;
-  const auto window_time = [&](std::size_t w) {
-    return w == windows ? t_end : t_begin + duration * static_cast<double>(w) / windows;
-  };
-  report.work.windows = windows;
-  std::vector<WindowResult> results(windows);
+  std::vector<WindowResult> results;
   double threshold = safety.separation;
   Best best;
   for (;;) {
-    detail::for_each_range(windows, std::min<unsigned>(workers, static_cast<unsigned>(windows)),
-                           [&](unsigned, std::size_t lo, std::size_t hi) {
-                             std::vector<Bound> bounds;
-                             std::vector<std::uint32_t> order;
-                             for (std::size_t w = lo; w < hi; ++w) {
-                               const double a = window_time(w), b = window_time(w + 1);
-                               // A zero-length show is one instant: a window of one point.
-                               results[w] = sweep_window(info, a, duration > 0 ? b : a, threshold,
-                                                         safety.separation, tol, &bounds, &order);
-                             }
-                           });
+    results = broad_phase(info, t_begin, t_end, threshold, safety.separation, tol, workers, &budget,
+                          &report.work);
+    if (budget.exhausted()) return out_of_work(budget);
     best = Best{};
     for (const WindowResult& r : results) best.offer(r.best);
-    report.work.path_evaluations += windows * n;
     if (best.value <= threshold) break;
     if (!std::isfinite(best.value)) {
       if (threshold > 1e30) break;
@@ -982,10 +1159,10 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     }
   }
   double lower = 0.0;
-  bool capped = false;
-  best = branch_and_bound(info, std::move(items), best, floor, tol, &lower, &capped,
+  best = branch_and_bound(info, std::move(items), best, floor, tol, &lower, &budget,
                           &report.work.pair_intervals);
-  report.min_separation = make_approach(fleet, best, lower, capped, requested, 8 * report.rounding);
+  if (budget.exhausted()) return out_of_work(budget);
+  report.min_separation = make_approach(fleet, best, lower, requested, 8 * report.rounding);
   // Pairs within the separation: each pair's kept windows with a bound below it.
   std::vector<Item> close;
   for (const WindowResult& r : results)
@@ -1002,17 +1179,18 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     std::vector<Item> pair_items(close.begin() + static_cast<std::ptrdiff_t>(k),
                                  close.begin() + static_cast<std::ptrdiff_t>(e));
     Best pair_best;
+    if (!budget.spend(pair_items.size())) return out_of_work(budget);
     for (const Item& it : pair_items) {
       const Bound ba = bound_path(info[it.a], it.t0, it.t1),
                   bb = bound_path(info[it.b], it.t0, it.t1);
       pair_best.offer(bound_pair(ba, bb, it.t1 - it.t0).value, 0.5 * (it.t0 + it.t1), it.a, it.b);
     }
     double pair_lower = 0.0;
-    bool pair_capped = false;
     pair_best = branch_and_bound(info, pair_items, pair_best, safety.separation, tol, &pair_lower,
-                                 &pair_capped, &report.work.pair_intervals);
+                                 &budget, &report.work.pair_intervals);
+    if (budget.exhausted()) return out_of_work(budget);
     const Approach closest =
-        make_approach(fleet, pair_best, pair_lower, pair_capped, requested, 8 * report.rounding);
+        make_approach(fleet, pair_best, pair_lower, requested, 8 * report.rounding);
     // A pair is within when it is seen within, or when its bound is and the check could not
     // certify that it stays out (a meeting is never dropped for want of resolution).
     if (pair_best.value < safety.separation ||
@@ -1020,14 +1198,10 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
       PairWithin within;
       within.closest = closest;
       std::vector<std::array<double, 2>> leaves;
-      bool leaves_capped = false;
       for (const Item& it : pair_items)
         inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
-                      &report.work.pair_intervals, &leaves_capped);
-      if (leaves_capped && within.closest.certified) {
-        within.closest.certified = false;
-        within.closest.reason = "work limit reached";
-      }
+                      &report.work.pair_intervals, &budget);
+      if (budget.exhausted()) return out_of_work(budget);
       for (const auto& leaf : leaves) {
         if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])
           within.intervals.back()[1] = std::max(within.intervals.back()[1], leaf[1]);
@@ -1063,7 +1237,7 @@ Approach frame_check(const Fleet& fleet, double fps) {
         best.offer((at[i] - at[j]).norm(), t, static_cast<std::uint32_t>(i),
                    static_cast<std::uint32_t>(j));
   }
-  Approach ap = make_approach(fleet, best, best.value, false, 0.0, 0.0);
+  Approach ap = make_approach(fleet, best, best.value, 0.0, 0.0);
   ap.certified = false;  // Samples only: nothing is known between frames.
   ap.reason = "frame samples";
   return ap;

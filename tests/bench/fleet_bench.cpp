@@ -1,7 +1,10 @@
 // Fleet benchmark: plan + certified check of N drones with 50 timed keys each over a 300 s show,
 // against the plain all-pairs check at 24 fps (what a frame-based tool does, with no guarantee
-// between frames), with the peak memory. One run per size (the machine is shared):
+// between frames), with the peak memory and the check's work counters. One run per size (the
+// machine is shared):
 //   build/tests/bench/fleet_bench 100 1000 5000 [--no-frames]
+// The frame check is left out above 2000 paths (its cost grows as the square: 5000 paths would
+// take about ten minutes).
 // Drones sit on an 8 m grid and wander ±2.5 m around their place while the whole fleet turns
 // on a 50 m circle, so pairs stay near each other for the whole show.
 #include <sys/resource.h>
@@ -60,8 +63,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[a], "--no-frames") == 0) frames = false;
   std::printf(
       "| paths | plan s | check s | plan + check s | min separation (bound, value) | "
-      "pair intervals | 24 fps all-pairs s | 24 fps min | peak MiB |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+      "pair intervals | work | 24 fps all-pairs s | 24 fps min | peak MiB |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--no-frames") == 0) continue;
     const int n = std::atoi(argv[a]);
@@ -80,16 +83,18 @@ int main(int argc, char** argv) {
     if (!report) return 1;
     const double mem = peak_mib();
     double frame_s = 0, frame_min = 0;
-    if (frames) {
+    const bool frames_here = frames && n <= 2000;
+    if (frames_here) {
       t0 = std::chrono::steady_clock::now();
       frame_min = flightpath::frame_check(fleet.value(), 24).value;
       frame_s = seconds_since(t0);
     }
     const auto& m = report.value().min_separation;
-    std::printf("| %d | %.2f | %.2f | %.2f | %.6f, %.6f | %zu | %s | %s | %.0f |\n", n, plan_s,
-                check_s, plan_s + check_s, m.lower_bound, m.value,
-                report.value().work.pair_intervals, frames ? std::to_string(frame_s).c_str() : "-",
-                frames ? std::to_string(frame_min).c_str() : "-", mem);
+    std::printf("| %d | %.2f | %.2f | %.2f | %.6f, %.6f | %zu | %zu | %s | %s | %.0f |\n", n,
+                plan_s, check_s, plan_s + check_s, m.lower_bound, m.value,
+                report.value().work.pair_intervals, report.value().work.total(),
+                frames_here ? std::to_string(frame_s).c_str() : "-",
+                frames_here ? std::to_string(frame_min).c_str() : "-", mem);
     std::fflush(stdout);
   }
   return 0;

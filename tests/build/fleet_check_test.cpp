@@ -192,6 +192,22 @@ TEST(FleetCheck, PeaksMatchHandComputedValues) {
   EXPECT_GE(l.bound_accel, 5.0 - 1e-12);
   EXPECT_LE(l.bound_accel, 5.0 + 4e-6);
   EXPECT_LE(l.bound_speed_up, 2e-6);
+  // The first and last times over a limit come with certified brackets around the exact times.
+  struct Crossing {
+    const Violation& v;
+    bool first;
+    double exact;
+  };
+  for (const Crossing& x :
+       {Crossing{cv["min_altitude"], false, 2.5 / 3}, Crossing{cv["geofence"], true, 5.0},
+        Crossing{lv["speed_horizontal"], true, fleet.trajectories[1]->start_time() + 2.0},
+        Crossing{lv["speed_horizontal"], false, fleet.trajectories[1]->end_time() - 2.0}}) {
+    const double near = x.first ? x.v.first_lower : x.v.last_upper;
+    const double over = x.first ? x.v.first : x.v.last;
+    EXPECT_LE(std::min(near, over), x.exact + 1e-12) << x.v.kind;
+    EXPECT_GE(std::max(near, over), x.exact - 1e-12) << x.v.kind;
+    EXPECT_LE(std::fabs(over - near), 2e-6) << x.v.kind;
+  }
 }
 
 TEST(FleetCheck, PeakBoundsHoldAgainstDenseSamplesOnCurvedPaths) {
@@ -412,6 +428,68 @@ TEST(FleetCheck, AMeetingAtExtremeExtentsIsNeverMissedAndNotCalledCertified) {
   EXPECT_FALSE(r.pairs_within[0].closest.certified);
   EXPECT_TRUE(r.violated());
   EXPECT_LT(r.work.pair_intervals, 100000u);
+}
+
+TEST(FleetCheck, TheCostFollowsTheGeometryNotTheClock) {
+  // Two 10 m paths crossing 1 m apart at T/2, the same motion on clocks of 10 s and of 10^7 s
+  // (the times scaled by 10^6): the broad phase halves where the paths are close, so the work
+  // is the same to within a few intervals; a window of fixed seconds would grow with T.
+  const SafetyOptions safety = loose();
+  std::size_t work[2] = {0, 0};
+  int k = 0;
+  for (double T : {10.0, 1e7}) {
+    const Fleet fleet = build(
+        {timed_line({0, 0, 10}, {10, 0, 10}, 0, T), timed_line({10, 1, 10}, {0, 1, 10}, 0, T)});
+    Result<FleetReport> report = check_fleet(fleet, safety);
+    ASSERT_TRUE(report) << report.error().to_string();
+    const Approach& m = report.value().min_separation;
+    EXPECT_TRUE(m.certified) << T << ": " << m.reason;
+    EXPECT_NEAR(m.value, 1.0, 3e-6) << T;
+    EXPECT_LE(m.lower_bound, 1.0 + 1e-12) << T;
+    EXPECT_NEAR(m.time, T / 2, 1e-3 * T) << T;
+    ASSERT_EQ(report.value().pairs_within.size(), 1u) << T;
+    work[k++] = report.value().work.total();
+  }
+  EXPECT_LT(work[0], 5000u);
+  EXPECT_LE(work[1], work[0] * 3 / 2 + 100) << work[0];
+  // The red team's show of 10^15 s over 2·10^15 m: the clock cannot resolve the meeting and the
+  // positions are rounded by metres, so nothing is certified, but it answers at once.
+  const Fleet huge = build({timed_line({-1e15, 0, 10}, {1e15, 0, 10}, 0, 1e15),
+                            timed_line({1e15, 1, 10}, {-1e15, 1, 10}, 0, 1e15)});
+  Result<FleetReport> report = check_fleet(huge, safety);
+  ASSERT_TRUE(report) << report.error().to_string();
+  EXPECT_LE(report.value().min_separation.lower_bound, 1.0);
+  EXPECT_FALSE(report.value().min_separation.certified);
+  ASSERT_EQ(report.value().pairs_within.size(), 1u);
+  EXPECT_LT(report.value().work.total(), 100000u);
+}
+
+TEST(FleetCheck, ACrowdPastTheWorkLimitIsAnErrorNotAHang) {
+  // 200 parallel paths 1 mm apart: every pair is within the separation for the whole show.
+  std::vector<Document> docs;
+  for (int i = 0; i < 200; ++i)
+    docs.push_back(timed_line({i * 1e-3, 0, 10}, {i * 1e-3, 5, 10}, 0, 10));
+  const Fleet fleet = build(docs);
+  SafetyOptions safety = loose();
+  safety.max_work = 100'000;
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_FALSE(report);
+  EXPECT_EQ(report.error().code, ErrorCode::kLimitExceeded);
+  EXPECT_EQ(report.error().location.name, "safety.max_work");
+  EXPECT_NE(report.error().message.find("more than 100000 units of work"), std::string::npos)
+      << report.error().message;
+  // Past the limit the answer is the same on any thread count.
+  Result<FleetReport> one = check_fleet(fleet, safety, 1);
+  ASSERT_FALSE(one);
+  EXPECT_EQ(one.error().message, report.error().message);
+  // Within a limit the same fleet is checked in full (every pair within, 1 mm the minimum).
+  std::vector<Document> few(docs.begin(), docs.begin() + 20);
+  safety.max_work = SafetyOptions::kDefaultMaxWork;
+  Result<FleetReport> small = check_fleet(build(few), safety);
+  ASSERT_TRUE(small) << small.error().to_string();
+  EXPECT_EQ(small.value().pairs_within.size(), 190u);
+  EXPECT_NEAR(small.value().min_separation.value, 1e-3, 3e-6);
+  EXPECT_LE(small.value().min_separation.lower_bound, 1e-3 + 1e-12);
 }
 
 TEST(FleetCheck, OptionsOutOfRangeAreErrorsAtTheirName) {

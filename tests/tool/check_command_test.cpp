@@ -3,6 +3,7 @@
 // line each at a pointer into the fleet, and plan writes one entry per path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -89,6 +90,85 @@ TEST(CheckCommand, TheFrameChecksCostIsBoundedLikeEveryOther) {
   EXPECT_EQ(r.err.rfind("flightpath: error: --frame-check: the frame check would cost ", 0), 0u)
       << r.err;
   EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
+  // The red team's shows: two paths crossing over 10^15 s (and over 10^6 s, and 2·10^15 m in
+  // 1000 s) ran for minutes; the broad phase now halves where the pair is close, so each is
+  // answered at once (the pair is within 3 m: exit 5).
+  for (
+      const char* show :
+      {R"({"fleet":{"paths":[{"id":"a","keyframes":[{"position":[-1e15,0,10],"time":0},{"position":[1e15,0,10],"time":1e15}]},{"id":"b","keyframes":[{"position":[1e15,1,10],"time":0},{"position":[-1e15,1,10],"time":1e15}]}]}})",
+       R"({"fleet":{"paths":[{"id":"a","keyframes":[{"position":[0,0,10],"time":0},{"position":[10,0,10],"time":1e6}]},{"id":"b","keyframes":[{"position":[10,1,10],"time":0},{"position":[0,1,10],"time":1e6}]}]}})",
+       R"({"fleet":{"paths":[{"id":"a","keyframes":[{"position":[-1e15,0,10],"time":0},{"position":[1e15,0,10],"time":1000}]},{"id":"b","keyframes":[{"position":[1e15,1,10],"time":0},{"position":[-1e15,1,10],"time":1000}]}]}})"}) {
+    const test::CliRun r = test::run({"check", "-", "--format", "json"}, show);
+    ASSERT_EQ(r.code, 5) << r.err;
+    const json report = json::parse(r.out);
+    ASSERT_EQ(report["pairs_within"].size(), 1u);
+    EXPECT_LT(report["work"]["pair_intervals"].get<double>() +
+                  report["work"]["peak_intervals"].get<double>(),
+              1e5);
+  }
+  // A crowd past the work limit: one error line naming the key and the flag that raise it.
+  std::string crowd = R"({"fleet":{"paths":[)";
+  for (int i = 0; i < 100; ++i)
+    crowd += std::string(i ? "," : "") + R"({"id":"d)" + std::to_string(i) +
+             R"(","keyframes":[{"position":[)" + std::to_string(i * 1e-3) +
+             R"(,0,10],"time":0},{"position":[)" + std::to_string(i * 1e-3) +
+             R"(,5,10],"time":10}]})";
+  crowd += "]}}";
+  const test::CliRun r = test::run({"check", "-", "--max-work", "20000"}, crowd);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/safety/max_work: the check needs more than "
+                        "20000 units of work",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_NE(r.err.find("(raise the limit with --max-work or safety.max_work)"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CheckCommand, CheckOverridesEveryPathsStrategyAsPlanDoes) {
+  // Two paths on the same keys 5 m apart, each with its own strategy: their shapes differ, so
+  // they are not 5 m apart all along; with --strategy both are built alike, translated copies
+  // exactly 5 m apart, the same as the document that sets the strategy itself.
+  const std::string keys =
+      R"("keyframes":[{"position":[0,Y,10],"time":0},{"position":[10,Y+5,10],"time":5},{"position":[20,Y,10],"time":7},{"position":[30,Y+9,10],"time":10}])";
+  const auto path = [&](const std::string& id, int y, const std::string& strategy) {
+    std::string k = keys;
+    for (std::size_t at; (at = k.find("Y+5")) != std::string::npos;)
+      k.replace(at, 3, std::to_string(y + 5));
+    for (std::size_t at; (at = k.find("Y+9")) != std::string::npos;)
+      k.replace(at, 3, std::to_string(y + 9));
+    for (std::size_t at; (at = k.find('Y')) != std::string::npos;)
+      k.replace(at, 1, std::to_string(y));
+    return R"({"id":")" + id + R"(","tangents":{"strategy":")" + strategy + R"("},)" + k + "}";
+  };
+  const std::string mixed = R"({"fleet":{"paths":[)" + path("a", 0, "catmull-rom") + "," +
+                            path("b", 5, "natural") + "]}}";
+  const std::string natural =
+      R"({"fleet":{"paths":[)" + path("a", 0, "natural") + "," + path("b", 5, "natural") + "]}}";
+  const auto min_of = [](const test::CliRun& r) {
+    EXPECT_TRUE(r.code == 0 || r.code == 5) << r.err;
+    return json::parse(r.out)["min_separation"]["value"].get<double>();
+  };
+  const double as_written = min_of(test::run({"check", "-", "--format", "json"}, mixed));
+  const double overridden =
+      min_of(test::run({"check", "-", "--format", "json", "--strategy", "natural"}, mixed));
+  const double in_document = min_of(test::run({"check", "-", "--format", "json"}, natural));
+  EXPECT_LT(as_written, 5.0 - 1e-3);
+  EXPECT_NEAR(overridden, 5.0, 3e-6);
+  EXPECT_EQ(overridden, in_document);
+  // A segments document has no tangents to choose: refused, as plan refuses it.
+  const test::CliRun seg = test::run(
+      {"check", "-", "--strategy", "natural"},
+      R"({"fleet":{"paths":[{"id":"a","segments":[[[0,0,0],[1,0,0]]],"timing":{"speed":1}}]}})");
+  EXPECT_EQ(seg.code, 3) << seg.err;
+  EXPECT_NE(seg.err.find("--strategy: tangent strategies apply to keyframes documents only"),
+            std::string::npos)
+      << seg.err;
 }
 
 TEST(CheckCommand, PlanWritesEveryPathOfAFleet) {

@@ -11,13 +11,16 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
 #include "cli.hpp"
 #include "flightpath/build/fleet.hpp"
 #include "flightpath/build/fleet_check.hpp"
 #include "flightpath/build/limits.hpp"
+#include "flightpath/build/tangents.hpp"
 #include "flightpath/io/fleet_document.hpp"
 #include "flightpath/io/fleet_writers.hpp"
 #include "flightpath/io/writers.hpp"
@@ -150,7 +153,9 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
       const Violation& v = p.violations[k];
       os << (k ? "," : "") << "{\"kind\":\"" << v.kind << "\",\"limit\":" << num(v.limit)
          << ",\"value\":" << num(v.value) << ",\"time\":" << num(v.time)
-         << ",\"first\":" << num(v.first) << ",\"last\":" << num(v.last) << "}";
+         << ",\"first\":" << num(v.first) << ",\"last\":" << num(v.last)
+         << ",\"first_lower\":" << num(v.first_lower) << ",\"last_upper\":" << num(v.last_upper)
+         << "}";
     }
     os << "]}";
   }
@@ -323,6 +328,14 @@ CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
             return {};
           },
           "FPS"));
+  std::vector<std::string> names;
+  for (TangentStrategy s : all_strategies()) names.emplace_back(strategy_name(s));
+  // The same override as plan's, so that check certifies the paths plan writes.
+  cmd->add_option("--strategy", c->strategy, "override every path's tangent strategy")
+      ->check(CLI::IsMember(names));
+  cmd->add_option("--max-work", c->max_work,
+                  "largest work accepted, in bounds computed (overrides safety.max_work)")
+      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
   cmd->footer(
       "Exit codes: 0 every limit holds, 5 a limit is violated (the report is written).\n"
       "Example: flightpath check examples/show/show.json --format json");
@@ -335,13 +348,26 @@ int run_check(const CheckCommand& c, const CommandIo& io, std::ostream& err) {
   if (!looks_like_fleet(text.value()))
     return fail(err, Error{ErrorCode::kInvalidInput, "/",
                            "expected a fleet document {\"fleet\": {\"paths\": [...]}}"});
-  Result<Loaded> loaded = load_fleet(text.value(), io.source);
+  const auto strategy = [&](Document* doc) -> Result<bool> {
+    if (c.strategy.empty()) return true;
+    if (doc->kind != DocumentKind::kKeyframes)
+      return Error{ErrorCode::kInvalidInput, "--strategy",
+                   "tangent strategies apply to keyframes documents only"};
+    doc->tangents.strategy = *parse_strategy(c.strategy);
+    return true;
+  };
+  Result<Loaded> loaded = load_fleet(text.value(), io.source, strategy);
   if (!loaded) return fail(err, loaded.error());
   const Fleet& fleet = loaded.value().fleet;
-  const SafetyOptions& safety = loaded.value().doc.safety;
+  SafetyOptions safety = loaded.value().doc.safety;
+  if (c.max_work) safety.max_work = static_cast<std::size_t>(*c.max_work);
   Result<FleetReport> report = check_fleet(fleet, safety);
-  if (!report)
-    return fail(err, locate_fleet_error(report.error(), loaded.value().doc, fleet.ids.size()));
+  if (!report) {
+    Error e = locate_fleet_error(report.error(), loaded.value().doc, fleet.ids.size());
+    if (e.code == ErrorCode::kLimitExceeded)
+      e.message += " (raise the limit with --max-work or safety.max_work)";
+    return fail(err, e);
+  }
   std::optional<Approach> frames;
   if (c.frame_check_fps > 0 && fleet.ids.size() >= 2) {
     // Bounded as every other cost is: a frame evaluates each path (about 50 pair distances'

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "flightpath/build/document_spec.hpp"
@@ -28,6 +29,8 @@ struct CheckCommand {
   std::string input, output;
   std::string format = "table";
   double frame_check_fps = 0.0;  ///< > 0: also the plain all-pairs check at these frames.
+  std::string strategy;  ///< Overrides every path's tangent strategy, as `plan --strategy` does.
+  std::optional<long long> max_work;  ///< Overrides safety.max_work.
 };
 
 /// Adds `check` to `app`, its options stored in `*options`.

@@ -33,6 +33,11 @@ struct SafetyOptions {
     Vec3 min = Vec3::Zero(), max = Vec3::Zero();
   };
   std::optional<Box> geofence;
+  /// The check's work limit, in units of one bound of a path or of a pair on a time interval
+  /// (CheckWork's counters added up; about 0.2 µs each): past it check_fleet() fails with
+  /// kLimitExceeded at Location::option("safety.max_work") rather than run on.
+  std::size_t max_work = kDefaultMaxWork;
+  static constexpr std::size_t kDefaultMaxWork = 100'000'000;
 };
 
 /// The closest approach of a pair (or of the whole fleet): `value` is the distance at `time`
@@ -58,6 +63,10 @@ struct PairWithin {
 };
 
 /// A limit one path exceeds: the peak and when, and the first and last times it is exceeded.
+/// `first` and `last` are times where the value is over the limit (attained); the certified
+/// bounds hold the quantity within the limit before `first_lower` and after `last_upper`, so the
+/// true first time over lies in [first_lower, first] and the last in [last, last_upper] (each
+/// at most 1e-6 s wide unless a bound stays open there, e.g. the accel at a hover key).
 /// `kind` is "speed_horizontal", "speed_up", "speed_down", "accel", "min_altitude",
 /// "max_altitude", "geofence" (value: the largest distance outside the box), or "start_speed" /
 /// "end_speed" (the path starts or stops moving at `value` m/s: a step in velocity, limit 0).
@@ -65,6 +74,7 @@ struct Violation {
   std::string kind;
   double limit = 0.0, value = 0.0, time = 0.0;
   double first = 0.0, last = 0.0;
+  double first_lower = 0.0, last_upper = 0.0;
 };
 
 /// One path's peaks on the exact polynomials: the attained values (at times found by dense
@@ -91,11 +101,14 @@ struct PathReport {
 
 /// Counters of the check's work (to compare sizes without timing them).
 struct CheckWork {
-  std::size_t windows = 0;           ///< Broad-phase time windows.
+  std::size_t windows = 0;           ///< Broad-phase time windows, every level of the halving.
   std::size_t candidates = 0;        ///< Pair windows the broad phase could not clear.
   std::size_t pair_intervals = 0;    ///< Pair intervals bounded in the narrow phase.
-  std::size_t path_evaluations = 0;  ///< Per-path bounds on a time interval.
+  std::size_t path_evaluations = 0;  ///< Per-path bounds of the broad phase's windows.
   std::size_t peak_intervals = 0;    ///< Intervals of the per-path peaks' bounds, all paths.
+  std::size_t total() const noexcept {
+    return path_evaluations + candidates + pair_intervals + peak_intervals;
+  }
 };
 
 struct FleetReport {
