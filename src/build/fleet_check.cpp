@@ -47,7 +47,7 @@ constexpr double kRoundingUnits = 64.0;
 // The broad phase's leaf windows: halved until no path's distance along its curve strays more
 // than this fraction of the threshold (or of the part of its radius no halving shrinks) from
 // the window's centre.
-constexpr double kLeafSpread = 0.5;
+constexpr double kLeafSpread = 0.25;
 // Paths a sphere is compared with along the sweep axis, at a window that is still to be halved,
 // before the path is kept without looking further (a crowd of large spheres costs n·this).
 constexpr std::size_t kTouchScan = 8;

@@ -95,6 +95,12 @@ int main(int argc, char** argv) {
                 report.value().work.pair_intervals, report.value().work.total(),
                 frames_here ? std::to_string(frame_s).c_str() : "-",
                 frames_here ? std::to_string(frame_min).c_str() : "-", mem);
+    const flightpath::CheckWork& w = report.value().work;
+    std::fprintf(stderr,
+                 "%d paths: %zu windows, %zu path bounds, %zu candidates, %zu pair intervals, "
+                 "%zu peak intervals\n",
+                 n, w.windows, w.path_evaluations, w.candidates, w.pair_intervals,
+                 w.peak_intervals);
     std::fflush(stdout);
   }
   return 0;
