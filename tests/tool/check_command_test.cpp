@@ -201,6 +201,15 @@ TEST(CheckCommand, SplitChecksEveryFileNameFirstAndCleansUpOnFailure) {
             0u)
       << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+  // Ids that would leave the folder, hide the file or put a control character in its name.
+  for (const std::string id : {"../b", "x/b", ".b", "b\\nc", "b\\u007f", "b\\tc"}) {
+    const test::CliRun bad = test::run({"plan", "-", "--split", dir}, fleet(id));
+    EXPECT_EQ(bad.code, 3) << id;
+    EXPECT_EQ(
+        bad.err.rfind("flightpath: error: /fleet/paths/1/id: an id written as a file name", 0), 0u)
+        << bad.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << id;
+  }
   // A second file that cannot be written (a folder has its name): a.csv, written first, is
   // removed again.
   std::filesystem::create_directories(dir + "/b.csv");

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -260,12 +261,15 @@ int write_split(const Fleet& fleet, const std::vector<PlanSampler>& samplers,
   for (std::size_t i = 0; i < fleet.ids.size(); ++i) {
     const std::string& id = fleet.ids[i];
     const std::string where = "/fleet/paths/" + std::to_string(i) + "/id";
-    // The id becomes a file name in the folder: nothing that leaves it or hides the file.
-    if (id.find_first_of("/\\") != std::string::npos || id[0] == '.' ||
-        id.find('\0') != std::string::npos)
+    // The id becomes a file name in the folder: nothing that leaves it or hides the file, and
+    // no control character (a newline in a file name breaks every script that lists them).
+    const bool control = std::any_of(id.begin(), id.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (id.find_first_of("/\\") != std::string::npos || id[0] == '.' || control)
       return fail(err, Error{ErrorCode::kInvalidInput, where,
-                             "an id written as a file name (--split) has no '/', '\\' or "
-                             "leading '.'"});
+                             "an id written as a file name (--split) has no '/', '\\', "
+                             "control character or leading '.'"});
     const std::string name = id + ".csv";
     if (name.size() > static_cast<std::size_t>(name_max) ||
         dir.size() + 1 + name.size() >= static_cast<std::size_t>(PATH_MAX))
