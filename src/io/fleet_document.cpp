@@ -63,7 +63,7 @@ const std::vector<SafetyField>& safety_fields() {
       {"geofence", K::kBox, "The box every path must stay inside (min below max on each axis).",
        nullptr},
       {"max_work", K::kPositive,
-       "The check's work limit: bounds of a path or a pair on a time interval (default 1e8).",
+       "The check's work limit: bounds of a path or a pair on a time interval (default 5e7).",
        [](SafetyOptions& s, double v) {
          s.max_work = v >= 1e18 ? std::size_t{1'000'000'000'000'000'000}
                                 : std::max<std::size_t>(1, static_cast<std::size_t>(v));

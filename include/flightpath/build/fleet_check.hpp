@@ -34,10 +34,11 @@ struct SafetyOptions {
   };
   std::optional<Box> geofence;
   /// The check's work limit, in units of one bound of a path or of a pair on a time interval
-  /// (CheckWork's counters added up; about 0.2 µs each): past it check_fleet() fails with
-  /// kLimitExceeded at Location::option("safety.max_work") rather than run on.
+  /// (CheckWork::total(); about 1 µs each on two cores, a 1000-path show of 300 s needs
+  /// 5.5·10^6): past it check_fleet() fails with kLimitExceeded at
+  /// Location::option("safety.max_work") rather than run on.
   std::size_t max_work = kDefaultMaxWork;
-  static constexpr std::size_t kDefaultMaxWork = 100'000'000;
+  static constexpr std::size_t kDefaultMaxWork = 50'000'000;
 };
 
 /// The closest approach of a pair (or of the whole fleet): `value` is the distance at `time`
@@ -49,7 +50,7 @@ struct Approach {
   std::array<Vec3, 2> positions{Vec3::Zero(), Vec3::Zero()};
   bool certified = true;
   /// Why not certified: "rounding" (the positions at the fleet's coordinates are rounded by
-  /// more than the tolerance: FleetReport::rounding), "work limit reached", or "clock
+  /// more than the tolerance: FleetReport::rounding) or "clock
   /// resolution" (time intervals could not be halved further). Empty when certified.
   std::string reason;
 };
