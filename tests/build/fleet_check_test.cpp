@@ -336,6 +336,55 @@ TEST(FleetCheck, CertifiedBoundHoldsAgainstBruteForceOnRandomFleets) {
   }
 }
 
+TEST(FleetCheck, ACrowdedFleetLosesNoPairInTheHalvingBroadPhase) {
+  // 24 paths in a 12 m box: at the coarse levels every sphere meets more than 8 others, so the
+  // broad phase keeps paths without looking further; no pair that comes within 3 m (by 2·10^4
+  // samples) may be missing, and the minimum must hold against the samples.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-6, 6);
+  std::vector<Document> docs;
+  for (int i = 0; i < 24; ++i) {
+    Document doc;
+    for (int k = 0; k < 3; ++k) {
+      Keyframe key;
+      key.position = Vec3(coord(rng), coord(rng), coord(rng) + 10);
+      key.time = 2.0 * k;
+      doc.keyframes.push_back(key);
+    }
+    docs.push_back(doc);
+  }
+  const Fleet fleet = build(docs);
+  const SafetyOptions safety = loose();
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report) << report.error().to_string();
+  std::map<std::pair<std::size_t, std::size_t>, double> within;
+  for (const PairWithin& p : report.value().pairs_within)
+    within[{p.closest.a, p.closest.b}] = p.closest.lower_bound;
+  double brute_min = std::numeric_limits<double>::infinity();
+  std::size_t close_pairs = 0;
+  for (std::size_t i = 0; i < docs.size(); ++i)
+    for (std::size_t j = i + 1; j < docs.size(); ++j) {
+      double brute = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 20000; ++k) {
+        const double t = 4.0 * k / 20000;
+        brute = std::min(brute, (fleet.trajectories[i]->position_at_time(t) -
+                                 fleet.trajectories[j]->position_at_time(t))
+                                    .norm());
+      }
+      brute_min = std::min(brute_min, brute);
+      const auto at = within.find({i, j});
+      if (brute < safety.separation) {
+        ++close_pairs;
+        ASSERT_NE(at, within.end()) << i << "-" << j << " at " << brute;
+        EXPECT_LE(at->second, brute) << i << "-" << j;
+      }
+    }
+  EXPECT_GT(close_pairs, 10u);  // The premise: a crowd.
+  const Approach& m = report.value().min_separation;
+  EXPECT_LE(m.lower_bound, brute_min);
+  EXPECT_LE(m.value, brute_min + safety.tolerance * safety.separation);
+}
+
 // A straight path from a (at t0) to b (at t1): the key times set the clock.
 Document timed_line(const Vec3& a, const Vec3& b, double t0, double t1) {
   Document doc;

@@ -160,9 +160,11 @@ void write_json(const Fleet& fleet, const SafetyOptions& safety, const FleetRepo
     }
     os << "]}";
   }
-  os << "],\n\"work\":{\"windows\":" << r.work.windows << ",\"candidates\":" << r.work.candidates
-     << ",\"pair_intervals\":" << r.work.pair_intervals
-     << ",\"peak_intervals\":" << r.work.peak_intervals << "}}\n";
+  os << "],\n\"work\":{\"windows\":" << r.work.windows
+     << ",\"path_evaluations\":" << r.work.path_evaluations
+     << ",\"candidates\":" << r.work.candidates << ",\"pair_intervals\":" << r.work.pair_intervals
+     << ",\"peak_intervals\":" << r.work.peak_intervals << ",\"total\":" << r.work.total()
+     << ",\"max_work\":" << safety.max_work << "}}\n";
 }
 
 std::string fixed(double v, int digits = 3) {
