@@ -314,6 +314,7 @@ PairBound bound_pair(const Bound& a, const Bound& b, double h) {
 struct Item {
   double lb = 0.0, t0 = 0.0, t1 = 0.0;
   std::uint32_t a = 0, b = 0;
+  double value = 0.0;  // The distance at the centre.
 };
 struct ByLowerBound {
   bool operator()(const Item& x, const Item& y) const {
@@ -365,7 +366,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       count += 1;
       best.offer(pb.value, 0.5 * (t0 + t1), top.a, top.b);
       if (pb.lb < best.value - tol)
-        heap.push(Item{pb.lb, t0, t1, top.a, top.b});
+        heap.push(Item{pb.lb, t0, t1, top.a, top.b, pb.value});
       else
         frontier = std::min(frontier, pb.lb);
     }
@@ -429,7 +430,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       complete(a), complete(b);
       const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
-      swept.push_back(Item{pb.lb, t0, t1, a, b});
+      swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value});
     }
   }
   r.swept = swept.size();
@@ -1179,12 +1180,7 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     std::vector<Item> pair_items(close.begin() + static_cast<std::ptrdiff_t>(k),
                                  close.begin() + static_cast<std::ptrdiff_t>(e));
     Best pair_best;
-    if (!budget.spend(pair_items.size())) return out_of_work(budget);
-    for (const Item& it : pair_items) {
-      const Bound ba = bound_path(info[it.a], it.t0, it.t1),
-                  bb = bound_path(info[it.b], it.t0, it.t1);
-      pair_best.offer(bound_pair(ba, bb, it.t1 - it.t0).value, 0.5 * (it.t0 + it.t1), it.a, it.b);
-    }
+    for (const Item& it : pair_items) pair_best.offer(it.value, 0.5 * (it.t0 + it.t1), it.a, it.b);
     double pair_lower = 0.0;
     pair_best = branch_and_bound(info, pair_items, pair_best, safety.separation, tol, &pair_lower,
                                  &budget, &report.work.pair_intervals);
