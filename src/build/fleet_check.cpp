@@ -314,7 +314,7 @@ PairBound bound_pair(const Bound& a, const Bound& b, double h) {
 struct Item {
   double lb = 0.0, t0 = 0.0, t1 = 0.0;
   std::uint32_t a = 0, b = 0;
-  double value = 0.0;  // The distance at the centre.
+  double value = 0.0, ub = kInf;  // The distance at the centre, and its upper bound.
 };
 struct ByLowerBound {
   bool operator()(const Item& x, const Item& y) const {
@@ -366,7 +366,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       count += 1;
       best.offer(pb.value, 0.5 * (t0 + t1), top.a, top.b);
       if (pb.lb < best.value - tol)
-        heap.push(Item{pb.lb, t0, t1, top.a, top.b, pb.value});
+        heap.push(Item{pb.lb, t0, t1, top.a, top.b, pb.value, pb.ub});
       else
         frontier = std::min(frontier, pb.lb);
     }
@@ -430,7 +430,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       complete(a), complete(b);
       const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
-      swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value});
+      swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value, pb.ub});
     }
   }
   r.swept = swept.size();
@@ -559,7 +559,14 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
 void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint32_t b, double t0,
                    double t1, double separation, double tol,
                    std::vector<std::array<double, 2>>* leaves, std::size_t* evaluated,
-                   Budget* budget) {
+                   Budget* budget, double lb, double ub) {
+  // The window's own bounds are known (the broad phase computed them): a window wholly inside
+  // or wholly outside needs no other.
+  if (lb >= separation) return;
+  if (ub < separation) {
+    leaves->push_back({t0, t1});
+    return;
+  }
   std::vector<std::array<double, 2>> stack{{t0, t1}};
   while (!stack.empty()) {
     const auto [lo, hi] = stack.back();
@@ -1196,7 +1203,7 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
       std::vector<std::array<double, 2>> leaves;
       for (const Item& it : pair_items)
         inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
-                      &report.work.pair_intervals, &budget);
+                      &report.work.pair_intervals, &budget, it.lb, it.ub);
       if (budget.exhausted()) return out_of_work(budget);
       for (const auto& leaf : leaves) {
         if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])

@@ -520,12 +520,12 @@ TEST(FleetCheck, ACrowdPastTheWorkLimitIsAnErrorNotAHang) {
     docs.push_back(timed_line({i * 1e-3, 0, 10}, {i * 1e-3, 5, 10}, 0, 10));
   const Fleet fleet = build(docs);
   SafetyOptions safety = loose();
-  safety.max_work = 100'000;
+  safety.max_work = 50'000;
   Result<FleetReport> report = check_fleet(fleet, safety);
   ASSERT_FALSE(report);
   EXPECT_EQ(report.error().code, ErrorCode::kLimitExceeded);
   EXPECT_EQ(report.error().location.name, "safety.max_work");
-  EXPECT_NE(report.error().message.find("more than 100000 units of work"), std::string::npos)
+  EXPECT_NE(report.error().message.find("more than 50000 units of work"), std::string::npos)
       << report.error().message;
   // Past the limit the answer is the same on any thread count.
   Result<FleetReport> one = check_fleet(fleet, safety, 1);

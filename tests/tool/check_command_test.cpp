@@ -117,10 +117,10 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
              R"(,0,10],"time":0},{"position":[)" + std::to_string(i * 1e-3) +
              R"(,5,10],"time":10}]})";
   crowd += "]}}";
-  const test::CliRun r = test::run({"check", "-", "--max-work", "20000"}, crowd);
+  const test::CliRun r = test::run({"check", "-", "--max-work", "10000"}, crowd);
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/safety/max_work: the check needs more than "
-                        "20000 units of work",
+                        "10000 units of work",
                         0),
             0u)
       << r.err;
