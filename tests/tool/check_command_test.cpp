@@ -128,6 +128,18 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_TRUE(r.out.empty());
+  // plan's SVG marks the closest approach, so it runs the same check under the same limit.
+  std::string limited = crowd;
+  const std::string paths_key = R"({"paths")";
+  limited.replace(limited.find(paths_key), paths_key.size(),
+                  R"({"safety":{"max_work":10000},"paths")");
+  const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, limited);
+  EXPECT_EQ(svg.code, 3) << svg.err;
+  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 10000 units of work"),
+            std::string::npos)
+      << svg.err;
+  EXPECT_NE(svg.err.find("(raise the limit with safety.max_work)"), std::string::npos) << svg.err;
+  EXPECT_TRUE(svg.out.empty());
 }
 
 TEST(CheckCommand, CheckOverridesEveryPathsStrategyAsPlanDoes) {

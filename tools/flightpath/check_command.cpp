@@ -425,7 +425,12 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
   }
   if (format == "svg" && split_dir.empty()) {
     Result<FleetReport> report = check_fleet(fleet, doc.safety);
-    if (!report) return fail(err, locate_fleet_error(report.error(), doc, fleet.ids.size()));
+    if (!report) {
+      Error e = locate_fleet_error(report.error(), doc, fleet.ids.size());
+      if (e.code == ErrorCode::kLimitExceeded)
+        e.message += " (raise the limit with safety.max_work)";
+      return fail(err, e);
+    }
     const Approach* closest = fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
     Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
       write_fleet_svg(fleet, closest, os);
