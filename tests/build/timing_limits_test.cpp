@@ -260,6 +260,27 @@ TEST(TimingLimits, KeySpeedLimitsHoldAtTheirKeys) {
   EXPECT_EQ(keyed.error().location.to_string(), "key 1 time");
 }
 
+// On a grid whose cells are longer than a ramp (a key's max_speed that does not bind puts the
+// motion on the grid), the end cells accelerate at max_accel and then cruise: the trapezoid's
+// L/V + V/A exactly (each cell once ran at constant acceleration from node to node, 1.25 s
+// slower at each end here).
+TEST(TimingLimits, GridCellsLongerThanARampKeepTheTrapezoid) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(200, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  TimingOptions o;
+  o.max_speed = 5.0;
+  o.max_accel = 2.0;
+  std::vector<KeyTiming> keys(3);
+  keys[1].max_speed = 10.0;
+  for (auto mode : {TimingOptions::Mode::kDefault, TimingOptions::Mode::kFastest}) {
+    o.mode = mode;
+    const Result<Timeline> tl = build_timeline(*map, S, {}, o, keys);
+    ASSERT_TRUE(tl.ok()) << tl.error().message;
+    EXPECT_NEAR(tl.value().duration(), map->length() / 5.0 + 5.0 / 2.0, 1e-9 * 42.5);
+    expect_within_limits(tl.value(), *map, o, 1000);
+  }
+}
+
 TEST(TimingLimits, KeyedTimesAreCheckedAgainstTheLateralLimit) {
   const auto map = tight_turn();
   TimingOptions o;
