@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "detail/numerics.hpp"
+#include "runtime/lanes.hpp"
 #include "runtime/quadrature.hpp"
 
 namespace flightpath {
@@ -56,10 +57,28 @@ size_t ArcLengthMap::interval_index(double s) const noexcept {
   return it == starts_.begin() ? 0 : static_cast<size_t>(it - starts_.begin()) - 1;
 }
 
+namespace {
+
+// t at distance s on interval iv: the one home of the map's polynomial evaluation.
+inline double local_on(const ArcLengthMap::Interval& iv, double s) noexcept {
+  const double x = detail::clamp_value((s - iv.s_start) * iv.inv_half_width - 1.0, -1.0, 1.0);
+  return detail::clamp_value(detail::horner(iv.coefficients, kTerms, x), 0.0, 1.0);
+}
+
+}  // namespace
+
 double ArcLengthMap::local_parameter(size_t j, double s) const noexcept {
-  const Interval& iv = intervals_[j];
-  const double x = std::clamp((s - iv.s_start) * iv.inv_half_width - 1.0, -1.0, 1.0);
-  return std::clamp(detail::horner(iv.coefficients, kTerms, x), 0.0, 1.0);
+  return local_on(intervals_[j], s);
+}
+
+size_t ArcLengthMap::walk_to(double s, size_t from) const noexcept {
+  // Sorted queries move forward an interval or two at a time; anything else searches. Either
+  // way the last interval starting at or before s.
+  size_t j = from < intervals_.size() ? from : 0;
+  if (!(starts_[j] <= s)) return interval_index(s);
+  for (int steps = 0; steps < 4 && j + 1 < starts_.size() && starts_[j + 1] <= s; ++steps) ++j;
+  if (j + 1 < starts_.size() && starts_[j + 1] <= s) return interval_index(s);
+  return j;
 }
 
 double ArcLengthMap::parameter_at(double s) const noexcept {
@@ -72,13 +91,7 @@ double ArcLengthMap::parameter_at(double s) const noexcept {
 double ArcLengthMap::parameter_at(double s, std::size_t* hint) const noexcept {
   if (intervals_.empty() || !(s > 0.0)) return 0.0;
   if (s >= length_) return path_->u_max();
-  std::size_t j = *hint < intervals_.size() ? *hint : 0;
-  if (starts_[j] <= s) {
-    for (int steps = 0; steps < 4 && j + 1 < starts_.size() && starts_[j + 1] <= s; ++steps) ++j;
-    if (j + 1 < starts_.size() && starts_[j + 1] <= s) j = interval_index(s);
-  } else {
-    j = interval_index(s);
-  }
+  const size_t j = walk_to(s, *hint);
   *hint = j;
   return intervals_[j].segment + local_parameter(j, s);
 }
@@ -126,32 +139,41 @@ double ArcLengthMap::curvature_at_distance(double s) const noexcept {
 
 void ArcLengthMap::parameters_at(Span<const double> s, Span<double> u) const noexcept {
   const size_t n = std::min(s.size(), u.size());
+  size_t hint = 0;
+  parameters_at(Span<const double>(s.data(), n), &hint, Span<double>(u.data(), n));
+}
+
+void ArcLengthMap::parameters_at(Span<const double> s, std::size_t* hint,
+                                 Span<double> u) const noexcept {
+  const size_t n = s.size();
   if (intervals_.empty()) {
-    for (size_t k = 0; k < n; ++k) u[k] = 0.0;
+    std::fill(u.begin(), u.end(), 0.0);
     return;
   }
-  size_t j = 0;
-  const size_t count = intervals_.size();
-  for (size_t k = 0; k < n; ++k) {
-    const double sk = s[k];
-    if (!(sk > 0.0)) {
-      u[k] = 0.0;
+  const double length = length_, u_max = path_->u_max();
+  // parameter_at's ends: 0 at or before the start (NaN too), u_max at or past the end.
+  const auto special = [&](double sk) { return !(sk > 0.0) || sk >= length; };
+  size_t j = *hint;
+  for (size_t k = 0; k < n;) {
+    if (special(s[k])) {
+      u[k] = s[k] >= length ? u_max : 0.0;
+      ++k;
       continue;
     }
-    if (sk >= length_) {
-      u[k] = path_->u_max();
-      continue;
-    }
-    // Sorted input moves forward an interval or two at a time; anything else searches.
-    if (starts_[j] <= sk) {
-      int steps = 0;
-      while (j + 1 < count && starts_[j + 1] <= sk && steps < 4) ++j, ++steps;
-      if (j + 1 < count && starts_[j + 1] <= sk) j = interval_index(sk);
-    } else {
-      j = interval_index(sk);
-    }
-    u[k] = intervals_[j].segment + local_parameter(j, sk);
+    j = walk_to(s[k], j);
+    // The run of distances inside interval j, computed with the interval in registers.
+    const double lo = starts_[j];
+    const double hi = j + 1 < starts_.size() ? starts_[j + 1] : length;
+    size_t e = k + 1;
+    while (e < n && !special(s[e]) && s[e] >= lo && s[e] < hi) ++e;
+    const Interval iv = intervals_[j];
+    const double segment = iv.segment;
+    const double* sp = s.begin();
+    double* up = u.begin();
+    for (size_t r = k; r < e; ++r) up[r] = segment + local_on(iv, sp[r]);
+    k = e;
   }
+  *hint = j;
 }
 
 void ArcLengthMap::uniform_parameters(Span<double> u) const noexcept {

@@ -24,7 +24,7 @@ Vec3 CubicSegment::derivative_bernstein(double t, int order) const noexcept {
       return position_bernstein(t);
     case 1:
       // de Casteljau on the hodograph 3·(Δ0, Δ1, Δ2): at t = 1 it returns 3·Δ2 exactly.
-      return 3.0 * (v * (v * d0 + t * d1) + t * (v * d1 + t * d2));
+      return hodograph(t);
     case 2:
       return 6.0 * (v * (d1 - d0) + t * (d2 - d1));
     case 3:

@@ -181,50 +181,67 @@ Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,
 namespace {
 
 constexpr int kLanes = 32;  // Samples a run computes at once.
-using Lanes = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kLanes, 1>;
 
 // The frame at m ≤ kLanes samples (s[k], unit t[k]) of one node's interval, into out[k]; general[k]
 // set where the least rotation does not apply (a tangent opposite the node's: a hairpin inside
 // one grid interval, which the grid's refinement prevents). The node's frame turned by δ about
 // its own tangent (local −Z) is cos(δ/2)·q + sin(δ/2)·p, here up to scale from y = tan(δ/4) (see
 // the constructor); then the least rotation from the node's tangent a to t, [1 + a·t, a × t];
-// normalized once at the end: one square root and one division. Written over arrays, so the
-// samples are computed in SIMD lanes; a single query is a run of one, with the same operations
-// in the same order, so the bits are the same either way. `Carry` is deduced: it is private.
+// normalized once at the end: one square root and one division. The samples are independent
+// and the loops branch-free, so the compiler computes them in SIMD lanes (the square root and
+// reciprocal over arrays by Eigen); a single query is a run of one, with the same operations in
+// the same order, so the bits are the same either way. `Carry` is deduced: it is private.
 template <class Carry>
 void carry_run(const Carry& a, int m, const double* s, const Vec3* t, Eigen::Quaterniond* out,
                bool* general) noexcept {
-  Lanes sv(m), tx(m), ty(m), tz(m);
+  double tx[kLanes], ty[kLanes], tz[kLanes], fs[kLanes], dot[kLanes], w[kLanes], qx[kLanes],
+      qy[kLanes], qz[kLanes], norm[kLanes], side[kLanes];
   for (int k = 0; k < m; ++k) {
-    sv[k] = s[k];
     tx[k] = t[k].x();
     ty[k] = t[k].y();
     tz[k] = t[k].z();
   }
   const double ax = a.tangent.x(), ay = a.tangent.y(), az = a.tangent.z();
-  const Lanes dot = ax * tx + ay * ty + az * tz;
-  const Lanes rw = 1.0 + dot;
-  const Lanes rx = ay * tz - az * ty, ry = az * tx - ax * tz, rz = ax * ty - ay * tx;
-  const Lanes f = ((sv - a.s) * a.inv_h).max(0.0).min(1.0);
-  const Lanes g = 1.0 - f;
-  const Lanes y = f * g * g * a.a0 + f * f * ((3.0 - 2.0 * f) * a.y1 + (f - 1.0) * a.a1);
-  const Lanes c = 1.0 - y * y, sn = 2.0 * y;
-  const Lanes b0 = c * a.q[0] + sn * a.p[0], b1 = c * a.q[1] + sn * a.p[1];
-  const Lanes b2 = c * a.q[2] + sn * a.p[2], b3 = c * a.q[3] + sn * a.p[3];
-  const Lanes w = rw * b0 - rx * b1 - ry * b2 - rz * b3;
-  const Lanes qx = rw * b1 + rx * b0 + ry * b3 - rz * b2;
-  const Lanes qy = rw * b2 - rx * b3 + ry * b0 + rz * b1;
-  const Lanes qz = rw * b3 + rx * b2 - ry * b1 + rz * b0;
-  // Unit length, in the node's hemisphere: consecutive nodes share one, so the sign never
-  // jumps.
-  const Lanes norm = (w * w + qx * qx + qy * qy + qz * qz).sqrt().inverse();
-  const Lanes side = w * a.q[0] + qx * a.q[1] + qy * a.q[2] + qz * a.q[3];
-  const Lanes scale = (side < 0.0).select(-norm, norm);
+  const double a0 = a.a0, y1 = a.y1, a1 = a.a1;
+  // f = (s − s_j)/h clamped to [0, 1], over arrays (a clamp inside the loop below would keep it
+  // from vectorizing).
+  Eigen::Map<Eigen::ArrayXd> f_lanes(fs, m);
+  f_lanes = ((Eigen::Map<const Eigen::ArrayXd>(s, m) - a.s) * a.inv_h).max(0.0).min(1.0);
+  const double q0 = a.q[0], q1 = a.q[1], q2 = a.q[2], q3 = a.q[3];
+  const double p0 = a.p[0], p1 = a.p[1], p2 = a.p[2], p3 = a.p[3];
   for (int k = 0; k < m; ++k) {
-    out[k] =
-        Eigen::Quaterniond(scale[k] * w[k], scale[k] * qx[k], scale[k] * qy[k], scale[k] * qz[k]);
-    general[k] = !(a.least && dot[k] > -0.9);
+    const double d = ax * tx[k] + ay * ty[k] + az * tz[k];
+    const double rw = 1.0 + d;
+    const double rx = ay * tz[k] - az * ty[k], ry = az * tx[k] - ax * tz[k],
+                 rz = ax * ty[k] - ay * tx[k];
+    const double f = fs[k];
+    const double g = 1.0 - f;
+    const double y = f * g * g * a0 + f * f * ((3.0 - 2.0 * f) * y1 + (f - 1.0) * a1);
+    const double c = 1.0 - y * y, sn = 2.0 * y;
+    const double b0 = c * q0 + sn * p0, b1 = c * q1 + sn * p1;
+    const double b2 = c * q2 + sn * p2, b3 = c * q3 + sn * p3;
+    const double qw = rw * b0 - rx * b1 - ry * b2 - rz * b3;
+    const double vx = rw * b1 + rx * b0 + ry * b3 - rz * b2;
+    const double vy = rw * b2 - rx * b3 + ry * b0 + rz * b1;
+    const double vz = rw * b3 + rx * b2 - ry * b1 + rz * b0;
+    dot[k] = d;
+    w[k] = qw, qx[k] = vx, qy[k] = vy, qz[k] = vz;
+    norm[k] = qw * qw + vx * vx + vy * vy + vz * vz;
+    // Unit length, in the node's hemisphere: consecutive nodes share one, so the sign never
+    // jumps.
+    side[k] = qw * q0 + vx * q1 + vy * q2 + vz * q3;
   }
+  Eigen::Map<Eigen::ArrayXd> lanes(norm, m);
+  lanes = lanes.sqrt().inverse();
+  for (int k = 0; k < m; ++k) {
+    const double scale = side[k] < 0.0 ? -norm[k] : norm[k];
+    out[k] = Eigen::Quaterniond(scale * w[k], scale * qx[k], scale * qy[k], scale * qz[k]);
+  }
+  if (!a.least) {
+    std::fill(general, general + m, true);
+    return;
+  }
+  for (int k = 0; k < m; ++k) general[k] = !(dot[k] > -0.9);
 }
 
 }  // namespace

@@ -27,23 +27,6 @@ Path::Path(std::vector<BezierCurve> segments, bool closed)
   }
 }
 
-void Path::locate(double u, int* segment, double* t) const noexcept {
-  const int n = segment_count();
-  if (!(u > 0.0)) {  // also catches NaN
-    *segment = 0;
-    *t = 0.0;
-    return;
-  }
-  if (u >= n) {
-    *segment = n - 1;
-    *t = 1.0;
-    return;
-  }
-  const double f = std::floor(u);
-  *segment = static_cast<int>(f);
-  *t = u - f;
-}
-
 Vec3 Path::position(double u) const noexcept {
   int i;
   double t;

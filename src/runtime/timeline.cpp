@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "detail/numerics.hpp"
+#include "runtime/lanes.hpp"
 
 namespace flightpath {
 
@@ -23,6 +25,33 @@ Timeline::Timeline(std::vector<Piece> pieces) : pieces_(std::move(pieces)) {
   length_ = end_distance_.back();
 }
 
+namespace {
+
+using Piece = Timeline::Piece;
+
+// τ on piece p at time t, and the piece's s(τ) and ds/dt: the one home of these expressions, so
+// that distance_at, speed_at, motion_at and distances_at agree bit for bit.
+inline double fraction(const Piece& p, double t) noexcept {
+  return detail::clamp_value((t - p.t_start) / p.dt, 0.0, 1.0);
+}
+
+// s at t (clamped to [start, end]) on its piece p, τ = x: 0 up to the start, L from the end on.
+inline double distance_on(const Piece& p, double t, double x, double start, double end,
+                          double length) noexcept {
+  // Every value computed before choosing, so batches choose by blends (lanes.hpp).
+  const double inside = detail::clamp_value(detail::horner(p.c, 5, x), 0.0, length);
+  const bool past = t >= end, after = t > start;
+  const double s = past ? length : inside;
+  return after ? s : 0.0;
+}
+
+inline double rate(const Piece& p, double x) noexcept {
+  const auto& c = p.c;
+  return detail::max_zero((((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt);
+}
+
+}  // namespace
+
 std::size_t Timeline::piece_index(double t) const noexcept {
   // The last piece starting at or before t.
   const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
@@ -30,26 +59,34 @@ std::size_t Timeline::piece_index(double t) const noexcept {
   return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
 }
 
+std::size_t Timeline::walk_to(double t, std::size_t from) const noexcept {
+  // Sorted times walk forward from the last piece; anything earlier searches. Either way the
+  // last piece starting at or before t (starts strictly increase: dt > 0).
+  std::size_t i = from < pieces_.size() ? from : 0;
+  if (!(pieces_[i].t_start <= t)) return piece_index(t);
+  while (i + 1 < pieces_.size() && pieces_[i + 1].t_start <= t) ++i;
+  return i;
+}
+
 const Timeline::Piece& Timeline::piece_at(double t, double* tau) const noexcept {
   const Piece& p = pieces_[piece_index(t)];
-  *tau = std::clamp((t - p.t_start) / p.dt, 0.0, 1.0);
+  *tau = fraction(p, t);
   return p;
 }
 
 double Timeline::distance_at(double t) const noexcept {
   if (pieces_.empty() || !(t > start_)) return 0.0;  // Also catches NaN.
-  if (t >= end_time()) return length_;
+  t = std::min(t, end_time());
   double x;
   const Piece& p = piece_at(t, &x);
-  return std::clamp(detail::horner(p.c, 5, x), 0.0, length_);
+  return distance_on(p, t, x, start_, end_time(), length_);
 }
 
 double Timeline::speed_at(double t) const noexcept {
   if (pieces_.empty() || std::isnan(t)) return 0.0;
   double x;
   const Piece& p = piece_at(std::clamp(t, start_, end_time()), &x);
-  const auto& c = p.c;
-  return std::max(0.0, (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt);
+  return rate(p, x);
 }
 
 double Timeline::acceleration_at(double t) const noexcept {
@@ -71,23 +108,68 @@ Timeline::Motion Timeline::motion_at(double t, std::size_t* hint) const noexcept
   Motion m;
   if (pieces_.empty() || std::isnan(t)) return m;
   t = std::clamp(t, start_, end_time());
-  std::size_t i = *hint < pieces_.size() ? *hint : 0;
-  if (pieces_[i].t_start <= t) {
-    while (i + 1 < pieces_.size() && pieces_[i + 1].t_start <= t) ++i;
-  } else {
-    i = piece_index(t);
-  }
+  const std::size_t i = walk_to(t, *hint);
   *hint = i;
   const Piece& p = pieces_[i];
-  const double x = std::clamp((t - p.t_start) / p.dt, 0.0, 1.0);
+  const double x = fraction(p, t);
   const auto& c = p.c;
-  // The same expressions as distance_at, speed_at, acceleration_at and jerk_at.
-  m.s = t >= end_time() ? length_ : std::clamp(detail::horner(c, 5, x), 0.0, length_);
-  if (!(t > start_)) m.s = 0.0;
-  m.speed = std::max(0.0, (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt);
+  m.s = distance_on(p, t, x, start_, end_time(), length_);
+  m.speed = rate(p, x);
+  // The same expressions as acceleration_at and jerk_at.
   m.acceleration = ((12 * c[4] * x + 6 * c[3]) * x + 2 * c[2]) / (p.dt * p.dt);
   m.jerk = (24 * c[4] * x + 6 * c[3]) / (p.dt * p.dt * p.dt);
   return m;
+}
+
+void Timeline::distances_at(Span<const double> t, std::size_t* hint, Span<double> s,
+                            Span<double> speed) const noexcept {
+  const std::size_t n = t.size();
+  const bool with_speed = !speed.empty();
+  if (pieces_.empty()) {
+    std::fill(s.begin(), s.end(), 0.0);
+    std::fill(speed.begin(), speed.end(), 0.0);
+    return;
+  }
+  const double start = start_, end = end_time(), length = length_;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::size_t i = *hint;
+  for (std::size_t k = 0; k < n;) {
+    if (std::isnan(t[k])) {  // As motion_at: no motion, the hint kept.
+      s[k] = 0.0;
+      if (with_speed) speed[k] = 0.0;
+      ++k;
+      continue;
+    }
+    i = walk_to(std::clamp(t[k], start, end), i);
+    // The run of times inside piece i (NaN ends it), computed with the piece in registers.
+    const double lo = pieces_[i].t_start;
+    const double hi = i + 1 < pieces_.size() ? pieces_[i + 1].t_start : kInf;
+    std::size_t e = k + 1;
+    while (e < n) {
+      const double c = std::clamp(t[e], start, end);
+      if (!(c >= lo && c < hi)) break;
+      ++e;
+    }
+    const Piece p = pieces_[i];
+    const double* tr = t.begin();
+    double* sr = s.begin();
+    if (with_speed) {
+      double* vr = speed.begin();
+      for (std::size_t r = k; r < e; ++r) {
+        const double tc = detail::clamp_value(tr[r], start, end);
+        const double x = fraction(p, tc);
+        sr[r] = distance_on(p, tc, x, start, end, length);
+        vr[r] = rate(p, x);
+      }
+    } else {
+      for (std::size_t r = k; r < e; ++r) {
+        const double tc = detail::clamp_value(tr[r], start, end);
+        sr[r] = distance_on(p, tc, fraction(p, tc), start, end, length);
+      }
+    }
+    k = e;
+  }
+  *hint = i;
 }
 
 double Timeline::time_at_distance(double s) const noexcept {

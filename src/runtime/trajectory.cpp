@@ -10,39 +10,69 @@ namespace flightpath {
 namespace {
 
 constexpr int kBlock = 64;  // Samples a batch stage computes at once.
-using Lanes = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
+using Lanes = Eigen::Map<Eigen::ArrayXd>;
 
-// The unit tangents the frame is turned to at m ≤ kBlock points (segment[k], local[k]): the
-// path's tangent_on(), but from one reciprocal instead of three divisions where the speed does
-// not vanish on a cubic segment (the same direction to an ulp), the square roots and
-// reciprocals computed over arrays (SIMD lanes); everywhere else tangent_on() itself, with its
-// limits. Every orientation a Trajectory answers takes its tangent here, a single query as a
-// run of one, so single queries and batches agree bit for bit.
-void frame_tangents(const Path& path, int m, const int* segment, const double* local,
-                    Vec3* out) noexcept {
-  Lanes dx(m), dy(m), dz(m);
-  for (int k = 0; k < m; ++k) {
-    const Vec3 d = path.is_cubic(segment[k])
-                       ? path.cubic(segment[k]).derivative_bernstein(local[k], 1)
-                       : Vec3::Zero();
-    dx[k] = d.x(), dy[k] = d.y(), dz[k] = d.z();
-  }
-  const Lanes norm = (dx * dx + dy * dy + dz * dz).sqrt();
-  const Lanes inv = norm.inverse();
-  for (int k = 0; k < m; ++k) {
+// Positions and the frame's unit tangents at m ≤ kBlock located points (segment[k], local[k]),
+// into x[k] and, unless `tangent` is null, tangent[k]. The position is the path's position_on();
+// the tangent its tangent_on(), but from one reciprocal instead of three divisions where the
+// speed does not vanish on a cubic segment (the same direction to an ulp). Points running on
+// one cubic segment are computed together with its coefficients hoisted, the square roots and
+// reciprocals over arrays (SIMD lanes); everywhere else position_on() and tangent_on() with
+// their limits. Every position and orientation a Trajectory answers is computed here, a single
+// query as a run of one, so single queries and batches agree bit for bit.
+void located_points(const Path& path, int m, const int* segment, const double* local, Vec3* x,
+                    Vec3* tangent) noexcept {
+  double px[kBlock], py[kBlock], pz[kBlock], dx[kBlock], dy[kBlock], dz[kBlock], norm[kBlock],
+      inv[kBlock];
+  for (int k = 0; k < m;) {
     const int i = segment[k];
-    if (path.is_cubic(i) && !path.cubic(i).norm_vanishes(norm[k], 1) &&
-        norm[k] < std::numeric_limits<double>::infinity())
-      out[k] = Vec3(dx[k] * inv[k], dy[k] * inv[k], dz[k] * inv[k]);
-    else
-      out[k] = path.tangent_on(i, local[k]);
+    int e = k + 1;
+    while (e < m && segment[e] == i) ++e;
+    if (!path.is_cubic(i)) {
+      for (int r = k; r < e; ++r) {
+        x[r] = path.position_on(i, local[r]);
+        if (tangent) tangent[r] = path.tangent_on(i, local[r]);
+      }
+      k = e;
+      continue;
+    }
+    const CubicSegment& c = path.cubic(i);
+    const Vec3 a = c.a(), b = c.b(), cc = c.c();
+    const auto& p = c.control_points();
+    for (int r = k; r < e; ++r) {
+      const double t = local[r];
+      px[r] = detail::cubic_horner(a.x(), b.x(), cc.x(), p[0].x(), t);
+      py[r] = detail::cubic_horner(a.y(), b.y(), cc.y(), p[0].y(), t);
+      pz[r] = detail::cubic_horner(a.z(), b.z(), cc.z(), p[0].z(), t);
+    }
+    for (int r = k; r < e; ++r) x[r] = Vec3(px[r], py[r], pz[r]);
+    for (int r = k; r < e; ++r)  // CubicSegment::position(): the end point itself at t = 1.
+      if (local[r] >= 1.0) x[r] = p[3];
+    if (tangent) {
+      const Vec3 d0 = p[1] - p[0], d1 = p[2] - p[1], d2 = p[3] - p[2];
+      for (int r = k; r < e; ++r) {
+        const double t = local[r];
+        dx[r] = detail::cubic_hodograph(d0.x(), d1.x(), d2.x(), t);
+        dy[r] = detail::cubic_hodograph(d0.y(), d1.y(), d2.y(), t);
+        dz[r] = detail::cubic_hodograph(d0.z(), d1.z(), d2.z(), t);
+      }
+      const int w = e - k;
+      Lanes vx(dx + k, w), vy(dy + k, w), vz(dz + k, w), vn(norm + k, w), vi(inv + k, w);
+      vn = (vx * vx + vy * vy + vz * vz).sqrt();
+      vi = vn.inverse();
+      for (int r = k; r < e; ++r) {
+        px[r] = dx[r] * inv[r];
+        py[r] = dy[r] * inv[r];
+        pz[r] = dz[r] * inv[r];
+      }
+      for (int r = k; r < e; ++r) tangent[r] = Vec3(px[r], py[r], pz[r]);
+      // Where the speed vanishes or overflows, tangent_on() and its limits.
+      for (int r = k; r < e; ++r)
+        if (c.norm_vanishes(norm[r], 1) || !(norm[r] < std::numeric_limits<double>::infinity()))
+          tangent[r] = path.tangent_on(i, local[r]);
+    }
+    k = e;
   }
-}
-
-Vec3 frame_tangent(const Path& path, int segment, double t) noexcept {
-  Vec3 out;
-  frame_tangents(path, 1, &segment, &t, &out);
-  return out;
 }
 
 }  // namespace
@@ -84,9 +114,10 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
   int segment;
   double t;
   path.locate(u, &segment, &t);
+  Vec3 frame_tangent;
+  located_points(path, 1, &segment, &t, &out->position, &frame_tangent);
   out->u = u;
   out->s = s;
-  out->position = path.position_on(segment, t);
   out->tangent = path.tangent_on(segment, t);
   out->curvature = path.is_cubic(segment) ? path.cubic(segment).curvature(t)
                                           : path.segment(segment).curvature(t);
@@ -101,8 +132,7 @@ void Trajectory::fill_at(double u, double s, double time, bool with_time, Cursor
   } else {
     out->time = out->speed = out->acceleration = out->jerk = out->lateral_accel = 0.0;
   }
-  out->orientation =
-      frames_.orientation(s, out->position, frame_tangent(path, segment, t), &cursor->node);
+  out->orientation = frames_.orientation(s, out->position, frame_tangent, &cursor->node);
   if (keys_.size() >= 2) {
     std::size_t k = std::min(cursor->key, keys_.size() - 2);
     // Sorted queries walk forward a key or two; anything else searches.
@@ -142,43 +172,45 @@ void Trajectory::pose_at_time(double t, Cursor* cursor, Vec3* position,
 void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<Vec3> positions,
                                 Span<Eigen::Quaterniond> orientations,
                                 Span<double> speeds) const noexcept {
-  // Stage by stage over blocks of samples: each stage's samples are independent, so the
-  // processor overlaps them, where one sample at a time waits on its own chain of divisions
-  // and square roots (timeline → map → path → frame). Every stage calls the same functions as
-  // a single query, so the bits are the same.
+  // Stage by stage over blocks of samples, each stage over runs of samples sharing its piece,
+  // interval, segment or frame node, with that one's data hoisted: the samples of a stage are
+  // independent, so the processor overlaps them (and the compiler puts them in SIMD lanes),
+  // where one sample at a time waits on its own chain of divisions and square roots (timeline →
+  // map → path → frame). Every stage is the code a single query runs, so the bits are the same.
   const std::size_t n = times.size();
   const bool aim = has_aim();
   const bool framed = !orientations.empty() && !aim && !frames_.empty();
+  const bool with_speed = !speeds.empty();
   const Path& path = map_->path();
+  const double length = map_->length();
   double s[kBlock], u[kBlock], v[kBlock], clamped[kBlock], local[kBlock];
   int segment[kBlock];
   Vec3 x[kBlock], tangent[kBlock];
   for (std::size_t b = 0; b < n; b += kBlock) {
     const std::size_t m = std::min<std::size_t>(kBlock, n - b);
-    for (std::size_t k = 0; k < m; ++k) {
-      s[k] = v[k] = clamped[k] = 0.0;
-      if (timed()) {
+    if (timed()) {
+      for (std::size_t k = 0; k < m; ++k) {
         const double t = times[b + k];
         clamped[k] = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
-        const Timeline::Motion motion = timeline_.motion_at(clamped[k], &cursor->piece);
-        s[k] = motion.s;
-        v[k] = motion.speed;
       }
-      s[k] = std::clamp(s[k], 0.0, map_->length());
+      timeline_.distances_at(Span<const double>(clamped, m), &cursor->piece, Span<double>(s, m),
+                             with_speed ? Span<double>(v, m) : Span<double>());
+      for (std::size_t k = 0; k < m; ++k) s[k] = std::clamp(s[k], 0.0, length);
+    } else {
+      std::fill(s, s + m, 0.0);
+      std::fill(v, v + m, 0.0);
+      std::fill(clamped, clamped + m, 0.0);
     }
-    for (std::size_t k = 0; k < m; ++k) u[k] = map_->parameter_at(s[k], &cursor->interval);
-    for (std::size_t k = 0; k < m; ++k) {
-      path.locate(u[k], &segment[k], &local[k]);
-      x[k] = path.position_on(segment[k], local[k]);
-    }
-    if (framed) frame_tangents(path, static_cast<int>(m), segment, local, tangent);
-    if (!positions.empty()) std::copy(x, x + m, positions.begin() + b);
-    if (!speeds.empty()) std::copy(v, v + m, speeds.begin() + b);
+    map_->parameters_at(Span<const double>(s, m), &cursor->interval, Span<double>(u, m));
+    for (std::size_t k = 0; k < m; ++k) path.locate(u[k], &segment[k], &local[k]);
+    Vec3* xb = positions.empty() ? x : positions.begin() + b;
+    located_points(path, static_cast<int>(m), segment, local, xb, framed ? tangent : nullptr);
+    if (with_speed) std::copy(v, v + m, speeds.begin() + b);
     if (orientations.empty()) continue;
     Eigen::Quaterniond* q = orientations.begin() + b;
     if (framed) {
       cursor->node_searches += frames_.orientations(
-          Span<const double>(s, m), Span<const Vec3>(x, m), Span<const Vec3>(tangent, m),
+          Span<const double>(s, m), Span<const Vec3>(xb, m), Span<const Vec3>(tangent, m),
           &cursor->node, Span<Eigen::Quaterniond>(q, m));
     } else if (aim) {
       for (std::size_t k = 0; k < m; ++k) {
@@ -186,7 +218,7 @@ void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<V
         state.u = u[k];
         state.s = s[k];
         state.time = clamped[k];
-        state.position = x[k];
+        state.position = xb[k];
         camera_->apply(&state, &cursor->camera);
         q[k] = state.orientation;
       }
@@ -221,7 +253,9 @@ Eigen::Quaterniond Trajectory::orientation_at_distance(double s) const noexcept 
   int segment;
   double t;
   path().locate(u, &segment, &t);
-  return frames_.orientation(s, path().position_on(segment, t), frame_tangent(path(), segment, t));
+  Vec3 x, tangent;
+  located_points(path(), 1, &segment, &t, &x, &tangent);
+  return frames_.orientation(s, x, tangent);
 }
 
 Eigen::Quaterniond Trajectory::orientation_at_time(double t) const noexcept {

@@ -71,6 +71,10 @@ class ArcLengthMap {
   /// u at each s[k] (any order; sorted input is walked in O(1) per query). Writes
   /// min(s.size(), u.size()) values. Caller owns both spans. Does not allocate.
   void parameters_at(Span<const double> s, Span<double> u) const noexcept;
+  /// parameter_at(s[k], hint) at each s[k] into u[k], the same bits (spans of equal size):
+  /// distances running inside one interval share its lookup and are computed together. Does
+  /// not allocate.
+  void parameters_at(Span<const double> s, std::size_t* hint, Span<double> u) const noexcept;
   /// The parameters of u.size() ≥ 2 points equally spaced in arc length, both ends included:
   /// s_k = k·L/(N-1). Caller owns the span. Does not allocate.
   void uniform_parameters(Span<double> u) const noexcept;
@@ -80,6 +84,7 @@ class ArcLengthMap {
 
  private:
   size_t interval_index(double s) const noexcept;
+  size_t walk_to(double s, size_t from) const noexcept;
   double local_parameter(size_t interval, double s) const noexcept;
 
   std::shared_ptr<const Path> path_;

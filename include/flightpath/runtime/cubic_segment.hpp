@@ -10,6 +10,23 @@
 
 namespace flightpath {
 
+namespace detail {
+
+/// One coordinate of a cubic in the power basis at t by Horner, ((a t + b) t + c) t + p0: the
+/// one home of the position's arithmetic, for a single point and for runs of them alike.
+constexpr double cubic_horner(double a, double b, double c, double p0, double t) noexcept {
+  return ((a * t + b) * t + c) * t + p0;
+}
+
+/// One coordinate of a cubic's first derivative at t from its control polygon's differences
+/// d_k = p_{k+1} − p_k: de Casteljau on the hodograph 3·(d0, d1, d2), exact at both ends.
+constexpr double cubic_hodograph(double d0, double d1, double d2, double t) noexcept {
+  const double v = 1.0 - t;
+  return 3.0 * (v * (v * d0 + t * d1) + t * (v * d1 + t * d2));
+}
+
+}  // namespace detail
+
 /// One cubic segment with its four Bézier control points and its power-basis coefficients.
 /// Queries take t ∈ [0, 1] (not clamped: callers clamp) and do not allocate.
 class CubicSegment {
@@ -31,7 +48,10 @@ class CubicSegment {
   /// p(t) by Horner in the power basis; exact at t = 0 and returns p3 at t = 1.
   Vec3 position(double t) const noexcept {
     if (t >= 1.0) return points_[3];
-    return ((a_ * t + b_) * t + c_) * t + points_[0];
+    const Vec3& p0 = points_[0];
+    return Vec3(detail::cubic_horner(a_.x(), b_.x(), c_.x(), p0.x(), t),
+                detail::cubic_horner(a_.y(), b_.y(), c_.y(), p0.y(), t),
+                detail::cubic_horner(a_.z(), b_.z(), c_.z(), p0.z(), t));
   }
   /// p(t) by the Bernstein form (de Casteljau): slower, a reference for the power form.
   Vec3 position_bernstein(double t) const noexcept;
@@ -46,6 +66,14 @@ class CubicSegment {
   /// t = 1, so a zero-length handle gives exactly 0) and accurate relative to each term near
   /// them, where the power-basis sum leaves rounding of the size of the whole segment.
   Vec3 derivative_bernstein(double t, int order) const noexcept;
+  /// derivative_bernstein(t, 1), inline.
+  Vec3 hodograph(double t) const noexcept {
+    const Vec3 d0 = points_[1] - points_[0], d1 = points_[2] - points_[1],
+               d2 = points_[3] - points_[2];
+    return Vec3(detail::cubic_hodograph(d0.x(), d1.x(), d2.x(), t),
+                detail::cubic_hodograph(d0.y(), d1.y(), d2.y(), t),
+                detail::cubic_hodograph(d0.z(), d1.z(), d2.z(), t));
+  }
   /// The size of the segment, max_k |p_k − p_0| in world units: the scale against which a
   /// derivative counts as vanishing (see derivative_vanishes).
   double extent() const noexcept { return extent_; }

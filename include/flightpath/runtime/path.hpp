@@ -38,7 +38,20 @@ class Path {
 
   /// Splits a global u into (segment index, local t ∈ [0, 1]); u = segment_count() maps to the
   /// end of the last segment.
-  void locate(double u, int* segment, double* t) const noexcept;
+  void locate(double u, int* segment, double* t) const noexcept {
+    const int n = segment_count();
+    if (!(u > 0.0)) {  // Also catches NaN.
+      *segment = 0;
+      *t = 0.0;
+    } else if (u >= n) {
+      *segment = n - 1;
+      *t = 1.0;
+    } else {
+      // 0 < u < n: truncation is the floor, and u − ⌊u⌋ is exact.
+      *segment = static_cast<int>(u);
+      *t = u - *segment;
+    }
+  }
 
   /// Position at global u.
   Vec3 position(double u) const noexcept;

@@ -6,7 +6,10 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
+
+#include "flightpath/runtime/span.hpp"
 
 namespace flightpath {
 
@@ -51,10 +54,17 @@ class Timeline {
     double s = 0.0, speed = 0.0, acceleration = 0.0, jerk = 0.0;
   };
   Motion motion_at(double t, std::size_t* hint) const noexcept;
+  /// The distance at each t[k] into s[k] and, unless `speed` is empty, the speed into speed[k]:
+  /// motion_at's bits without its acceleration and jerk (spans of t's size; `*hint` as for
+  /// motion_at). Times running inside one piece share its lookup and are computed together.
+  /// Does not allocate.
+  void distances_at(Span<const double> t, std::size_t* hint, Span<double> s,
+                    Span<double> speed) const noexcept;
   const std::vector<Piece>& pieces() const noexcept { return pieces_; }
 
  private:
   const Piece& piece_at(double t, double* tau) const noexcept;
+  std::size_t walk_to(double t, std::size_t from) const noexcept;
   std::vector<Piece> pieces_;
   std::vector<double> end_distance_;  // Distance at the end of each piece (non-decreasing).
   double start_ = 0.0, duration_ = 0.0, length_ = 0.0;
