@@ -1,7 +1,7 @@
 // Benchmarks of the engine runtime: Trajectory state at a time (position + orientation + speed)
 // per call and as a sorted batch job, against plain Horner position evaluation on the same
 // path in the same run.
-//   build/tests/bench/trajectory_bench --benchmark_min_time=0.5
+//   build/tests/bench/trajectory_bench --benchmark_min_time=0.5 --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -96,9 +96,9 @@ void BM_Trajectory_StateAtRandomTime(benchmark::State& state) {
 BENCHMARK(BM_Trajectory_StateAtRandomTime);
 
 // Where a state's time goes: each stage of the sorted batch alone over the same 10^6 samples
-// (inputs precomputed), as the job calls it: time → distance and speed (timeline), distance →
-// parameter (arc-length map), parameter → position (path) and the frame at (s, position,
-// tangent) (frame track).
+// (inputs precomputed), through the batch call the job makes: time → distance and speed
+// (timeline), distance → parameter (arc-length map) and the frame at (s, position, tangent)
+// (frame track); parameter → position is the Horner row itself.
 struct StageInputs {
   std::vector<double> times, s, u, speed;
   std::vector<Vec3> x, t;
@@ -135,11 +135,7 @@ void BM_Stage_TimelineDistanceAndSpeed(benchmark::State& state) {
   const flightpath::Timeline& timeline = plan().trajectory().timeline();
   for (auto _ : state) {
     std::size_t piece = 0;
-    for (int k = 0; k < kPoints; ++k) {
-      const flightpath::Timeline::Motion m = timeline.motion_at(in.times[k], &piece);
-      in.s[k] = m.s;
-      in.speed[k] = m.speed;
-    }
+    timeline.distances_at(in.times, &piece, in.s, in.speed);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * kPoints);
@@ -150,7 +146,8 @@ void BM_Stage_MapParameters(benchmark::State& state) {
   StageInputs& in = inputs();
   const flightpath::ArcLengthMap& map = plan().trajectory().map();
   for (auto _ : state) {
-    map.parameters_at(in.s, in.u);
+    std::size_t interval = 0;
+    map.parameters_at(in.s, &interval, in.u);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * kPoints);

@@ -114,6 +114,9 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   tr.pose_at_time(tr.end_time(), &pose_cursor, &pose_position, &pose_orientation, &pose_speed);
   std::size_t node = 0;
   tr.frames().orientations(s, positions, positions, &node, orientations);
+  std::size_t piece = 0, interval = 0;
+  tr.timeline().distances_at(times, &piece, u, speeds);
+  tr.map().parameters_at(s, &interval, u);
   EXPECT_EQ(g_allocations.load() - trajectory_before, 0);
   EXPECT_TRUE(std::isfinite(sink));
   // The camera rig's queries, for each aim source (and the lens channels), allocate nothing.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -214,6 +215,116 @@ TEST(TrajectorySamplingJob, SortedPosesStepThroughTheNodesWithoutSearching) {
   EXPECT_LE(searches(100 * nodes), coarse);
   EXPECT_EQ(searches(100 * nodes), 0u);
   EXPECT_GT(searches(nodes / 20), nodes / 40);
+}
+
+// The batch stages the pose job runs give their single queries' bits: the timeline's distances
+// and speeds are motion_at's (sorted runs through many pieces, unsorted, out of range, NaN; with
+// and without speeds), the map's parameters are parameter_at's (ends, beyond them, NaN), and the
+// cursors end where the single queries' do.
+TEST(TrajectorySamplingJob, BatchStagesEqualTheirSingleQueries) {
+  // Key times on every key of a walk: a timeline of many pieces.
+  std::mt19937_64 walk(6);
+  std::uniform_real_distribution<double> step(-1.0, 1.0), pause(0.5, 2.0);
+  Document doc;
+  doc.keyframes.resize(30);
+  Vec3 at = Vec3::Zero();
+  double time = 1.0;
+  for (auto& k : doc.keyframes) {
+    at += Vec3(step(walk), step(walk), step(walk)) * 3.0;
+    k.position = at;
+    k.time = time;
+    time += pause(walk);
+  }
+  doc.timed = true;
+  const Plan plan = build_plan(doc).value();
+  const Trajectory& tr = plan.trajectory();
+  const Timeline& tl = tr.timeline();
+  ASSERT_GT(tl.pieces().size(), 10u);
+  std::vector<double> times(5001);
+  for (size_t k = 0; k < times.size(); ++k)
+    times[k] = tr.start_time() + tr.duration() * k / (times.size() - 1);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> any(tr.start_time() - 1, tr.end_time() + 1);
+  for (int k = 0; k < 300; ++k) times.push_back(any(rng));
+  times.push_back(std::numeric_limits<double>::quiet_NaN());
+  times.push_back(tr.end_time());
+  times.push_back(tr.start_time());
+  std::vector<double> s(times.size()), v(times.size()), s_only(times.size());
+  std::size_t piece = 0, piece_only = 0, single = 0;
+  tl.distances_at(times, &piece, s, v);
+  tl.distances_at(times, &piece_only, s_only, {});
+  for (size_t k = 0; k < times.size(); ++k) {
+    const Timeline::Motion m = tl.motion_at(times[k], &single);
+    ASSERT_EQ(s[k], m.s) << k;
+    ASSERT_EQ(v[k], m.speed) << k;
+    ASSERT_EQ(s_only[k], m.s) << k;
+    if (!std::isnan(times[k])) {
+      ASSERT_EQ(s[k], tl.distance_at(times[k])) << k;
+      ASSERT_EQ(v[k], tl.speed_at(times[k])) << k;
+    }
+  }
+  EXPECT_EQ(piece, single);
+  EXPECT_EQ(piece_only, single);
+
+  const ArcLengthMap& map = tr.map();
+  std::vector<double> d(s.begin(), s.end());
+  d.push_back(0.0);
+  d.push_back(-1.0);
+  d.push_back(map.length());
+  d.push_back(2 * map.length());
+  d.push_back(std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> u(d.size());
+  std::size_t interval = 0, single_interval = 0;
+  map.parameters_at(d, &interval, u);
+  for (size_t k = 0; k < d.size(); ++k) {
+    ASSERT_EQ(u[k], map.parameter_at(d[k], &single_interval)) << k;
+    ASSERT_EQ(u[k], map.parameter_at(d[k])) << k;
+  }
+  EXPECT_EQ(interval, single_interval);
+}
+
+// The located point (segment, t) is the floor's split of u, and the job's positions are the
+// Bernstein form's (de Casteljau on the control points, an independent evaluation) to a few
+// ulps of the path's size.
+TEST(TrajectorySamplingJob, PositionsAgreeWithDeCasteljau) {
+  const Plan plan = walk_plan(FrameOptions::Mode::kRmf);
+  const Trajectory& tr = plan.trajectory();
+  const Path& path = tr.path();
+  for (double u : {0.0, 0.25, 1.0, 1.5, 7.0, 7.999999999999999, path.u_max() - 1e-13, path.u_max(),
+                   path.u_max() + 3, -2.0}) {
+    int segment;
+    double t;
+    path.locate(u, &segment, &t);
+    const double cu = std::clamp(u, 0.0, path.u_max());
+    const double f = std::min(std::floor(cu), path.u_max() - 1);
+    EXPECT_EQ(segment, static_cast<int>(f)) << u;
+    EXPECT_EQ(t, cu - f) << u;
+  }
+  double scale = 0.0;
+  for (int i = 0; i < path.segment_count(); ++i)
+    for (const Vec3& p : path.segment(i).control_points()) scale = std::max(scale, p.norm());
+  std::vector<double> times(20001);
+  for (size_t k = 0; k < times.size(); ++k)
+    times[k] = tr.start_time() + tr.duration() * k / (times.size() - 1);
+  std::vector<Vec3> positions(times.size());
+  std::vector<TrajectoryState> states(times.size());
+  TrajectorySamplingJob job;
+  job.trajectory = &tr;
+  job.times = times;
+  job.positions = positions;
+  ASSERT_TRUE(job.run());
+  job.positions = {};
+  job.states = states;
+  ASSERT_TRUE(job.run());
+  for (size_t k = 0; k < times.size(); ++k) {
+    int segment;
+    double t;
+    path.locate(states[k].u, &segment, &t);
+    const Vec3 reference = path.segment(segment).position(t);  // de Casteljau.
+    ASSERT_LE((positions[k] - reference).norm(), 2e-15 * scale)
+        << k;  // As CubicSegment's own test.
+    ASSERT_EQ(positions[k], states[k].position) << k;
+  }
 }
 
 }  // namespace
