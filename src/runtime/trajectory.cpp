@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "runtime/lanes.hpp"
+
 namespace flightpath {
 namespace {
 
@@ -189,13 +191,17 @@ void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<V
   for (std::size_t b = 0; b < n; b += kBlock) {
     const std::size_t m = std::min<std::size_t>(kBlock, n - b);
     if (timed()) {
+      const double start = start_time(), end = end_time();
+      const double* tb = times.begin() + b;
       for (std::size_t k = 0; k < m; ++k) {
-        const double t = times[b + k];
-        clamped[k] = std::isnan(t) ? start_time() : std::clamp(t, start_time(), end_time());
+        const double t = tb[k];
+        const bool nan = t != t;  // std::isnan, without a branch.
+        const double inside = detail::clamp_value(t, start, end);
+        clamped[k] = nan ? start : inside;
       }
       timeline_.distances_at(Span<const double>(clamped, m), &cursor->piece, Span<double>(s, m),
                              with_speed ? Span<double>(v, m) : Span<double>());
-      for (std::size_t k = 0; k < m; ++k) s[k] = std::clamp(s[k], 0.0, length);
+      for (std::size_t k = 0; k < m; ++k) s[k] = detail::clamp_value(s[k], 0.0, length);
     } else {
       std::fill(s, s + m, 0.0);
       std::fill(v, v + m, 0.0);
