@@ -751,11 +751,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     };
     // A cell the averaged motion still breaks (its window reaches past the eroded caps) lowers
     // the caps around it alone, by 3% a time: the motion elsewhere keeps its speed. A limit broken
-    // otherwise lowers every cap.
+    // otherwise, or any once the local attempts are spent, lowers every cap (the 20 attempts
+    // that alone always held before the local ones existed).
+    constexpr int kLocalAttempts = 20, kAttempts = kLocalAttempts + 20;
     const timing_detail::SpeedGrid* current = &capped;
     timing_detail::SpeedGrid lowered;
     double scale = 1.0, reach_used = 0.0;
-    for (int attempt = 0; attempt < 20 && !held; ++attempt) {
+    for (int attempt = 0; attempt < kAttempts && !held; ++attempt) {
       // (Under a jerk limit with A finite the pass below starts from the window 2·A/J alone.)
       std::vector<double> v;
       std::vector<Piece> pieces;
@@ -829,6 +831,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       tl = Timeline(std::move(pieces));
       const long failing = failing_cell(tl, g);
       held = failing < 0;
+      if (!held && attempt >= kLocalAttempts) {
+        scale *= 0.97;
+        continue;
+      }
       if (!held) {
         if (current != &lowered) lowered = capped, current = &lowered;
         const std::size_t f = static_cast<std::size_t>(failing);

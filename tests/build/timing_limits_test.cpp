@@ -609,6 +609,38 @@ TEST(TimingLimits, WaitingWindowsUnderAJerkLimitAreMet) {
       << refused.error().message;
 }
 
+// Two random paths in the default mode under max_jerk and max_lateral_accel where lowering the
+// caps around the one cell the averaged motion broke, 3 percent a time, did not hold within its
+// attempts (exit 1, "breaks a limit it was built to hold"): past them every cap is lowered.
+TEST(TimingLimits, LoweringTheCapsAroundABrokenCellFallsBackToLoweringThemAll) {
+  const std::vector<std::string> documents = {
+      R"json({"keyframes": [{"position": [-2.6388489682145106, 7.387057149342645, -12.545335932958865)json"
+      R"json(]}, {"position": [1.682828546033754, 9.474927751554812, -10.145090143411522]}, {"positio)json"
+      R"json(n": [-7.715028736137723, 16.000052054456233, -1.625653428823128]}, {"position": [-0.2112)json"
+      R"json(5879088622668, -9.213103309799994, 14.926037455260214]}, {"position": [14.59040904724590)json"
+      R"json(6, 1.0608327979056007, 0.7371535127634452]}, {"position": [-10.78208947260061, 4.2605658)json"
+      R"json(23747868, -7.029667195522805]}, {"position": [-19.55741418099535, 14.912019893669267, 4.)json"
+      R"json(147630484373735]}], "timing": {"max_speed": 4.142190488400828, "max_accel": 2.6144655732)json"
+      R"json(522843, "max_jerk": 313.9257186972229, "max_lateral_accel": 1.6222416561586916}})json",
+      R"json({"keyframes": [{"position": [3.2687430575914043, 1.8102154380945805, -18.57478432591959])json"
+      R"json(}, {"position": [-16.543415891878706, 3.7435072944468217, -15.85497234259348]}, {"positi)json"
+      R"json(on": [-17.422451928007693, 17.98494347684987, 11.618664338546036]}, {"position": [-6.147)json"
+      R"json(799339227458, 5.192009050343334, -7.091336964363997]}, {"position": [14.517972534861116,)json"
+      R"json( 12.531539920794614, 16.106600382210033]}, {"position": [-4.4049924224788395, 14.1235355)json"
+      R"json(37347777, 13.794362851928916]}, {"position": [14.115940754656663, -19.408397087389208, 1)json"
+      R"json(5.091392387946193]}], "timing": {"max_speed": 8.369361650552637, "max_accel": 1.49731588)json"
+      R"json(94819263, "max_jerk": 39.10113335763479, "max_lateral_accel": 0.3673918486904739}})json",
+  };
+  for (const std::string& json : documents) {
+    const Result<Document> doc = read_document(json, "jerk.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    const Result<Plan> plan = build_plan(doc.value());
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
+                         plan.value().timing(), 20000);
+  }
+}
+
 // Windows on every key of a long path: refused up front (the waiting start's work is windows
 // times cells), at the first windowed key, not left to run.
 TEST(TimingLimits, TooManyWindowsForTheGridAreRefusedUpFront) {
