@@ -103,7 +103,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
                                                 const std::vector<KeyTiming>& keys,
                                                 const TimingOptions& o,
                                                 const std::vector<double>& warm,
-                                                TimingReport* report) {
+                                                TimingReport* report, double* work_left) {
   const std::size_t n = g.s.size();
   const bool rest = o.max_accel || o.max_jerk;
   const double A = o.max_accel.value_or(std::numeric_limits<double>::infinity());
@@ -283,7 +283,15 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   };
   for (std::size_t i = 0; i < n; ++i) v[i] = std::max(v[i], floor_at(i));
   const int rounds = 4;
+  // An iteration factors the normal equations, dense over the nodes the hinges span: about n³
+  // work. The caller's budget caps the iterations of every solve together.
+  const double per_iteration =
+      static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(n);
   for (int round = 0; round < rounds; ++round) {
+    if (work_left && *work_left < per_iteration) break;
+    if (work_left)
+      options.max_num_iterations =
+          static_cast<int>(std::min(100.0, std::floor(*work_left / per_iteration)));
     const double weight = std::pow(10.0, 2.0 + 1.5 * round) / std::sqrt(total);
     ceres::Problem::Options po;
     ceres::Problem problem(po);
@@ -313,6 +321,9 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
     }
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
+    if (work_left)
+      *work_left -=
+          per_iteration * static_cast<double>(std::max<std::size_t>(summary.iterations.size(), 1));
     if (report) {
       // Summed over the caller's rounds too; the first cost is the first solve's.
       if (round == 0 && report->iterations == 0) report->initial_cost = summary.initial_cost;

@@ -17,13 +17,15 @@ namespace flightpath {
 /// max_accel exactly (the solver's speeds are taken as caps of a last forward–backward pass,
 /// which only slows it); windows are met to the solver's tolerance and checked by the caller.
 /// Grids of more than 1000 nodes are not solved: the waiting start is returned. `report` (may
-/// be null) adds the iterations and receives the costs. Errors: kSolverFailed; kLimitExceeded
-/// (at the first windowed key) when windows times cells exceed 2·10⁷.
+/// be null) adds the iterations and receives the costs. `work_left` (may be null) is a budget
+/// shared by the caller's solves, in units of one node cubed per iteration: each solve spends
+/// from it and stops when it is spent. Errors: kSolverFailed; kLimitExceeded (at the first
+/// windowed key) when windows times cells exceed 2·10⁷.
 Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& grid,
                                                 const std::vector<double>& key_s,
                                                 const std::vector<KeyTiming>& keys,
                                                 const TimingOptions& options,
                                                 const std::vector<double>& warm,
-                                                TimingReport* report);
+                                                TimingReport* report, double* work_left);
 
 }  // namespace flightpath

@@ -881,6 +881,33 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       for (const Piece& p : timing_detail::grid_pieces(g, fb, A, 0.0)) t += p.dt;
       report->forward_backward_duration = t;
     }
+    // Windows no motion meets are refused before any solve. The forward–backward motion is the
+    // fastest within the caps everywhere, so no motion passes key k before
+    // e_k = max(e_j + its time from key j to key k, time_min_k) over the keys j before k.
+    {
+      const Timeline fastest_tl(timing_detail::grid_pieces(g, fb, A, 0.0));
+      double earliest = 0.0, t_previous = 0.0;
+      bool waited = false;  // Whether an earlier time_min is in e_k.
+      for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {
+        const double t_k = fastest_tl.time_at_distance(S[k]);
+        earliest += t_k - t_previous;
+        t_previous = t_k;
+        const double slack = 1e-9 * std::max(1.0, earliest);
+        if (keys[k].time_max && earliest > *keys[k].time_max + slack) {
+          const double t = waited ? earliest : result.value().time_at_distance(S[k]);
+          return timing_error(Location::key(static_cast<int>(k), "time_max"),
+                              std::string(waited ? "the fastest motion that meets the earlier "
+                                                   "windows"
+                                                 : "the fastest motion within the limits") +
+                                  " passes this key at " + format_number(t) +
+                                  " s, after time_max " + format_number(*keys[k].time_max));
+        }
+        if (keys[k].time_min && *keys[k].time_min > earliest) {
+          earliest = *keys[k].time_min;
+          waited = true;
+        }
+      }
+    }
     // The solve's model is constant acceleration between nodes: the grid gets nodes where the
     // forward–backward motion changes its acceleration inside a cell, and where a waiting motion
     // starts rising to a windowed key's fastest speed or ends falling from it, so that the model
@@ -945,10 +972,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
     if (!best) consider(result.value());
-    for (int round = 0; round < kMoreRounds && !best; ++round) {
+    // The solves' work together, in node³ per iteration (about a second of CPU here): past it the rounds
+    // stop with the best motion they found.
+    double solve_work = 1.5e10;
+    for (int round = 0; round < kMoreRounds && !best && solve_work > 0.0; ++round) {
       const Clock::time_point solve_start = Clock::now();
       Result<std::vector<double>> solved =
-          fastest_node_speeds(gs, S, shifted, solve_options, warm, report);
+          fastest_node_speeds(gs, S, shifted, solve_options, warm, report, &solve_work);
       if (report) report->solve_seconds += seconds_since(solve_start);
       if (!solved) return solved.error();
       // The solve times each cell at constant acceleration between its nodes; capped by them,

@@ -641,6 +641,79 @@ TEST(TimingLimits, LoweringTheCapsAroundABrokenCellFallsBackToLoweringThemAll) {
   }
 }
 
+// Windows no motion can meet are refused before any solve, from the forward–backward motion
+// (the fastest within the caps everywhere) and the earlier windows' time_min: a red team's
+// document with max_lateral_accel ran past a minute in the solves before it was refused, and
+// windows out of order were blamed on the wrong key.
+TEST(TimingLimits, WindowsNoMotionMeetsAreRefusedBeforeAnySolve) {
+  const auto refusal = [](const std::string& json) {
+    const Result<Document> doc = read_document(json, "windows.json");
+    EXPECT_TRUE(doc.ok());
+    const Result<Plan> plan = build_plan(doc.value());
+    EXPECT_FALSE(plan.ok());
+    if (plan.ok()) return std::string();
+    return locate(plan.error(), doc.value()).where + ": " + plan.error().message;
+  };
+  const std::string hang =
+      R"json({"keyframes": [{"position": [22.66, 11.483, 36.28]}, {"position": [16.891, 23.81, 35.5],)json"
+      R"json( "time_min": 0.7052242863195023, "time_max": 0.705224291245573}, {"position": [32.512, 3)json"
+      R"json(8.071, 7.462], "time_min": 9.366376507396652, "time_max": 9.366376507396652}, {"position)json"
+      R"json(": [24.185, 36.926, 25.391], "max_speed": 0.41792204125250887}, {"position": [2.58, 3.24)json"
+      R"json(6, 5.726], "max_speed": 2.1220805395686524}, {"position": [1.183, 15.026, 19.179], "time)json"
+      R"json(_min": 153.68037198103434, "time_max": 153.68037198103434}], "timing": {"mode": "fastest)json"
+      R"json(", "max_speed": 66.71764777764267, "max_accel": 1.0547547781522613, "max_lateral_accel":)json"
+      R"json( 0.5518872577134907, "max_jerk": 165.9477841892046}, "tangents": {"strategy": "bisect-li)json"
+      R"json(mited"}})json";
+  ;
+  EXPECT_EQ(refusal(hang).rfind("/keyframes/1/time_max: the fastest motion within the limits "
+                                "passes this key at ",
+                                0),
+            0u)
+      << refusal(hang);
+  // Key 2's window closes at 14 s, key 1's opens at 100 s: key 2 is named, with the earlier
+  // window's part in it.
+  const std::string out_of_order = R"json({"keyframes": [{"position": [0, 0, 0]},
+      {"position": [20, 0, 0], "time_min": 100, "time_max": 100},
+      {"position": [20, 20, 0], "time_min": 14, "time_max": 14}, {"position": [0, 20, 0]}],
+      "timing": {"mode": "fastest", "max_speed": 50, "max_accel": 2, "max_lateral_accel": 1.5}})json";
+  const std::string message = refusal(out_of_order);
+  EXPECT_EQ(message.rfind("/keyframes/2/time_max: the fastest motion that meets the earlier "
+                          "windows passes this key at 1",
+                          0),
+            0u)
+      << message;
+}
+
+// The solves of a windowed fastest timing share one budget of work (an iteration costs about
+// n³ on n nodes, the hinges making the normal equations dense): a nanosecond window on a
+// lateral-limited path took 7 s of solves before; it now stops within the budget and still
+// meets the window or refuses it.
+TEST(TimingLimits, TheWindowedSolvesShareOneBudget) {
+  const std::string json =
+      R"json({"keyframes": [{"position": [-13.670033224352425, 9.118555134117067, 16.669685317344978])json"
+      R"json(}, {"position": [-12.994675646690252, -12.638702027328108, 5.155280269831671]}, {"positi)json"
+      R"json(on": [14.38009574385734, 9.558247306239235, -1.6893128686125216]}, {"position": [-15.579)json"
+      R"json(520247443934, 4.564928751196934, -1.7776322450689719]}, {"position": [12.151045261715083)json"
+      R"json(, 2.8761471423811393, 9.359370513144071], "time_min": 44.39646994201614, "time_max": 44.)json"
+      R"json(396469943016136}], "timing": {"max_speed": 8.753788136511178, "max_accel": 1.78638732939)json"
+      R"json(42103, "mode": "fastest", "max_lateral_accel": 0.3179070525531886}})json";
+  ;
+  const Result<Document> doc = read_document(json, "budget.json");
+  ASSERT_TRUE(doc.ok());
+  const Result<Plan> plan = build_plan(doc.value());
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  const TimingReport& report = plan.value().timing_report();
+  const double nodes = report.grid_cells + 1.0;  // The solve's grid has at least these nodes.
+  EXPECT_GT(report.iterations, 0);
+  EXPECT_LE(report.iterations * nodes * nodes * nodes, 1.5e10);
+  const Timeline& tl = plan.value().timeline();
+  const Keyframe& key = doc.value().keyframes[4];
+  const double s = plan.value().keyframe_s()[4], slack = 1e-12 * tl.duration();
+  EXPECT_LE(tl.distance_at(*key.time_min - slack), s);
+  EXPECT_GE(tl.distance_at(*key.time_max + slack), s);
+  expect_within_limits(tl, plan.value().trajectory().map(), plan.value().timing(), 20000);
+}
+
 // Windows on every key of a long path: refused up front (the waiting start's work is windows
 // times cells), at the first windowed key, not left to run.
 TEST(TimingLimits, TooManyWindowsForTheGridAreRefusedUpFront) {
