@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "detail/number_format.hpp"
 #include "flightpath/io/fleet_writers.hpp"
 
 namespace flightpath {
@@ -63,8 +64,7 @@ Result<bool> write_fleet_gltf(const Fleet& fleet, double fps, long long max_samp
   if (!(total <= static_cast<double>(max_samples)))
     return Error::at(ErrorCode::kLimitExceeded, Location::option("sampling.fps"),
                      "expected at most " + std::to_string(max_samples) +
-                         " samples over the fleet, got about " +
-                         std::to_string(static_cast<long long>(total)));
+                         " samples over the fleet, got about " + format_number(std::round(total)));
   // One clock for every node: strictly increasing float times, the end included.
   std::vector<float> times;
   std::vector<double> at;

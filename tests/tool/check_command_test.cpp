@@ -376,4 +376,28 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
 }
 
 }  // namespace
+TEST(CheckCommand, TheTableShowsControlCharactersInIdsAsEscapes) {
+  // A newline, an escape sequence and a right-to-left override in ids would break the table or
+  // recolour and reorder the terminal; the JSON report escapes them as JSON does.
+  const test::CliRun r = test::run({"check", "-", "--format", "table"}, R"({"fleet": {"paths": [
+  {"id": "a\nb", "keyframes": [{"position": [0, 0, 10], "time": 0}, {"position": [0, 1, 10], "time": 10}]},
+  {"id": "\u001b[31mred", "keyframes": [{"position": [10, 0, 10], "time": 0}, {"position": [10, 1, 10], "time": 10}]},
+  {"id": "\u202e evil", "keyframes": [{"position": [20, 0, 10], "time": 0}, {"position": [20, 1, 10], "time": 10}]}]}})");
+  EXPECT_NE(r.out.find("a\\u000ab "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\\u001b[31mred "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\\u202e evil "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  EXPECT_EQ(r.out.find("\xe2\x80\xae"), std::string::npos);
+  EXPECT_EQ(r.out.find("a\nb"), std::string::npos);
+}
+
+TEST(CheckCommand, AFleetClockTooLongForGltfSaysHowManySamples) {
+  // 10^15 m at 10^-9 m/s: 10^24 s, far past any integer count of samples.
+  const test::CliRun r = test::run({"plan", "-", "--format", "gltf"},
+                                   R"({"fleet": {"paths": [{"id": "slow", "keyframes": [
+  {"position": [0, -9, 10]}, {"position": [1e15, -9, 10]}], "timing": {"speed": 1e-9}}]}})");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("samples over the fleet, got about 2.4e+25"), std::string::npos) << r.err;
+}
+
 }  // namespace flightpath

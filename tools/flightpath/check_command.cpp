@@ -189,22 +189,54 @@ std::string why_not(const Approach& a, const FleetReport& r) {
   return a.reason;
 }
 
+// An id as the table shows it: control characters and the bidirectional overrides (U+202A to
+// U+202E, U+2066 to U+2069), which would break the table or reorder what follows on a terminal,
+// written as \\uXXXX escapes.
+std::string shown_on_a_terminal(const std::string& id) {
+  std::string out;
+  char hex[8];
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    const auto c = static_cast<unsigned char>(id[i]);
+    if (c < 0x20 || c == 0x7f) {
+      std::snprintf(hex, sizeof hex, "\\u%04x", c);
+      out += hex;
+      continue;
+    }
+    if (c == 0xe2 && i + 2 < id.size()) {
+      const auto c1 = static_cast<unsigned char>(id[i + 1]),
+                 c2 = static_cast<unsigned char>(id[i + 2]);
+      const unsigned code = 0x2000u | ((c1 & 0x3fu) << 6) | (c2 & 0x3fu);
+      if ((c1 == 0x80 || c1 == 0x81) &&
+          ((code >= 0x202a && code <= 0x202e) || (code >= 0x2066 && code <= 0x2069))) {
+        std::snprintf(hex, sizeof hex, "\\u%04x", code);
+        out += hex;
+        i += 2;
+        continue;
+      }
+    }
+    out += static_cast<char>(c);
+  }
+  return out;
+}
+
 void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetReport& r,
                  const std::optional<Approach>& frames, double fps, std::ostream& os) {
+  std::vector<std::string> ids;
+  for (const std::string& id : fleet.ids) ids.push_back(shown_on_a_terminal(id));
   os << "fleet: " << fleet.ids.size() << " paths, " << general(fleet.start_time) << " s to "
      << general(fleet.end_time) << " s\n";
   if (fleet.ids.size() >= 2) {
     const Approach& m = r.min_separation;
-    os << "min separation: " << general(m.value) << " m between " << fleet.ids[m.a] << " and "
-       << fleet.ids[m.b] << " at t = " << general(m.time) << " s (certified lower bound "
-       << general(m.lower_bound) << ", tolerance " << general(safety.tolerance * safety.separation)
+    os << "min separation: " << general(m.value) << " m between " << ids[m.a] << " and " << ids[m.b]
+       << " at t = " << general(m.time) << " s (certified lower bound " << general(m.lower_bound)
+       << ", tolerance " << general(safety.tolerance * safety.separation)
        << (m.certified ? "" : "; NOT certified: " + why_not(m, r)) << ")\n";
   }
   if (frames)
     os << "frame check at " << general(fps)
        << " fps (no guarantee between frames): " << general(frames->value) << " m between "
-       << fleet.ids[frames->a] << " and " << fleet.ids[frames->b]
-       << " at t = " << general(frames->time) << " s\n";
+       << ids[frames->a] << " and " << ids[frames->b] << " at t = " << general(frames->time)
+       << " s\n";
   os << "pairs within " << general(safety.separation) << " m: ";
   if (r.pairs_within.empty())
     os << "none";
@@ -212,16 +244,15 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
     os << r.pairs_within.size();
   os << '\n';
   for (const PairWithin& p : r.pairs_within) {
-    os << "  " << fleet.ids[p.closest.a] << " - " << fleet.ids[p.closest.b] << ": "
-       << general(p.closest.value) << " m at t = " << general(p.closest.time) << " s, inside";
+    os << "  " << ids[p.closest.a] << " - " << ids[p.closest.b] << ": " << general(p.closest.value)
+       << " m at t = " << general(p.closest.time) << " s, inside";
     for (const auto& in : p.intervals)
       os << " [" << general(in[0]) << ", " << general(in[1]) << "]";
     if (!p.closest.certified) os << " (NOT certified: " << why_not(p.closest, r) << ")";
     os << '\n';
   }
   std::size_t width = 4;
-  for (const std::string& id : fleet.ids)
-    width = std::max(width, std::min<std::size_t>(id.size(), 24));
+  for (const std::string& id : ids) width = std::max(width, std::min<std::size_t>(id.size(), 24));
   // A wider value widens its column rather than losing digits.
   const auto pad = [&](std::string s, std::size_t w) {
     return s + std::string(s.size() < w ? w - s.size() + 1 : 1, ' ');
@@ -231,7 +262,7 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
         "violations\n";
   for (std::size_t i = 0; i < r.paths.size(); ++i) {
     const PathReport& p = r.paths[i];
-    os << pad(fleet.ids[i], width) << pad(fixed(p.peak_speed_horizontal), 8)
+    os << pad(ids[i], width) << pad(fixed(p.peak_speed_horizontal), 8)
        << pad(fixed(p.peak_speed_up), 9) << pad(fixed(p.peak_speed_down), 11)
        << pad(fixed(p.peak_accel), 9) << pad(fixed(p.min_altitude), 9)
        << pad(fixed(p.max_altitude), 9);
