@@ -972,8 +972,8 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
     if (!best) consider(result.value());
-    // The solves' work together, in node³ per iteration (about a second of CPU here): past it the rounds
-    // stop with the best motion they found.
+    // The solves' work together, in node³ per iteration (one to three seconds of CPU here): past it
+    // the rounds stop with the best motion they found.
     double solve_work = 1.5e10;
     for (int round = 0; round < kMoreRounds && !best && solve_work > 0.0; ++round) {
       const Clock::time_point solve_start = Clock::now();
