@@ -102,6 +102,20 @@ double horner(const double* c, int n, double x) {
   return v;
 }
 
+// Calls fn(piece, a, e) for each timeline piece meeting [ta, tb), with [a, e] the part of its
+// local parameter inside it (nonempty).
+template <class F>
+void for_each_piece_part(const Timeline& tl, double ta, double tb, const F& fn) {
+  const auto& pieces = tl.pieces();
+  for (std::size_t k = tl.piece_index(ta); k < pieces.size(); ++k) {
+    const Timeline::Piece& piece = pieces[k];
+    if (piece.t_start >= tb) break;
+    const double a = std::clamp((ta - piece.t_start) / piece.dt, 0.0, 1.0);
+    const double e = std::clamp((tb - piece.t_start) / piece.dt, 0.0, 1.0);
+    if (e > a) fn(piece, a, e);
+  }
+}
+
 // The check's work, shared by every phase and thread: one unit is one bound of a path or of a
 // pair on a time interval. Spending past the limit stops every loop; the check then fails
 // (whether it does depends only on the fleet, not on the threads: a loop stops only once the
@@ -209,20 +223,14 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
   if (t0 <= start) smin = std::min(smin, 0.0);
   if (t1 >= end) smax = std::max(smax, L);
   if (ta < tb) {
-    const auto& pieces = tl.pieces();
-    for (std::size_t k = tl.piece_index(ta); k < pieces.size(); ++k) {
-      const Timeline::Piece& piece = pieces[k];
-      if (piece.t_start >= tb) break;
-      const double a = std::clamp((ta - piece.t_start) / piece.dt, 0.0, 1.0);
-      const double e = std::clamp((tb - piece.t_start) / piece.dt, 0.0, 1.0);
-      if (!(e > a)) continue;
+    for_each_piece_part(tl, ta, tb, [&](const Timeline::Piece& piece, double a, double e) {
       const auto s = poly_range(piece.c.data(), 4, a, e);
       smin = std::min(smin, s.first), smax = std::max(smax, s.second);
       const double d1[4] = {piece.c[1], 2 * piece.c[2], 3 * piece.c[3], 4 * piece.c[4]};
       b.vmax = std::max(b.vmax, abs_max(poly_range(d1, 3, a, e)) / piece.dt);
       const double d2[3] = {2 * piece.c[2], 6 * piece.c[3], 12 * piece.c[4]};
       sddot = std::max(sddot, abs_max(poly_range(d2, 2, a, e)) / (piece.dt * piece.dt));
-    }
+    });
   }
   smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
   const double spread = std::max(sm - smin, smax - sm);
@@ -795,20 +803,14 @@ Values peak_bounds(const PathInfo& info, const std::vector<SegmentCurves>& curve
   if (t1 >= end) fold_distances(L, L, 0.0, 0.0, 0.0);
   const double ta = std::max(t0, start), tb = std::min(t1, end);
   if (ta < tb) {
-    const auto& pieces = tl.pieces();
-    for (std::size_t k = tl.piece_index(ta); k < pieces.size(); ++k) {
-      const Timeline::Piece& piece = pieces[k];
-      if (piece.t_start >= tb) break;
-      const double a = std::clamp((ta - piece.t_start) / piece.dt, 0.0, 1.0);
-      const double e = std::clamp((tb - piece.t_start) / piece.dt, 0.0, 1.0);
-      if (!(e > a)) continue;
+    for_each_piece_part(tl, ta, tb, [&](const Timeline::Piece& piece, double a, double e) {
       const double d1[4] = {piece.c[1], 2 * piece.c[2], 3 * piece.c[3], 4 * piece.c[4]};
       const auto v = poly_range(d1, 3, a, e);
       const double d2[3] = {2 * piece.c[2], 6 * piece.c[3], 12 * piece.c[4]};
       const double amax = abs_max(poly_range(d2, 2, a, e)) / (piece.dt * piece.dt);
       fold_distances(horner(piece.c.data(), 4, a), horner(piece.c.data(), 4, e),
                      std::max(0.0, v.first) / piece.dt, std::max(0.0, v.second) / piece.dt, amax);
-    }
+    });
   }
   return ub;
 }

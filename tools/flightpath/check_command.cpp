@@ -191,7 +191,7 @@ std::string why_not(const Approach& a, const FleetReport& r) {
 
 // An id as the table shows it: control characters and the bidirectional overrides (U+202A to
 // U+202E, U+2066 to U+2069), which would break the table or reorder what follows on a terminal,
-// written as \\uXXXX escapes.
+// written as \\u escapes (four hex digits).
 std::string shown_on_a_terminal(const std::string& id) {
   std::string out;
   char hex[8];
