@@ -51,6 +51,9 @@ constexpr double kLeafSpread = 0.25;
 // Paths a sphere is compared with along the sweep axis, at a window that is still to be halved,
 // before the path is kept without looking further (a crowd of large spheres costs n·this).
 constexpr std::size_t kTouchScan = 8;
+// A window where at least this many paths, and nine in ten of its paths, come within the
+// threshold of another is swept before it is halved (dense_leaf).
+constexpr std::size_t kDenseWindow = 64;
 // The per-path peaks' bounds are refined to this fraction of the larger of the limit and the
 // peak (of 1 m, m/s or m/s² when both are smaller), in at most this many intervals a quantity.
 constexpr double kPeakTolerance = 1e-6;
@@ -116,10 +119,11 @@ void for_each_piece_part(const Timeline& tl, double ta, double tb, const F& fn) 
   }
 }
 
-// The check's work, shared by every phase and thread: one unit is one bound of a path or of a
-// pair on a time interval. Spending past the limit stops every loop; the check then fails
-// (whether it does depends only on the fleet, not on the threads: a loop stops only once the
-// total is already over the limit).
+// The check's work, shared by every phase and thread: one unit is one bound of a cubic path or
+// of a pair of them on a time interval; a path of higher degree counts its weight a bound (what
+// its de Casteljau evaluations cost against a cubic's), a pair the larger weight of its two.
+// Spending past the limit stops every loop; the check then fails (whether it does depends only on
+// the fleet, not on the threads: a loop stops only once the total is already over the limit).
 struct Budget {
   std::size_t limit = 0;
   std::atomic<std::size_t> used{0};
@@ -136,12 +140,28 @@ struct PathInfo {
   bool jumps_at_start = false, jumps_at_end = false;  // Velocity steps from or to rest.
   std::vector<double> m2;      // Per segment: max |P''| over the segment (hull of its hodograph).
   std::vector<double> starts;  // The map intervals' first distances.
+  std::size_t weight = 1;      // Units of work a bound of this path counts (path_weight).
 };
+
+// A bound of a path costs about its state's evaluation, which de Casteljau makes d(d+1)/2 steps
+// for degree d: measured, a bound on degree-255 segments takes about 30 times a cubic's, and
+// up to degree 44 the rest of a bound's work hides the difference.
+std::size_t path_weight(const Path& path) {
+  std::size_t degree = 0;
+  for (int i = 0; i < path.segment_count(); ++i)
+    degree = std::max(degree, static_cast<std::size_t>(path.segment(i).degree()));
+  return 1 + degree * (degree + 1) / 2000;
+}
+
+std::size_t pair_weight(const PathInfo& a, const PathInfo& b) {
+  return std::max(a.weight, b.weight);
+}
 
 PathInfo make_info(const Trajectory& tr) {
   PathInfo info;
   info.tr = &tr;
   const Path& path = tr.path();
+  info.weight = path_weight(path);
   const int n = path.segment_count();
   double extent = 0.0, m1 = 0.0;
   info.m2.assign(static_cast<std::size_t>(n), 0.0);
@@ -364,14 +384,15 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
       frontier = std::min(frontier, top.lb);  // Cannot be halved further.
       continue;
     }
-    if (!budget->spend(2)) break;
+    const PathInfo& ia = info[top.a];
+    const PathInfo& ib = info[top.b];
+    const std::size_t weight = pair_weight(ia, ib);
+    if (!budget->spend(2 * weight)) break;
     for (int side = 0; side < 2; ++side) {
       const double t0 = side == 0 ? top.t0 : mid, t1 = side == 0 ? mid : top.t1;
-      const PathInfo& ia = info[top.a];
-      const PathInfo& ib = info[top.b];
       const Bound ba = bound_path(ia, t0, t1), bb = bound_path(ib, t0, t1);
       const PairBound pb = bound_pair(ba, bb, t1 - t0);
-      count += 1;
+      count += weight;
       best.offer(pb.value, 0.5 * (t0 + t1), top.a, top.b);
       if (pb.lb < best.value - tol)
         heap.push(Item{pb.lb, t0, t1, top.a, top.b, pb.value, pb.ub});
@@ -391,8 +412,15 @@ struct WindowResult {
   Best best;
   double dropped = kInf;  // Smallest lower bound of the swept pairs not kept.
   std::vector<Item> kept;
-  std::size_t swept = 0;
+  std::size_t swept = 0;   // Units of work of the swept pairs.
+  bool unsettled = false;  // A trial sweep stopped at a pair that needs refining.
 };
+
+// A pair's window bound needs no refining: certified (within the tolerance of its value) and
+// wholly inside or outside the separation.
+bool settled(const Item& it, double separation, double tol) {
+  return it.lb >= it.value - tol && (it.lb >= separation || it.ub < separation);
+}
 
 // Sorts `paths` along the axis of widest spread of their spheres' centres (by the spheres'
 // low ends): the order both sweeps below walk.
@@ -411,9 +439,10 @@ int sort_along_axis(const std::vector<Bound>& bounds, std::vector<std::uint32_t>
 // The broad phase of one leaf window over `paths` (their first-order bounds in `*bounds`,
 // indexed by path): every pair whose first-order bound is below `threshold`, with its full
 // bound; the kept ones are those below the separation or the best value less the tolerance.
+// A `trial` sweep stops at the first pair that is not settled.
 WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t1, double threshold,
                           double separation, double tol, std::vector<std::uint32_t> paths,
-                          std::vector<Bound>* bounds, Budget* budget) {
+                          std::vector<Bound>* bounds, Budget* budget, bool trial = false) {
   const std::size_t n = paths.size();
   std::vector<char> full(info.size(), 0);
   const auto complete = [&](std::uint32_t i) {
@@ -433,15 +462,20 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       if (((*bounds)[i].p - (*bounds)[j].p).norm() - (*bounds)[i].rho - (*bounds)[j].rho >=
           threshold)
         continue;
-      if (!budget->spend(1)) return r;
+      const std::size_t weight = pair_weight(info[i], info[j]);
+      if (!budget->spend(weight)) return r;
+      r.swept += weight;
       const std::uint32_t a = std::min(i, j), b = std::max(i, j);
       complete(a), complete(b);
       const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
       swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value, pb.ub});
+      if (trial && !settled(swept.back(), separation, tol)) {
+        r.unsettled = true;
+        return r;
+      }
     }
   }
-  r.swept = swept.size();
   for (const Item& item : swept) {
     if (item.lb < separation || item.lb < r.best.value - tol)
       r.kept.push_back(item);
@@ -513,11 +547,13 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
     bool leaf = false;
     WindowResult result;
     std::vector<std::uint32_t> kept;
+    std::size_t tried = 0;  // Units of a dense window's sweep that did not make it a leaf.
   };
   while (!level.empty() && !budget->exhausted()) {
     std::vector<Out> outs(level.size());
     std::size_t evaluations = 0;
-    for (const Window& w : level) evaluations += w.paths.size();
+    for (const Window& w : level)
+      for (std::uint32_t i : w.paths) evaluations += info[i].weight;
     work->windows += level.size();
     work->path_evaluations += evaluations;
     if (!budget->spend(evaluations)) break;
@@ -540,14 +576,31 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
               outs[k].leaf = true;
               outs[k].result = sweep_window(info, w.t0, w.t1, threshold, separation, tol, w.paths,
                                             &bounds, budget);
-            } else {
-              outs[k].kept = touching(bounds, w.paths, threshold);
+              continue;
+            }
+            outs[k].kept = touching(bounds, w.paths, threshold);
+            // A crowd moving together (the red team's 1000 paths 1 mm apart at 10 m/s) stays
+            // whole down to leaves as short as its motion asks, each sweeping every pair: the
+            // pairs times 2^levels. Its pairs' bounds are exact on the whole window (parallel
+            // motion has Δṗ = 0), so a dense window is swept first, and is a leaf when the sweep
+            // leaves nothing to refine: every kept pair certified (its bound within the
+            // tolerance of its value) and wholly inside or outside the separation. Otherwise
+            // the sweep stops at the first pair that is not, and the window is halved.
+            const std::size_t m = outs[k].kept.size();
+            if (m >= kDenseWindow && 10 * m >= 9 * w.paths.size()) {
+              WindowResult trial = sweep_window(info, w.t0, w.t1, threshold, separation, tol,
+                                                outs[k].kept, &bounds, budget, true);
+              if (!trial.unsettled)
+                outs[k].leaf = true, outs[k].result = std::move(trial);
+              else
+                outs[k].tried = trial.swept;
             }
           }
         });
     std::vector<Window> next;
     for (std::size_t k = 0; k < level.size(); ++k) {
       Out& o = outs[k];
+      work->candidates += o.tried;
       if (o.leaf) {
         results.push_back(std::move(o.result));
         continue;
@@ -579,10 +632,11 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
   while (!stack.empty()) {
     const auto [lo, hi] = stack.back();
     stack.pop_back();
-    if (!budget->spend(1)) return;
+    const std::size_t weight = pair_weight(info[a], info[b]);
+    if (!budget->spend(weight)) return;
     const Bound ba = bound_path(info[a], lo, hi), bb = bound_path(info[b], lo, hi);
     const PairBound pb = bound_pair(ba, bb, hi - lo);
-    ++*evaluated;
+    *evaluated += weight;
     if (pb.lb >= separation) continue;
     if (pb.ub < separation) {
       leaves->push_back({lo, hi});
@@ -842,7 +896,9 @@ double clear_from(const B& bound_of, double lo, double hi, double limit, double 
   return backward ? lo : hi;
 }
 
-PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
+// Spends its work from `budget` as it goes and stops once it runs out (the check then fails);
+// the report's `intervals` are in units of work.
+PathReport check_path(const PathInfo& info, const SafetyOptions& safety, Budget* budget) {
   const Trajectory& tr = *info.tr;
   Trajectory::Cursor cursor;  // The samples come in time order: O(1) lookups.
   const auto values = [&](double t) {
@@ -947,6 +1003,7 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
   }
   PathReport r;
   r.intervals = initial.size();
+  if (!budget->spend(initial.size() * info.weight)) return r;
   double bound[kCount];
   for (int q = 0; q < kCount; ++q) {
     const auto qi = static_cast<std::size_t>(q);
@@ -971,6 +1028,7 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
         r.uncertified.push_back(kNames[q]);
         break;
       }
+      if (!budget->spend(2 * info.weight)) break;
       heap.pop();
       for (const auto& [a, b] : {std::pair{top.t0, mid}, std::pair{mid, top.t1}}) {
         const double f = value(0.5 * (a + b), q);
@@ -1046,6 +1104,7 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety) {
       viol.first_lower = std::min(viol.first_lower, viol.first);
       viol.last_upper = std::max(viol.last_upper, viol.last);
       r.intervals += count;
+      budget->spend(count * info.weight);
     }
     r.violations.push_back(viol);
   }
@@ -1121,8 +1180,8 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
       n, std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(n, 1))),
       [&](unsigned, std::size_t lo, std::size_t hi) {
         for (std::size_t i = lo; i < hi && !budget.exhausted(); ++i) {
-          report.paths[i] = check_path(info[i], safety);
-          budget.spend(report.paths[i].intervals);
+          report.paths[i] = check_path(info[i], safety, &budget);
+          report.paths[i].intervals *= info[i].weight;
         }
       });
   if (budget.exhausted()) return out_of_work(budget);

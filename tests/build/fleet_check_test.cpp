@@ -520,12 +520,12 @@ TEST(FleetCheck, ACrowdPastTheWorkLimitIsAnErrorNotAHang) {
     docs.push_back(timed_line({i * 1e-3, 0, 10}, {i * 1e-3, 5, 10}, 0, 10));
   const Fleet fleet = build(docs);
   SafetyOptions safety = loose();
-  safety.max_work = 50'000;
+  safety.max_work = 10'000;
   Result<FleetReport> report = check_fleet(fleet, safety);
   ASSERT_FALSE(report);
   EXPECT_EQ(report.error().code, ErrorCode::kLimitExceeded);
   EXPECT_EQ(report.error().location.name, "safety.max_work");
-  EXPECT_NE(report.error().message.find("more than 50000 units of work"), std::string::npos)
+  EXPECT_NE(report.error().message.find("more than 10000 units of work"), std::string::npos)
       << report.error().message;
   // Past the limit the answer is the same on any thread count.
   Result<FleetReport> one = check_fleet(fleet, safety, 1);
@@ -539,6 +539,73 @@ TEST(FleetCheck, ACrowdPastTheWorkLimitIsAnErrorNotAHang) {
   EXPECT_EQ(small.value().pairs_within.size(), 190u);
   EXPECT_NEAR(small.value().min_separation.value, 1e-3, 3e-6);
   EXPECT_LE(small.value().min_separation.lower_bound, 1e-3 + 1e-12);
+}
+
+TEST(FleetCheck, ACrowdMovingTogetherCostsItsPairsOnce) {
+  // The red team's moving crowd: parallel paths 1 mm apart, each flying 100 m in 10 s. Halved
+  // until each window's motion is a quarter of the separation, it swept every pair in each of
+  // 128 windows (2.5·10^6 units for 200 paths, 2.4 GB for 1000). Their bounds are exact on the
+  // whole show, so the first window is the only one: every pair once.
+  std::vector<Document> docs;
+  const int n = 200;
+  for (int i = 0; i < n; ++i)
+    docs.push_back(timed_line({i * 1e-3, 0, 10}, {i * 1e-3, 100, 10}, 0, 10));
+  const Fleet fleet = build(docs);
+  Result<FleetReport> report = check_fleet(fleet, loose());
+  ASSERT_TRUE(report) << report.error().to_string();
+  const FleetReport& r = report.value();
+  const std::size_t pairs = n * (n - 1) / 2;
+  ASSERT_EQ(r.pairs_within.size(), pairs);
+  for (const PairWithin& p : r.pairs_within) {
+    ASSERT_EQ(p.intervals.size(), 1u);
+    EXPECT_EQ(p.intervals[0][0], 0.0);
+    EXPECT_EQ(p.intervals[0][1], 10.0);
+  }
+  EXPECT_TRUE(r.min_separation.certified);
+  EXPECT_NEAR(r.min_separation.value, 1e-3, 1e-9);
+  EXPECT_LE(r.min_separation.lower_bound, 1e-3 + 1e-12);
+  EXPECT_LT(r.work.total(), 2 * (pairs + n) + 1000) << r.work.total();
+}
+
+// A straight segments path from a to b as one Bézier of `degree` with evenly spaced control
+// points (the same curve and parametrization at every degree), over [0, T].
+Document line_of_degree(const Vec3& a, const Vec3& b, int degree, double T) {
+  Document doc;
+  doc.kind = DocumentKind::kSegments;
+  std::vector<Vec3> points;
+  for (int i = 0; i <= degree; ++i) points.push_back(a + (b - a) * (double(i) / degree));
+  doc.segments = {points};
+  doc.timed = true;
+  doc.timing.duration = T;
+  return doc;
+}
+
+TEST(FleetCheck, ABoundOnAHighDegreePathCountsItsCost) {
+  // The red team's degree-255 fleets ran for minutes inside the default work limit: a bound
+  // there costs about 30 cubic bounds (de Casteljau's d(d+1)/2 steps). The same two crossing
+  // lines as cubics and as degree-255 curves: the same answer, the work counted 33 times a
+  // bound, so the limit stays a limit on time.
+  const SafetyOptions safety = loose();
+  std::size_t work[2] = {0, 0};
+  int k = 0;
+  for (int degree : {3, 255}) {
+    const Fleet fleet = build({line_of_degree({0, 0, 10}, {10, 0, 10}, degree, 10),
+                               line_of_degree({10, 1, 10}, {0, 1, 10}, degree, 10)});
+    Result<FleetReport> report = check_fleet(fleet, safety);
+    ASSERT_TRUE(report) << report.error().to_string();
+    EXPECT_TRUE(report.value().min_separation.certified) << degree;
+    EXPECT_NEAR(report.value().min_separation.value, 1.0, 3e-6) << degree;
+    work[k++] = report.value().work.total();
+  }
+  EXPECT_GE(work[1], 25 * work[0]) << work[0] << " " << work[1];
+  // And so a limit that checks the cubics refuses the degree-255 curves.
+  SafetyOptions tight = safety;
+  tight.max_work = 2 * work[0];
+  const Fleet high = build({line_of_degree({0, 0, 10}, {10, 0, 10}, 255, 10),
+                            line_of_degree({10, 1, 10}, {0, 1, 10}, 255, 10)});
+  Result<FleetReport> refused = check_fleet(high, tight);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().location.name, "safety.max_work");
 }
 
 TEST(FleetCheck, OptionsOutOfRangeAreErrorsAtTheirName) {

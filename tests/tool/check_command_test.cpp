@@ -117,10 +117,10 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
              R"(,0,10],"time":0},{"position":[)" + std::to_string(i * 1e-3) +
              R"(,5,10],"time":10}]})";
   crowd += "]}}";
-  const test::CliRun r = test::run({"check", "-", "--max-work", "10000"}, crowd);
+  const test::CliRun r = test::run({"check", "-", "--max-work", "2000"}, crowd);
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/safety/max_work: the check needs more than "
-                        "10000 units of work",
+                        "2000 units of work",
                         0),
             0u)
       << r.err;
@@ -132,10 +132,10 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
   std::string limited = crowd;
   const std::string paths_key = R"({"paths")";
   limited.replace(limited.find(paths_key), paths_key.size(),
-                  R"({"safety":{"max_work":10000},"paths")");
+                  R"({"safety":{"max_work":2000},"paths")");
   const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, limited);
   EXPECT_EQ(svg.code, 3) << svg.err;
-  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 10000 units of work"),
+  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 2000 units of work"),
             std::string::npos)
       << svg.err;
   EXPECT_NE(svg.err.find("(raise the limit with safety.max_work)"), std::string::npos) << svg.err;
