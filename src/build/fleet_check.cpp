@@ -1149,8 +1149,9 @@ Result<bool> check_options(const SafetyOptions& s) {
 Error out_of_work(const Budget& budget) {
   return Error::at(ErrorCode::kLimitExceeded, Location::option("safety.max_work"),
                    "the check needs more than " + std::to_string(budget.limit) +
-                       " units of work (one bound of a path or a pair on a time interval "
-                       "each): too many pairs stay close for too long");
+                       " units of work (one bound of a cubic path or pair on a time interval "
+                       "each, a higher degree counting more): too many pairs stay close for too "
+                       "long, or the paths' peaks need too many bounds");
 }
 
 }  // namespace

@@ -62,12 +62,10 @@ const std::vector<SafetyField>& safety_fields() {
        [](SafetyOptions& s, double v) { s.min_altitude = v; }},
       {"geofence", K::kBox, "The box every path must stay inside (min below max on each axis).",
        nullptr},
-      {"max_work", K::kPositive,
-       "The check's work limit: bounds of a path or a pair on a time interval (default 5e7).",
-       [](SafetyOptions& s, double v) {
-         s.max_work = v >= 1e18 ? std::size_t{1'000'000'000'000'000'000}
-                                : std::max<std::size_t>(1, static_cast<std::size_t>(v));
-       }},
+      {"max_work", K::kCount,
+       "The check's work limit: bounds of a cubic path or pair on a time interval, a higher "
+       "degree counting more (default 5e7).",
+       [](SafetyOptions& s, double v) { s.max_work = static_cast<std::size_t>(v); }},
   };
   return fields;
 }
@@ -121,7 +119,8 @@ std::optional<Error> read_number(const json& v, const std::string& at, bool posi
   const double d = v.get<double>();
   if (positive && !(d > 0.0)) return invalid(at, "expected a number > 0, got " + describe(v));
   if (std::fabs(d) > kMaxCoordinate)
-    return invalid(at, "expected a number from -1e15 to 1e15, got " + describe(v));
+    return invalid(at, positive ? "expected a number > 0 and at most 1e15, got " + describe(v)
+                                : "expected a number from -1e15 to 1e15, got " + describe(v));
   *out = d;
   return std::nullopt;
 }
@@ -167,6 +166,8 @@ std::optional<Error> read_safety(const json& v, SafetyOptions* s) {
     }
     double d = 0.0;
     if (auto e = read_number(x, fat, f.kind != Kind::kNumber, &d)) return e;
+    if (f.kind == Kind::kCount && !(d >= 1.0 && d == std::floor(d)))
+      return invalid(fat, "expected a whole number from 1 to 1e15, got " + describe(x));
     if (f.kind == Kind::kTolerance &&
         (d < io_detail::kToleranceMin || d > io_detail::kToleranceMax))
       return invalid(fat, "expected a number from " + format_number(io_detail::kToleranceMin) +

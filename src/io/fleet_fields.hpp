@@ -16,10 +16,10 @@ const std::vector<std::string>& fleet_keys();
 const std::vector<std::string>& fleet_own_keys();
 
 /// A key of `safety`. kPositive: a number > 0; kNumber: any number; kTolerance: within
-/// [kToleranceMin, kToleranceMax]; kBox: {"min": [x, y, z], "max": [x, y, z]}. Every number is
-/// within ±kMaxCoordinate. `set` stores a checked number (not for kBox).
+/// [kToleranceMin, kToleranceMax]; kCount: a whole number ≥ 1; kBox: {"min": [x, y, z], "max": [x,
+/// y, z]}. Every number is within ±kMaxCoordinate. `set` stores a checked number (not for kBox).
 struct SafetyField {
-  enum class Kind { kPositive, kNumber, kTolerance, kBox };
+  enum class Kind { kPositive, kNumber, kTolerance, kCount, kBox };
   std::string key;
   Kind kind = Kind::kPositive;
   std::string doc;

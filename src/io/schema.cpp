@@ -238,6 +238,9 @@ Schema fleet_schema(const Schema& doc) {
       case SafetyField::Kind::kTolerance:
         field = {{"type", "number"}, {"minimum", kToleranceMin}, {"maximum", kToleranceMax}};
         break;
+      case SafetyField::Kind::kCount:
+        field = {{"type", "integer"}, {"minimum", 1}, {"maximum", bound(kMaxCoordinate)}};
+        break;
       case SafetyField::Kind::kBox:
         field = {{"type", "object"},
                  {"additionalProperties", false},

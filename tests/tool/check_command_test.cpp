@@ -375,6 +375,22 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   EXPECT_NE(r.err.find("expected a fleet document"), std::string::npos);
 }
 
+TEST(CheckCommand, AFleetGivenToASinglePathCommandSaysWhatItTakes) {
+  // It used to say `/fleet: unknown key "fleet"`, as if the fleet were a misspelt path.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"closest", show("show.json"), "--point", "0,0,0"},
+        std::vector<std::string>{"compare", show("show.json")},
+        std::vector<std::string>{"surface", show("show.json")}}) {
+    const test::CliRun r = test::run(args);
+    EXPECT_EQ(r.code, 3) << args[0];
+    EXPECT_EQ(r.err,
+              "flightpath: error: /fleet: a fleet document: this command takes one path (fleets "
+              "are read by plan, validate and check)\n")
+        << args[0];
+    EXPECT_TRUE(r.out.empty()) << args[0];
+  }
+}
+
 }  // namespace
 TEST(CheckCommand, TheTableShowsControlCharactersInIdsAsEscapes) {
   // A newline, an escape sequence and a right-to-left override in ids would break the table or

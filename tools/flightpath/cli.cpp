@@ -178,6 +178,11 @@ Result<bool> write_output(const std::string& path, std::ostream& out,
 // Reads a document and checks its numbers' magnitudes.
 Result<Document> read_checked(const std::string& text, const std::string& input,
                               const ReadLimits& limits) {
+  // plan and validate take fleets before this; any other command names what it takes.
+  if (looks_like_fleet(text))
+    return Error{ErrorCode::kInvalidInput, "/fleet",
+                 "a fleet document: this command takes one path (fleets are read by plan, "
+                 "validate and check)"};
   Result<Document> doc = read_document(text, source_name(input), limits);
   if (!doc) return doc;
   // Magnitudes the reader does not check: every accepted number keeps the output finite.
