@@ -369,8 +369,11 @@ struct Best {
 // everything outside the items. Returns the best and sets `*lower`; stops early when `budget`
 // runs out (the check then fails).
 Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items, Best best,
-                      double floor, double tol, double* lower, Budget* budget,
+                      double floor, double tol, double clock, double* lower, Budget* budget,
                       std::size_t* evaluated) {
+  // Intervals are halved down to 1e-12 of the time (of 1 s near t = 0, of the show's duration
+  // when it is shorter: a show of a nanosecond has its own scale).
+  const double scale = std::min(1.0, clock);
   double frontier = floor;
   std::priority_queue<Item, std::vector<Item>, ByLowerBound> heap(ByLowerBound{}, std::move(items));
   std::size_t count = 0;
@@ -380,7 +383,7 @@ Best branch_and_bound(const std::vector<PathInfo>& info, std::vector<Item> items
     heap.pop();
     const double h = top.t1 - top.t0;
     const double mid = 0.5 * (top.t0 + top.t1);
-    if (!(h > 1e-12 * std::max(1.0, std::fabs(mid))) || !(mid > top.t0 && mid < top.t1)) {
+    if (!(h > 1e-12 * std::max(scale, std::fabs(mid))) || !(mid > top.t0 && mid < top.t1)) {
       frontier = std::min(frontier, top.lb);  // Cannot be halved further.
       continue;
     }
@@ -1024,7 +1027,8 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety, Budget*
       // Out of work, out of time resolution, or an unbounded tangent (P' = 0) that halving
       // does not resolve: the bound stays where it is, above the tolerance.
       if (count >= kMaxPeakIntervals || !(mid > top.t0 && mid < top.t1) ||
-          (!std::isfinite(top.ub) && top.t1 - top.t0 < 1e-9 * std::max(1.0, std::fabs(mid)))) {
+          (!std::isfinite(top.ub) &&
+           top.t1 - top.t0 < 1e-9 * std::max(std::min(1.0, tr.duration()), std::fabs(mid)))) {
         r.uncertified.push_back(kNames[q]);
         break;
       }
@@ -1229,8 +1233,8 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     }
   }
   double lower = 0.0;
-  best = branch_and_bound(info, std::move(items), best, floor, tol, &lower, &budget,
-                          &report.work.pair_intervals);
+  best = branch_and_bound(info, std::move(items), best, floor, tol, t_end - t_begin, &lower,
+                          &budget, &report.work.pair_intervals);
   if (budget.exhausted()) return out_of_work(budget);
   report.min_separation = make_approach(fleet, best, lower, requested, 8 * report.rounding);
   // Pairs within the separation: each pair's kept windows with a bound below it.
@@ -1251,8 +1255,9 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     Best pair_best;
     for (const Item& it : pair_items) pair_best.offer(it.value, 0.5 * (it.t0 + it.t1), it.a, it.b);
     double pair_lower = 0.0;
-    pair_best = branch_and_bound(info, pair_items, pair_best, safety.separation, tol, &pair_lower,
-                                 &budget, &report.work.pair_intervals);
+    pair_best =
+        branch_and_bound(info, pair_items, pair_best, safety.separation, tol, t_end - t_begin,
+                         &pair_lower, &budget, &report.work.pair_intervals);
     if (budget.exhausted()) return out_of_work(budget);
     const Approach closest =
         make_approach(fleet, pair_best, pair_lower, requested, 8 * report.rounding);

@@ -513,6 +513,20 @@ TEST(FleetCheck, TheCostFollowsTheGeometryNotTheClock) {
   EXPECT_LT(report.value().work.total(), 100000u);
 }
 
+TEST(FleetCheck, ANanosecondShowIsCertifiedOnItsOwnTimeScale) {
+  // The same crossing in 1 ns: intervals were halved only down to 1e-12 s, where the paths
+  // move 1 cm, so the bound stopped 4.8e-5 m from the value ("cannot be halved further").
+  const Fleet fleet = build(
+      {timed_line({0, 0, 10}, {10, 0, 10}, 0, 1e-9), timed_line({10, 1, 10}, {0, 1, 10}, 0, 1e-9)});
+  Result<FleetReport> report = check_fleet(fleet, loose());
+  ASSERT_TRUE(report) << report.error().to_string();
+  const Approach& m = report.value().min_separation;
+  EXPECT_TRUE(m.certified) << m.reason;
+  EXPECT_NEAR(m.value, 1.0, 3e-6);
+  EXPECT_LE(m.lower_bound, 1.0 + 1e-12);
+  EXPECT_NEAR(m.time, 0.5e-9, 1e-12);
+}
+
 TEST(FleetCheck, ACrowdPastTheWorkLimitIsAnErrorNotAHang) {
   // 200 parallel paths 1 mm apart: every pair is within the separation for the whole show.
   std::vector<Document> docs;
