@@ -375,6 +375,19 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   EXPECT_NE(r.err.find("expected a fleet document"), std::string::npos);
 }
 
+TEST(CheckCommand, AOnePathFleetSaysItHasNoPairAndNoFrameCheck) {
+  const test::CliRun r = test::run(
+      {"check", "-", "--frame-check", "24"},
+      R"({"fleet": {"paths": [{"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0},
+         {"position": [10, 0, 5], "time": 10}]}]}})");
+  EXPECT_EQ(r.code, 5) << r.err;  // It starts and stops at speed.
+  EXPECT_EQ(r.out.rfind("fleet: 1 path, 0 s to 10 s\nmin separation: none (a single path); no "
+                        "frame check\n",
+                        0),
+            0u)
+      << r.out;
+}
+
 TEST(CheckCommand, AFleetGivenToASinglePathCommandSaysWhatItTakes) {
   // It used to say `/fleet: unknown key "fleet"`, as if the fleet were a misspelt path.
   for (const std::vector<std::string>& args :

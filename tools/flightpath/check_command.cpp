@@ -223,14 +223,16 @@ void write_table(const Fleet& fleet, const SafetyOptions& safety, const FleetRep
                  const std::optional<Approach>& frames, double fps, std::ostream& os) {
   std::vector<std::string> ids;
   for (const std::string& id : fleet.ids) ids.push_back(shown_on_a_terminal(id));
-  os << "fleet: " << fleet.ids.size() << " paths, " << general(fleet.start_time) << " s to "
-     << general(fleet.end_time) << " s\n";
+  os << "fleet: " << fleet.ids.size() << (fleet.ids.size() == 1 ? " path, " : " paths, ")
+     << general(fleet.start_time) << " s to " << general(fleet.end_time) << " s\n";
   if (fleet.ids.size() >= 2) {
     const Approach& m = r.min_separation;
     os << "min separation: " << general(m.value) << " m between " << ids[m.a] << " and " << ids[m.b]
        << " at t = " << general(m.time) << " s (certified lower bound " << general(m.lower_bound)
        << ", tolerance " << general(safety.tolerance * safety.separation)
        << (m.certified ? "" : "; NOT certified: " + why_not(m, r)) << ")\n";
+  } else {
+    os << "min separation: none (a single path)" << (fps > 0 ? "; no frame check" : "") << '\n';
   }
   if (frames)
     os << "frame check at " << general(fps)
