@@ -126,6 +126,9 @@ add_test(NAME asset_fuzz_replay
 add_test(NAME example_show_is_generated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_show_generated.sh
     ${PROJECT_SOURCE_DIR})
+add_test(NAME closed_pipe_is_an_io_error
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/closed_pipe_test.sh $<TARGET_FILE:flightpath_tool>
+    ${PROJECT_SOURCE_DIR})
 add_test(NAME fleet_gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/fleet_gltf_test.sh $<TARGET_FILE:flightpath_tool>
     ${PROJECT_SOURCE_DIR})

@@ -375,6 +375,28 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   EXPECT_NE(r.err.find("expected a fleet document"), std::string::npos);
 }
 
+TEST(CheckCommand, MaxWorkIsAWholeNumberInTheDocumentsRange) {
+  // CLI11's range let 10^20 through as 2^63 − 1 and refused 1e15 as not an integer.
+  const test::CliRun huge =
+      test::run({"check", show("show.json"), "--max-work", "99999999999999999999"});
+  EXPECT_EQ(huge.code, 2);
+  EXPECT_EQ(huge.err,
+            "flightpath: error: --max-work: expected a whole number from 1 to 1e+15, got "
+            "99999999999999999999 (see flightpath --help)\n");
+  const test::CliRun half = test::run({"check", show("show.json"), "--max-work", "1.5"});
+  EXPECT_EQ(half.code, 2);
+  const test::CliRun ok =
+      test::run({"check", show("show.json"), "--max-work", "1e15", "--format", "json"});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"max_work\":1000000000000000}"), std::string::npos);
+  const test::CliRun samples = test::run(
+      {"plan", test::source_path("examples/seed_piecewise_1.json"), "--max-samples", "1e30"});
+  EXPECT_EQ(samples.code, 2);
+  EXPECT_NE(samples.err.find("--max-samples: expected a whole number from 1 to 1e+12"),
+            std::string::npos)
+      << samples.err;
+}
+
 TEST(CheckCommand, AOnePathFleetSaysItHasNoPairAndNoFrameCheck) {
   const test::CliRun r = test::run(
       {"check", "-", "--frame-check", "24"},

@@ -347,6 +347,21 @@ int write_split(const Fleet& fleet, const std::vector<PlanSampler>& samplers,
 
 }  // namespace
 
+CLI::Validator whole_number(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(v == std::floor(v)) ||
+            !(v >= static_cast<double>(lo)) || !(v <= static_cast<double>(hi)))
+          return "expected a whole number from " + std::to_string(lo) + " to " +
+                 num(static_cast<double>(hi)) + ", got " + text;
+        text = std::to_string(static_cast<long long>(v));
+        return {};
+      },
+      "N");
+}
+
 CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
   CLI::App* cmd = app->add_subcommand(
       "check", "certified safety check of a fleet: separation, speeds, acceleration, altitude");
@@ -374,7 +389,7 @@ CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
       ->check(CLI::IsMember(names));
   cmd->add_option("--max-work", c->max_work,
                   "largest work accepted, in bounds computed (overrides safety.max_work)")
-      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+      ->transform(whole_number(1, 1'000'000'000'000'000LL));
   cmd->footer(
       "Exit codes: 0 every limit holds, 5 a limit is violated (the report is written).\n"
       "Example: flightpath check examples/show/show.json --format json");

@@ -13,7 +13,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace flightpath {
 
@@ -24,6 +25,11 @@ struct CommandIo {
   /// Writes through `emit` to the output (standard output or the -o file, atomically).
   std::function<Result<bool>(const std::function<Result<bool>(std::ostream&)>&)> write;
 };
+
+/// A count flag's check, shared by the tool's commands: a whole number from lo to hi, written
+/// as an integer or in exponent form (1e15), rewritten as the integer CLI11 then reads. CLI11's
+/// own Range lets an integer past 2^63 through as the largest one.
+CLI::Validator whole_number(long long lo, long long hi);
 
 struct CheckCommand {
   std::string input, output;

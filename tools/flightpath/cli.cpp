@@ -265,12 +265,12 @@ const CLI::Validator kFinitePositive(
 
 void add_limits(CLI::App* cmd, Common* c) {
   cmd->add_option("--max-samples", c->max_samples, "largest sample count accepted")
-      ->check(CLI::Range(1LL, 1'000'000'000'000LL));
+      ->transform(whole_number(1, 1'000'000'000'000LL));
   cmd->add_option("--max-work", c->max_work,
                   "largest work accepted, in units of about 1.5 ns (README, Limits)")
-      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+      ->transform(whole_number(1, 1'000'000'000'000'000'000LL));
   cmd->add_option("--max-input-bytes", c->max_input_bytes, "largest input accepted, in bytes")
-      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+      ->transform(whole_number(1, 1'000'000'000'000'000'000LL));
 }
 
 void add_common(CLI::App* cmd, Common* c, bool with_output) {
