@@ -1247,40 +1247,58 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
     if (x.b != y.b) return x.b < y.b;
     return x.t0 < y.t0;
   });
+  // Each pair on its own, on every worker: its closest approach, refined by branch and bound,
+  // and its time inside, into its own slot (the report does not depend on the threads).
+  std::vector<std::array<std::size_t, 2>> groups;
   for (std::size_t k = 0; k < close.size();) {
     std::size_t e = k;
     while (e < close.size() && close[e].a == close[k].a && close[e].b == close[k].b) ++e;
-    std::vector<Item> pair_items(close.begin() + static_cast<std::ptrdiff_t>(k),
-                                 close.begin() + static_cast<std::ptrdiff_t>(e));
-    Best pair_best;
-    for (const Item& it : pair_items) pair_best.offer(it.value, 0.5 * (it.t0 + it.t1), it.a, it.b);
-    double pair_lower = 0.0;
-    pair_best =
-        branch_and_bound(info, pair_items, pair_best, safety.separation, tol, t_end - t_begin,
-                         &pair_lower, &budget, &report.work.pair_intervals);
-    if (budget.exhausted()) return out_of_work(budget);
-    const Approach closest =
-        make_approach(fleet, pair_best, pair_lower, requested, 8 * report.rounding);
-    // A pair is within when it is seen within, or when its bound is and the check could not
-    // certify that it stays out (a meeting is never dropped for want of resolution).
-    if (pair_best.value < safety.separation ||
-        (!closest.certified && pair_lower < safety.separation)) {
-      PairWithin within;
-      within.closest = closest;
-      std::vector<std::array<double, 2>> leaves;
-      for (const Item& it : pair_items)
-        inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
-                      &report.work.pair_intervals, &budget, it.lb, it.ub);
-      if (budget.exhausted()) return out_of_work(budget);
-      for (const auto& leaf : leaves) {
-        if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])
-          within.intervals.back()[1] = std::max(within.intervals.back()[1], leaf[1]);
-        else
-          within.intervals.push_back(leaf);
-      }
-      report.pairs_within.push_back(std::move(within));
-    }
+    groups.push_back({k, e});
     k = e;
+  }
+  std::vector<std::optional<PairWithin>> found(groups.size());
+  std::vector<std::size_t> evaluated(groups.size(), 0);
+  detail::for_each_range(
+      groups.size(),
+      std::min<unsigned>(workers, static_cast<unsigned>(std::max<std::size_t>(groups.size(), 1))),
+      [&](unsigned, std::size_t lo, std::size_t hi) {
+        for (std::size_t g = lo; g < hi && !budget.exhausted(); ++g) {
+          const auto [k, e] = groups[g];
+          const std::vector<Item> pair_items(close.begin() + static_cast<std::ptrdiff_t>(k),
+                                             close.begin() + static_cast<std::ptrdiff_t>(e));
+          Best pair_best;
+          for (const Item& it : pair_items)
+            pair_best.offer(it.value, 0.5 * (it.t0 + it.t1), it.a, it.b);
+          double pair_lower = 0.0;
+          pair_best = branch_and_bound(info, pair_items, pair_best, safety.separation, tol,
+                                       t_end - t_begin, &pair_lower, &budget, &evaluated[g]);
+          if (budget.exhausted()) return;
+          const Approach closest =
+              make_approach(fleet, pair_best, pair_lower, requested, 8 * report.rounding);
+          // A pair is within when it is seen within, or when its bound is and the check could
+          // not certify that it stays out (a meeting is never dropped for want of resolution).
+          if (!(pair_best.value < safety.separation ||
+                (!closest.certified && pair_lower < safety.separation)))
+            continue;
+          PairWithin within;
+          within.closest = closest;
+          std::vector<std::array<double, 2>> leaves;
+          for (const Item& it : pair_items)
+            inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
+                          &evaluated[g], &budget, it.lb, it.ub);
+          for (const auto& leaf : leaves) {
+            if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])
+              within.intervals.back()[1] = std::max(within.intervals.back()[1], leaf[1]);
+            else
+              within.intervals.push_back(leaf);
+          }
+          found[g] = std::move(within);
+        }
+      });
+  if (budget.exhausted()) return out_of_work(budget);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    report.work.pair_intervals += evaluated[g];
+    if (found[g]) report.pairs_within.push_back(std::move(*found[g]));
   }
   std::sort(report.pairs_within.begin(), report.pairs_within.end(),
             [](const PairWithin& x, const PairWithin& y) {
