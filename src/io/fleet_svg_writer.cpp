@@ -14,9 +14,10 @@ namespace {
 constexpr int kPointsPerPath = 256;
 constexpr double kPanel = 480.0, kMargin = 40.0;
 
-std::string escape(const std::string& text) {
+// Ids are cut to 40 characters; the writer's own notes are not.
+std::string escape(const std::string& text, std::size_t cut = 40) {
   std::string out;
-  for (char c : text.substr(0, 40)) {
+  for (char c : text.substr(0, cut)) {
     if (c == '<')
       out += "&lt;";
     else if (c == '>')
@@ -39,7 +40,8 @@ std::string fixed(double v) {
 
 }  // namespace
 
-void write_fleet_svg(const Fleet& fleet, const Approach* closest, std::ostream& out) {
+void write_fleet_svg(const Fleet& fleet, const Approach* closest, std::ostream& out,
+                     const std::string& note) {
   std::vector<std::vector<Vec3>> paths;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const auto& tr : fleet.trajectories) {
@@ -101,6 +103,9 @@ void write_fleet_svg(const Fleet& fleet, const Approach* closest, std::ostream& 
         << "\" fill=\"red\">closest: " << escape(fleet.ids[closest->a]) << " and "
         << escape(fleet.ids[closest->b]) << ", " << format_number(closest->value)
         << " m at t = " << format_number(closest->time) << " s</text>\n";
+  } else if (!note.empty()) {
+    out << "<text x=\"" << kMargin << "\" y=\"" << height - 14 << "\">" << escape(note, note.size())
+        << "</text>\n";
   }
   out << "</svg>\n";
 }

@@ -128,18 +128,24 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_TRUE(r.out.empty());
-  // plan's SVG marks the closest approach, so it runs the same check under the same limit.
+  // plan's SVG circles the closest approach when a check within the limit finds it; past the
+  // limit it draws the paths and says why the circle is missing (a preview is not the check).
   std::string limited = crowd;
   const std::string paths_key = R"({"paths")";
   limited.replace(limited.find(paths_key), paths_key.size(),
                   R"({"safety":{"max_work":2000},"paths")");
   const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, limited);
-  EXPECT_EQ(svg.code, 3) << svg.err;
-  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 2000 units of work"),
-            std::string::npos)
-      << svg.err;
-  EXPECT_NE(svg.err.find("(raise the limit with safety.max_work)"), std::string::npos) << svg.err;
-  EXPECT_TRUE(svg.out.empty());
+  EXPECT_EQ(svg.code, 0) << svg.err;
+  EXPECT_TRUE(svg.err.empty()) << svg.err;
+  EXPECT_NE(svg.out.find("closest approach not drawn: finding it needs more than 2000 units of "
+                         "work (flightpath check finds it)"),
+            std::string::npos);
+  EXPECT_EQ(std::count(svg.out.begin(), svg.out.end(), '\n') > 100, true);
+  EXPECT_EQ(svg.out.find("<circle"), std::string::npos);
+  const test::CliRun drawn = test::run({"plan", "-", "--format", "svg"}, crowd);
+  EXPECT_EQ(drawn.code, 0) << drawn.err;
+  EXPECT_NE(drawn.out.find("<circle"), std::string::npos);
+  EXPECT_NE(drawn.out.find("fill=\"red\">closest: "), std::string::npos);
 }
 
 TEST(CheckCommand, CheckOverridesEveryPathsStrategyAsPlanDoes) {

@@ -472,16 +472,24 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
                    : fail(err, locate_fleet_error(written.error(), doc, fleet.ids.size()));
   }
   if (format == "svg" && split_dir.empty()) {
-    Result<FleetReport> report = check_fleet(fleet, doc.safety);
+    // The preview circles the closest approach when a check of at most kPreviewWork units (a few
+    // seconds) finds it; a fleet that needs more is drawn without it, saying so: a preview is
+    // not the check (`flightpath check` spends the whole max_work).
+    constexpr std::size_t kPreviewWork = 5'000'000;
+    SafetyOptions preview = doc.safety;
+    preview.max_work = std::min(preview.max_work, kPreviewWork);
+    Result<FleetReport> report = check_fleet(fleet, preview);
+    std::string note;
     if (!report) {
       Error e = locate_fleet_error(report.error(), doc, fleet.ids.size());
-      if (e.code == ErrorCode::kLimitExceeded)
-        e.message += " (raise the limit with safety.max_work)";
-      return fail(err, e);
+      if (e.code != ErrorCode::kLimitExceeded) return fail(err, e);
+      note = "closest approach not drawn: finding it needs more than " +
+             std::to_string(preview.max_work) + " units of work (flightpath check finds it)";
     }
-    const Approach* closest = fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
+    const Approach* closest =
+        report && fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
     Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
-      write_fleet_svg(fleet, closest, os);
+      write_fleet_svg(fleet, closest, os, note);
       return true;
     });
     return written ? kExitOk : fail(err, written.error());

@@ -13,8 +13,9 @@ namespace flightpath {
 /// A self-contained SVG: the top view (x, y) and the side view (x, z) of every path of `fleet`,
 /// each a polyline through positions at 256 times of its motion (and every key), in a colour
 /// of its own; with `closest` (not null) the two positions of that approach circled in red and
-/// labelled with the ids, distance and time.
-void write_fleet_svg(const Fleet& fleet, const Approach* closest, std::ostream& out);
+/// labelled with the ids, distance and time; without it, `note` (when not empty) says why not.
+void write_fleet_svg(const Fleet& fleet, const Approach* closest, std::ostream& out,
+                     const std::string& note = {});
 
 /// glTF 2.0 (a .gltf with its buffer as a base64 data URI): one node per path, named by its id,
 /// holding one shared point mesh and animated by a LINEAR translation channel at `fps` frames a
