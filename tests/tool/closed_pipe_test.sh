@@ -20,7 +20,18 @@ expect_closed_pipe() {
   fi
 }
 expect_closed_pipe plan plan "$src/examples/seed_piecewise_1.json" --samples 200000
-expect_closed_pipe check check "$src/examples/show/show.json" --format json
+# 80 parallel paths 1 mm apart: a report of every pair within, well over a pipe's 64 KiB.
+{
+  printf '{"fleet": {"paths": ['
+  for i in $(seq 0 79); do
+    [[ $i -gt 0 ]] && printf ','
+    printf '{"id": "p%d", "keyframes": [{"position": [0.%03d, 0, 5], "time": 0}, ' "$i" "$i"
+    printf '{"position": [0.%03d, 5, 5], "time": 10}]}' "$i"
+  done
+  printf ']}}'
+} >"$tmp/crowd.json"
+expect_closed_pipe check check "$tmp/crowd.json" --format json
+expect_closed_pipe fleet plan "$src/examples/show/show.json"
 expect_closed_pipe csv plan "$src/examples/camera_timed.json" --format csv --fps 20000
 [[ $fail -eq 0 ]] && echo "closed pipes end with exit 4 and one line"
 exit $fail
