@@ -871,7 +871,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     }
     return -1L;
   };
-  Result<Timeline> result = motion_under(g, g, false);
+  // Without a lateral limit or key speed limits the motion is the profile (the double-S under a
+  // jerk limit, time-optimal from rest to rest) the same document without windows gets: the
+  // windows are checked on it (and in mode fastest it is kept when it meets them). The grid's
+  // motion, planned within caps eroded for the jerk averaging, can be slower, and a window
+  // around the profile's key time was refused.
+  const bool profile_motion = !o.max_lateral_accel && !key_speeds;
+  Result<Timeline> result = profile_motion ? build_timeline(L, S, T, o) : motion_under(g, g, false);
   if (report && result && !(fastest && windows))
     report->forward_backward_duration = result.value().duration();
   if (fastest && windows && result) {

@@ -1,0 +1,250 @@
+// Random documents timed under limits, with key time windows taken from a timing known to meet
+// them: the key times of the same document's plan without windows, or of that plan slowed
+// uniformly in time (every limit only falls), or of the plan under tighter limits (a motion
+// within the original ones), each window around its key's time with random slack (sometimes
+// 10⁻⁴ of the time, sometimes a nanosecond, sometimes one-sided). Such a window set must be met
+// (each key inside its window on the exact pieces, no limit broken) in mode fastest, and in the
+// default mode when its timing is the plan's own. Documents without windows must build within
+// every limit. FLIGHTPATH_RANDOM_CASES=N runs N documents of each kind (the default keeps ctest
+// short); FLIGHTPATH_RANDOM_VERBOSE=1 prints each refused document.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "flightpath/build/plan.hpp"
+#include "flightpath/io/document.hpp"
+
+namespace flightpath {
+namespace {
+
+struct Limits {
+  double max_speed = 0;
+  std::optional<double> max_accel, max_jerk, max_lateral_accel;
+  std::vector<std::optional<double>> key_speed;
+};
+
+struct Generated {
+  std::vector<Vec3> points;
+  Limits limits;
+  bool fastest = false;
+  std::vector<std::optional<double>> time_min, time_max;
+};
+
+std::string number(double x) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string to_json(const Generated& g) {
+  std::string out = "{\"keyframes\": [";
+  for (std::size_t k = 0; k < g.points.size(); ++k) {
+    out += k ? ", " : "";
+    out += "{\"position\": [" + number(g.points[k].x()) + ", " + number(g.points[k].y()) + ", " +
+           number(g.points[k].z()) + "]";
+    if (k < g.limits.key_speed.size() && g.limits.key_speed[k])
+      out += ", \"max_speed\": " + number(*g.limits.key_speed[k]);
+    if (k < g.time_min.size() && g.time_min[k]) out += ", \"time_min\": " + number(*g.time_min[k]);
+    if (k < g.time_max.size() && g.time_max[k]) out += ", \"time_max\": " + number(*g.time_max[k]);
+    out += "}";
+  }
+  out += "], \"timing\": {\"max_speed\": " + number(g.limits.max_speed);
+  if (g.limits.max_accel) out += ", \"max_accel\": " + number(*g.limits.max_accel);
+  if (g.limits.max_jerk) out += ", \"max_jerk\": " + number(*g.limits.max_jerk);
+  if (g.limits.max_lateral_accel)
+    out += ", \"max_lateral_accel\": " + number(*g.limits.max_lateral_accel);
+  if (g.fastest) out += ", \"mode\": \"fastest\"";
+  return out + "}}";
+}
+
+double log_uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(rng));
+}
+
+Generated random_document(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0), coordinate(-20.0, 20.0);
+  Generated g;
+  const int n = 3 + static_cast<int>(unit(rng) * 4);  // 3 to 6 keys.
+  for (int k = 0; k < n; ++k)
+    g.points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+  g.limits.max_speed = log_uniform(rng, 0.2, 20.0);
+  if (unit(rng) < 0.85) g.limits.max_accel = log_uniform(rng, 0.2, 10.0);
+  if (unit(rng) < 0.8 || !g.limits.max_accel) g.limits.max_jerk = log_uniform(rng, 0.5, 500.0);
+  if (unit(rng) < 0.5) g.limits.max_lateral_accel = log_uniform(rng, 0.2, 10.0);
+  g.limits.key_speed.resize(static_cast<std::size_t>(n));
+  if (unit(rng) < 0.15)
+    g.limits.key_speed[1 + static_cast<std::size_t>(unit(rng) * (n - 2))] =
+        g.limits.max_speed * log_uniform(rng, 0.1, 1.0);
+  g.fastest = unit(rng) < 0.6;
+  return g;
+}
+
+struct Built {
+  bool ok = false;
+  ErrorCode code = ErrorCode::kInternal;
+  std::string message;
+  std::vector<double> key_time;
+};
+
+// The timeline's time at each key and every check on it: limits on the exact pieces (65 points
+// each; the builder checks their exact extremes, this is the independent view), the lateral
+// acceleration on samples, and each key inside its window to 10⁻¹² of the duration.
+Built build_and_check(const Generated& g) {
+  Built b;
+  const std::string json = to_json(g);
+  const Result<Document> doc = read_document(json, "random.json");
+  if (!doc.ok()) {
+    ADD_FAILURE() << doc.error().message << "\n" << json;
+    return b;
+  }
+  const Result<Plan> plan = build_plan(doc.value());
+  if (!plan.ok()) {
+    b.code = plan.error().code;
+    b.message = locate(plan.error(), doc.value()).where + ": " + plan.error().message;
+    return b;
+  }
+  b.ok = true;
+  const Timeline& tl = plan.value().timeline();
+  const ArcLengthMap& map = plan.value().trajectory().map();
+  const TimingOptions& o = plan.value().timing();
+  const double slack = 1e-9;
+  for (const Timeline::Piece& p : tl.pieces()) {
+    const auto& c = p.c;
+    for (int k = 0; k <= 64; ++k) {
+      const double x = k / 64.0;
+      const double v = (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt;
+      const double a = ((12 * c[4] * x + 6 * c[3]) * x + 2 * c[2]) / (p.dt * p.dt);
+      const double j = (24 * c[4] * x + 6 * c[3]) / (p.dt * p.dt * p.dt);
+      EXPECT_GE(v, -slack * o.max_speed.value_or(1.0)) << json;
+      EXPECT_LE(v, *o.max_speed * (1 + slack)) << json;
+      if (o.max_accel) {
+        EXPECT_LE(std::abs(a), *o.max_accel * (1 + slack)) << json;
+      }
+      if (o.max_jerk) {
+        EXPECT_LE(std::abs(j), *o.max_jerk * (1 + slack)) << json;
+      }
+    }
+  }
+  if (o.max_lateral_accel) {
+    double worst = 0.0;
+    const int samples = 4000;
+    for (int k = 0; k <= samples; ++k) {
+      const double t = tl.start_time() + tl.duration() * k / samples;
+      const double v = tl.speed_at(t);
+      worst = std::max(worst, v * v * map.curvature_at_distance(tl.distance_at(t)));
+    }
+    EXPECT_LE(worst, *o.max_lateral_accel * (1 + 1e-6)) << json;
+  }
+  // The averaged motion's distance is integrated in long double and rounded to double per piece:
+  // it ends at the last key to rounding (10⁻¹² of the length).
+  const double window_slack = 1e-12 * tl.duration(), distance_slack = 1e-12 * map.length();
+  for (std::size_t k = 0; k < g.points.size(); ++k) {
+    const double s = plan.value().keyframe_s()[k];
+    b.key_time.push_back(tl.time_at_distance(s));
+    if (k < g.time_min.size() && g.time_min[k]) {
+      EXPECT_LE(tl.distance_at(*g.time_min[k] - window_slack), s + distance_slack)
+          << k << " " << json;
+    }
+    if (k < g.time_max.size() && g.time_max[k]) {
+      EXPECT_GE(tl.distance_at(*g.time_max[k] + window_slack), s - distance_slack)
+          << k << " " << json;
+    }
+    if (k < g.limits.key_speed.size() && g.limits.key_speed[k]) {
+      EXPECT_LE(tl.speed_at(b.key_time.back()), *g.limits.key_speed[k] * (1 + 1e-9)) << json;
+    }
+  }
+  return b;
+}
+
+int cases_from_environment(int fallback) {
+  const char* text = std::getenv("FLIGHTPATH_RANDOM_CASES");
+  return text ? std::atoi(text) : fallback;
+}
+
+// Slack on one side of a window around a key passed at t: none (one-sided), 10⁻⁴ of t, a
+// nanosecond to a microsecond, or up to a second.
+std::optional<double> slack(std::mt19937_64& rng, double t) {
+  const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  if (u < 0.15) return std::nullopt;
+  if (u < 0.45) return 1e-4 * t;
+  if (u < 0.7) return log_uniform(rng, 1e-9, 1e-6);
+  return log_uniform(rng, 1e-6, 1.0);
+}
+
+TEST(TimingRandom, WindowsFromATimingThatMeetsThemAreMet) {
+  const int cases = cases_from_environment(12);
+  const bool verbose = std::getenv("FLIGHTPATH_RANDOM_VERBOSE") != nullptr;
+  int built = 0, refused = 0, skipped = 0;
+  for (int seed = 0; seed < cases; ++seed) {
+    std::mt19937_64 rng(1000 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Generated g = random_document(rng);
+    // The feasible timing: this document's own plan, slowed uniformly, or under tighter limits.
+    Generated source = g;
+    double lambda = 1.0;
+    const double kind = unit(rng);
+    if (g.fastest && kind < 0.35) lambda = log_uniform(rng, 1.0001, 3.0);
+    if (g.fastest && kind >= 0.65) {
+      source.limits.max_speed *= log_uniform(rng, 0.3, 1.0);
+      if (source.limits.max_accel) *source.limits.max_accel *= log_uniform(rng, 0.3, 1.0);
+      if (source.limits.max_jerk) *source.limits.max_jerk *= log_uniform(rng, 0.3, 1.0);
+      if (unit(rng) < 0.5)
+        source.limits.key_speed[1 + static_cast<std::size_t>(unit(rng) * (g.points.size() - 2))] =
+            source.limits.max_speed * log_uniform(rng, 0.1, 0.7);
+    }
+    const Built plain = build_and_check(source);
+    if (!plain.ok) {
+      EXPECT_EQ(plain.code, ErrorCode::kInvalidInput) << plain.message << "\n" << to_json(source);
+      ++skipped;
+      continue;
+    }
+    const std::size_t n = g.points.size();
+    g.time_min.assign(n, std::nullopt);
+    g.time_max.assign(n, std::nullopt);
+    const int windows = 1 + static_cast<int>(unit(rng) * 2.0);
+    for (int w = 0; w < windows; ++w) {
+      const std::size_t k = 1 + static_cast<std::size_t>(unit(rng) * (n - 1));
+      const double t = lambda * plain.key_time[k];
+      std::optional<double> below = slack(rng, t), above = slack(rng, t);
+      if (!below && !above) below = 1e-4 * t;
+      if (below) g.time_min[k] = std::max(0.0, t - *below);
+      if (above) g.time_max[k] = t + *above;
+    }
+    const Built windowed = build_and_check(g);
+    if (windowed.ok) {
+      ++built;
+      continue;
+    }
+    ++refused;
+    ADD_FAILURE() << "seed " << seed << ": " << windowed.message << "\n" << to_json(g);
+    if (verbose)
+      std::printf("refused seed %d (slowed %.17g): %s\n%s\nfrom %s\n", seed, lambda,
+                  windowed.message.c_str(), to_json(g).c_str(), to_json(source).c_str());
+  }
+  std::printf("random windows: %d met, %d refused, %d sources refused\n", built, refused, skipped);
+}
+
+TEST(TimingRandom, DocumentsWithoutWindowsKeepEveryLimit) {
+  const int cases = cases_from_environment(40);
+  int built = 0, refused = 0;
+  for (int seed = 0; seed < cases; ++seed) {
+    std::mt19937_64 rng(5000 + static_cast<unsigned>(seed));
+    const Generated g = random_document(rng);
+    const Built b = build_and_check(g);
+    if (b.ok) {
+      ++built;
+      continue;
+    }
+    ++refused;
+    EXPECT_EQ(b.code, ErrorCode::kInvalidInput) << b.message << "\n" << to_json(g);
+  }
+  std::printf("without windows: %d built, %d refused as invalid input\n", built, refused);
+}
+
+}  // namespace
+}  // namespace flightpath
