@@ -8,8 +8,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include "build/fastest_timing.hpp"
 #include "build/timing_limits.hpp"
@@ -728,10 +730,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // Under a jerk limit the grid's motion is planned within A ≤ sqrt(bound·max_jerk): its ramps,
   // averaged over A/max_jerk seconds, then reach the bound in 2·sqrt(bound/max_jerk), the
   // shortest jerk-limited ramp to it (v/A + A/J is least at A = sqrt(v·J)).
-  const double A = std::min(o.max_accel.value_or(kInfinity),
-                            o.max_jerk ? std::sqrt(*bound * *o.max_jerk) : kInfinity);
+  const double A_full = std::min(o.max_accel.value_or(kInfinity),
+                                 o.max_jerk ? std::sqrt(*bound * *o.max_jerk) : kInfinity);
+  double A = A_full;  // The acceleration planned within (mode fastest may choose a lower one).
   TimingOptions solve_options = o;
-  if (std::isfinite(A)) solve_options.max_accel = A;
   if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());
   // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
   // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
@@ -878,9 +880,88 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // around the profile's key time was refused.
   const bool profile_motion = !o.max_lateral_accel && !key_speeds;
   Result<Timeline> result = profile_motion ? build_timeline(L, S, T, o) : motion_under(g, g, false);
+  // Mode fastest under a jerk limit: the motion is planned within A, averaged over 2·A/J seconds
+  // and so planned under caps eroded by the distance that window spans. A lower A accelerates
+  // more slowly but erodes less, which on a winding path can be much faster (a random path took
+  // 39 s planned within max_accel 4 and 26.5 s within 1.6). Lower accelerations are tried on
+  // grids of up to kSearchCells cells (each try is a whole build) and the fastest motion kept;
+  // with windows the fastest that meets them, else the one least late at any time_max (time_min
+  // can be met by waiting).
+  constexpr std::size_t kSearchCells = 20000;
+  if (fastest && o.max_jerk && std::isfinite(A_full) && result &&
+      g.cell_cap.size() <= kSearchCells) {
+    const auto rank = [&](const Timeline& tl) {
+      double late = 0.0;
+      for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k)
+        if (keys[k].time_max) late = std::max(late, tl.time_at_distance(S[k]) - *keys[k].time_max);
+      return std::tuple{windows && missed_window(tl) >= 0, late, tl.duration()};
+    };
+    auto best_rank = rank(result.value());
+    // A scan of fractions of A, then golden-section searches in log(A) between the best one's
+    // neighbours: first for the shortest motion (the tries the same document without windows
+    // makes, so that its motion is among them), then, while a time_max is still missed, for
+    // the least late. Every try is ranked: meeting the windows, how late, how long.
+    bool by_lateness = false;
+    const auto attempt = [&](double f) {
+      const double keep = A;
+      A = A_full * f;
+      Result<Timeline> tried = motion_under(g, g, false);
+      if (!tried) {
+        A = keep;
+        return kInfinity;
+      }
+      const auto r = rank(tried.value());
+      if (r < best_rank) {
+        best_rank = r;
+        result = std::move(tried);
+      } else {
+        A = keep;
+      }
+      return by_lateness ? std::get<1>(r) : std::get<2>(r);
+    };
+    static constexpr double kScan[] = {1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.125};
+    std::size_t best_scan = 0;
+    double best_score = by_lateness ? std::get<1>(best_rank) : result.value().duration();
+    for (std::size_t i = 1; i < std::size(kScan); ++i) {
+      const double score = attempt(kScan[i]);
+      if (score < best_score) best_score = score, best_scan = i;
+    }
+    const auto golden = [&](std::size_t at) {
+      double lo = std::log(kScan[std::min(at + 1, std::size(kScan) - 1)]);
+      double hi = std::log(kScan[at > 0 ? at - 1 : 0]);
+      constexpr double kGolden = 0.381966011250105;
+      double x1 = lo + kGolden * (hi - lo), x2 = hi - kGolden * (hi - lo);
+      double f1 = attempt(std::exp(x1)), f2 = attempt(std::exp(x2));
+      for (int k = 0; k < 5; ++k) {
+        if (f1 < f2) {
+          hi = x2, x2 = x1, f2 = f1;
+          x1 = lo + kGolden * (hi - lo);
+          f1 = attempt(std::exp(x1));
+        } else {
+          lo = x1, x1 = x2, f1 = f2;
+          x2 = hi - kGolden * (hi - lo);
+          f2 = attempt(std::exp(x2));
+        }
+      }
+    };
+    golden(best_scan);
+    if (std::get<1>(best_rank) > 0.0) {
+      by_lateness = true;
+      best_scan = 0;
+      best_score = kInfinity;
+      for (std::size_t i = 0; i < std::size(kScan); ++i) {
+        const double score = attempt(kScan[i]);
+        if (score < best_score) best_score = score, best_scan = i;
+      }
+      golden(best_scan);
+    }
+  }
+  if (std::isfinite(A)) solve_options.max_accel = A;
   if (report && result && !(fastest && windows))
     report->forward_backward_duration = result.value().duration();
   if (fastest && windows && result) {
+    // Windows no motion meets are refused from the fastest motion within the caps and the full A.
+    const std::vector<double> fb_full = timing_detail::forward_backward(g, A_full, rest, rest, 1.0);
     const std::vector<double> fb = timing_detail::forward_backward(g, A, rest, rest, 1.0);
     if (report) {
       double t = 0.0;
@@ -891,7 +972,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // fastest within the caps everywhere, so no motion passes key k before
     // e_k = max(e_j + its time from key j to key k, time_min_k) over the keys j before k.
     {
-      const Timeline fastest_tl(timing_detail::grid_pieces(g, fb, A, 0.0));
+      const Timeline fastest_tl(timing_detail::grid_pieces(g, fb_full, A_full, 0.0));
       double earliest = 0.0, t_previous = 0.0;
       bool waited = false;  // Whether an earlier time_min is in e_k.
       for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {

@@ -246,5 +246,54 @@ TEST(TimingRandom, DocumentsWithoutWindowsKeepEveryLimit) {
   std::printf("without windows: %d built, %d refused as invalid input\n", built, refused);
 }
 
+// Window sets the sweep above refused though the timing they came from meets them: in the default
+// mode without a lateral limit (two documents; the windows were checked on the grid's eroded
+// motion, slower than the profile the document gets without them), and in mode fastest under a
+// lateral limit (the windows came from the plan under a lower max_accel and max_speed, which a
+// jerk limit makes faster: its averaging window, 2·A/J, erodes the caps less).
+TEST(TimingRandom, WindowSetsOnceRefusedAreMet) {
+  const std::vector<std::string> documents = {
+      R"json({"keyframes": [{"position": [-14.556471620510532, 17.758327007976426, 12.13166208062)json"
+      R"json(8061]}, {"position": [-13.486352758082511, 9.4574115746664766, 13.995248223624792]},)json"
+      R"json( {"position": [-17.291026430552403, 19.741799383632824, 15.43411467724151]}, {"posit)json"
+      R"json(ion": [-0.93464221564874705, -12.18459756386725, -16.703173053324605]}, {"position":)json"
+      R"json( [15.454672453758143, -19.777235895758633, -7.8615583063423351], "time_min": 13.3185)json"
+      R"json(64639476699, "time_max": 13.318565221074589}, {"position": [-6.9236583901227036, -1.)json"
+      R"json(4673724112792463, -11.380701866560452]}], "timing": {"max_speed": 13.989612467201262)json"
+      R"json(, "max_accel": 1.1475843185015844, "max_jerk": 8.7815537421907202}})json",
+      R"json({"keyframes": [{"position": [14.780474037560808, 11.224290346079417, 4.5419194232743)json"
+      R"json(756]}, {"position": [7.2766299871615416, -2.8738310610113444, 9.9778497746770114]}, )json"
+      R"json({"position": [-4.7409541053377975, -12.085002582069862, -1.1986157561487794]}, {"pos)json"
+      R"json(ition": [-4.2344528569364943, -14.664831085911921, -3.5201418688430763], "time_min":)json"
+      R"json( 26.513242683952861, "time_max": 26.515894009650445}], "timing": {"max_speed": 9.358)json"
+      R"json(9841292059237, "max_accel": 3.9786924781593722, "max_jerk": 5.7513291968679621, "max)json"
+      R"json(_lateral_accel": 0.2770095242100622, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-12.470891010487811, -5.9097258004744369, 8.46590343316)json"
+      R"json(71492]}, {"position": [6.1660184253386099, -18.090854383879627, -4.6637403117681959])json"
+      R"json(, "time_min": 4.3018575948683386, "time_max": 4.3019036302575868}, {"position": [7.0)json"
+      R"json(121779916535871, 10.741498591098075, 17.142295072140755]}], "timing": {"max_speed": )json"
+      R"json(15.99120380427782, "max_accel": 3.6719177677201036, "max_jerk": 3.6840373639304995}})json"};
+  for (const std::string& json : documents) {
+    const Result<Document> doc = read_document(json, "refused.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    Generated g;
+    for (const Keyframe& key : doc.value().keyframes) {
+      g.points.push_back(key.position);
+      g.limits.key_speed.push_back(key.max_speed);
+      g.time_min.push_back(key.time_min);
+      g.time_max.push_back(key.time_max);
+    }
+    const TimingOptions& o = doc.value().timing;
+    g.limits.max_speed = *o.max_speed;
+    g.limits.max_accel = o.max_accel;
+    g.limits.max_jerk = o.max_jerk;
+    g.limits.max_lateral_accel = o.max_lateral_accel;
+    g.fastest = o.mode == TimingOptions::Mode::kFastest;
+    ASSERT_EQ(to_json(g), json);
+    const Built b = build_and_check(g);
+    EXPECT_TRUE(b.ok) << b.message << "\n" << json;
+  }
+}
+
 }  // namespace
 }  // namespace flightpath
