@@ -99,10 +99,19 @@ Extremes piece_extremes(const Piece& p, double x0 = 0.0, double x1 = 1.0) {
 }
 
 // The largest speed of a timeline over [ta, tb] (exact: each piece's extremes on its part).
-double max_speed_between(const Timeline& tl, double ta, double tb) {
+// `hint` (may be null) is where the last call's search ended: sorted calls walk from it.
+double max_speed_between(const Timeline& tl, double ta, double tb, std::size_t* hint = nullptr) {
   const auto& pieces = tl.pieces();
   double best = 0.0;
-  for (std::size_t i = tl.piece_index(ta); i < pieces.size() && pieces[i].t_start <= tb; ++i) {
+  // The last piece starting at or before ta, as piece_index finds it.
+  std::size_t first = hint && *hint < pieces.size() ? *hint : 0;
+  if (!hint || !(pieces[first].t_start <= ta)) {
+    first = tl.piece_index(ta);
+  } else {
+    while (first + 1 < pieces.size() && pieces[first + 1].t_start <= ta) ++first;
+  }
+  if (hint) *hint = first;
+  for (std::size_t i = first; i < pieces.size() && pieces[i].t_start <= tb; ++i) {
     const Piece& p = pieces[i];
     const double x0 = std::clamp((ta - p.t_start) / p.dt, 0.0, 1.0);
     const double x1 = std::clamp((tb - p.t_start) / p.dt, 0.0, 1.0);
@@ -603,9 +612,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Returns the first cell that breaks it, or -1.
 long failing_cell(const Timeline& tl, const timing_detail::SpeedGrid& g) {
   double ta = tl.start_time();
+  std::size_t hint = 0;
   for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
     const double tb = i + 2 == g.s.size() ? tl.end_time() : tl.time_at_distance(g.s[i + 1]);
-    if (max_speed_between(tl, ta, tb) > g.cell_cap[i] * (1 + kSlack)) return long(i);
+    if (max_speed_between(tl, ta, tb, &hint) > g.cell_cap[i] * (1 + kSlack)) return long(i);
     ta = tb;
   }
   return -1;
@@ -791,9 +801,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           // planned on is the base itself, its split is `fine` already, and eroding only lowers.
           const bool own = current == &base;
           timing_detail::SpeedGrid safe =
-              own     ? timing_detail::eroded(split ? std::move(fine_copy) : base, D)
+              own ? timing_detail::eroded(
+                        split ? std::move(fine_copy) : timing_detail::caps_of(base), D)
               : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D)
-                      : timing_detail::eroded(base, D);
+                      : timing_detail::eroded(timing_detail::caps_of(base), D);
           for (std::size_t i = 0; !own && i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
           for (std::size_t i = 0; !own && i < safe.cell_cap.size(); ++i)
@@ -858,7 +869,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       return Error::at(ErrorCode::kInternal, Location::option("timing"),
                        "the timeline under the limits breaks a limit it was built to hold; please "
                        "report it");
-    return tl;
+    return Result<Timeline>(std::move(tl));  // Moved: Result takes its value by value.
   };
   // Windows are met to 10⁻¹² of the motion's duration (the rounding of its clock, which also
   // resolves a nanosecond window on a motion of hours): the first key outside its window so

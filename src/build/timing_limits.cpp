@@ -196,7 +196,10 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
   // In v² (in place, then its root): a cell of length Δs changes v² by at most 2·A·Δs
   // (constant acceleration A).
   std::vector<double> w(n);
-  for (std::size_t i = 0; i < n; ++i) w[i] = std::pow(scale * g.node_cap[i], 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double cap = scale * g.node_cap[i];
+    w[i] = cap * cap;  // pow(x, 2) is correctly rounded: the same value.
+  }
   if (rest_start) w[0] = 0.0;
   if (rest_end) w[n - 1] = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i)
@@ -209,25 +212,54 @@ std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_sta
 
 namespace {
 
-// Range minima by a segment tree (bottom-up, 2·n values): O(n) to build, O(log n) a query.
+// Range minima in O(1) a query: the values in blocks of kBlock, each value's minimum from its
+// block's start (prefix) and to its block's end (suffix), and a sparse table over the blocks'
+// minima (Bender & Farach-Colton 2000, the block decomposition without the in-block tables: a
+// range inside one block is scanned, at most kBlock values). A range over several blocks is the
+// least of a suffix, a prefix and two overlapping powers of two of whole blocks between.
 class RangeMin {
  public:
-  explicit RangeMin(const std::vector<double>& x) : n_(x.size()), tree_(2 * x.size()) {
-    std::copy(x.begin(), x.end(), tree_.begin() + static_cast<std::ptrdiff_t>(n_));
-    for (std::size_t i = n_; i-- > 1;) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
+  explicit RangeMin(const std::vector<double>& x) : x_(x), prefix_(x.size()), suffix_(x.size()) {
+    const std::size_t n = x.size(), blocks = (n + kBlock - 1) / kBlock;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
+      double m = kInf;
+      for (std::size_t i = lo; i < hi; ++i) prefix_[i] = m = std::min(m, x[i]);
+      m = kInf;
+      for (std::size_t i = hi; i-- > lo;) suffix_[i] = m = std::min(m, x[i]);
+    }
+    table_.emplace_back(blocks);
+    for (std::size_t b = 0; b < blocks; ++b) table_[0][b] = suffix_[b * kBlock];
+    for (std::size_t width = 1; 2 * width <= blocks; width *= 2) {
+      const std::vector<double>& below = table_.back();
+      std::vector<double> level(blocks - 2 * width + 1);
+      for (std::size_t b = 0; b < level.size(); ++b)
+        level[b] = std::min(below[b], below[b + width]);
+      table_.push_back(std::move(level));
+    }
   }
   double operator()(std::size_t a, std::size_t b) const {  // [a, b], a ≤ b < n.
-    double m = kInf;
-    for (std::size_t l = a + n_, r = b + n_ + 1; l < r; l /= 2, r /= 2) {
-      if (l & 1) m = std::min(m, tree_[l++]);
-      if (r & 1) m = std::min(m, tree_[--r]);
+    const std::size_t ba = a / kBlock, bb = b / kBlock;
+    if (ba == bb) {
+      double m = kInf;
+      for (std::size_t i = a; i <= b; ++i) m = std::min(m, x_[i]);
+      return m;
+    }
+    double m = std::min(suffix_[a], prefix_[b]);
+    if (bb > ba + 1) {
+      const std::size_t first = ba + 1, count = bb - first;
+      std::size_t level = 0;
+      while ((std::size_t{2} << level) <= count) ++level;
+      m = std::min({m, table_[level][first], table_[level][bb - (std::size_t{1} << level)]});
     }
     return m;
   }
 
  private:
-  std::size_t n_;
-  std::vector<double> tree_;
+  static constexpr std::size_t kBlock = 32;
+  const std::vector<double>& x_;
+  std::vector<double> prefix_, suffix_;
+  std::vector<std::vector<double>> table_;  // table_[k][b]: least of blocks b .. b + 2^k − 1.
 };
 
 }  // namespace
@@ -317,6 +349,14 @@ SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D) {
     const auto [first, last] = cells_meeting(up0, low1);
     out.cell_cap[c] = std::min(g.cell_cap[c], least(first, last));
   }
+  return out;
+}
+
+SpeedGrid caps_of(const SpeedGrid& g) {
+  SpeedGrid out;
+  out.s = g.s;
+  out.node_cap = g.node_cap;
+  out.cell_cap = g.cell_cap;
   return out;
 }
 

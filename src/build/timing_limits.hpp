@@ -42,6 +42,8 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// stays under the original caps there (each averaged speed is a mean of speeds whose places
 /// lie within D of the averaged place).
 SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D);
+/// A copy of the grid's nodes and caps without the cells' curvature (what eroded() keeps).
+SpeedGrid caps_of(const SpeedGrid& grid);
 
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
