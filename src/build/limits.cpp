@@ -184,11 +184,26 @@ Result<bool> check_counts(long long count, long long build, int highest, int hig
 
 }  // namespace
 
+long long document_build_work(const Document& doc, int* highest_segment) noexcept {
+  // Keyframes make cubic segments, which the sample limit alone bounds.
+  long long build = 0;
+  int highest = -1, at = 0;
+  if (doc.kind == DocumentKind::kSegments)
+    for (size_t i = 0; i < doc.segments.size(); ++i) {
+      const int d = static_cast<int>(doc.segments[i].size()) - 1;
+      if (d > highest) highest = d, at = static_cast<int>(i);
+      if (d > 3) build = plus(build, times(kBuildWorkPerDegree2, times(d + 1, d + 1)));
+    }
+  if (highest_segment) *highest_segment = at;
+  return build;
+}
+
 Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) {
   if (doc.kind == DocumentKind::kSurface) return true;
   // Keyframes make cubic segments, one per consecutive pair (and a closing one).
   int highest = 3, highest_segment = 0;
-  long long segments = 0, build = 0;
+  long long segments = 0;
+  const long long build = document_build_work(doc, &highest_segment);
   if (doc.kind == DocumentKind::kKeyframes) {
     const auto& keys = doc.keyframes;
     const bool closing =
@@ -196,12 +211,9 @@ Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) 
     segments = std::max<long long>(1, static_cast<long long>(keys.size()) - (closing ? 0 : 1));
   } else {
     segments = static_cast<long long>(doc.segments.size());
-    highest = 0;
-    for (size_t i = 0; i < doc.segments.size(); ++i) {
-      const int d = static_cast<int>(doc.segments[i].size()) - 1;
-      if (d > highest) highest = d, highest_segment = static_cast<int>(i);
-      if (d > 3) build = plus(build, times(kBuildWorkPerDegree2, times(d + 1, d + 1)));
-    }
+    highest = doc.segments.empty()
+                  ? 0
+                  : static_cast<int>(doc.segments[static_cast<size_t>(highest_segment)].size()) - 1;
   }
   const SamplingOptions& s = doc.sampling;
   long long count = 0;  // Unknown before the length is: checked after building.

@@ -403,6 +403,34 @@ TEST(CheckCommand, MaxWorkIsAWholeNumberInTheDocumentsRange) {
       << samples.err;
 }
 
+TEST(CheckCommand, AFleetsBuildWorkIsBoundedOverAllItsPaths) {
+  // One document may build two degree-255 segments (1.1e9 units of the 2e9 limit); a fleet of
+  // 40 such paths took 24 s to validate, each path within the limit on its own.
+  const auto path = [](int id, int segments) {
+    std::string p =
+        R"({"id": "p)" + std::to_string(id) + R"(", "timing": {"duration": 10}, "segments": [)";
+    for (int k = 0; k < segments; ++k) {
+      p += k ? ",[" : "[";
+      for (int i = 0; i <= 255; ++i)
+        p += (i ? "," : "") + std::string("[") + std::to_string(id * 10) + "," +
+             std::to_string(k * 255 + i) + ",5]";
+      p += "]";
+    }
+    return p + "]}";
+  };
+  const test::CliRun one =
+      test::run({"validate", "-"}, R"({"fleet": {"paths": [)" + path(0, 2) + "]}}");
+  EXPECT_EQ(one.code, 0) << one.err;
+  const test::CliRun two = test::run(
+      {"validate", "-"}, R"({"fleet": {"paths": [)" + path(0, 2) + "," + path(1, 2) + "]}}");
+  EXPECT_EQ(two.code, 3);
+  EXPECT_EQ(two.err.rfind("flightpath: error: /fleet/paths/1/segments/0: the fleet's paths up to "
+                          "this one need more than 2000000000 units of work to build",
+                          0),
+            0u)
+      << two.err;
+}
+
 TEST(CheckCommand, AOnePathFleetSaysItHasNoPairAndNoFrameCheck) {
   const test::CliRun r = test::run(
       {"check", "-", "--frame-check", "24"},

@@ -48,6 +48,11 @@ Result<bool> check_extents(const Document& document);
 /// most one). Saturates at the largest long long.
 long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexcept;
 
+/// The work of building `document`'s segments (those of degree above 3, units above), saturating,
+/// and in `*highest_segment` (when not null) the index of its segment of highest degree: what
+/// check_document_work bounds for one document and a fleet bounds over all its paths.
+long long document_build_work(const Document& document, int* highest_segment = nullptr) noexcept;
+
 /// Before building: checks the work of building `document`'s segments and of the samples whose
 /// count is known without the path's length (parameter sampling, arc-length sampling by count)
 /// against limits. Errors: kLimitExceeded at the sampling option that sets the count
