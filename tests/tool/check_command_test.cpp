@@ -404,7 +404,7 @@ TEST(CheckCommand, MaxWorkIsAWholeNumberInTheDocumentsRange) {
 }
 
 TEST(CheckCommand, AFleetsBuildWorkIsBoundedOverAllItsPaths) {
-  // One document may build two degree-255 segments (1.1e9 units of the 2e9 limit); a fleet of
+  // One document may build three degree-255 segments (5.4e8 units each, the limit 2e9); a fleet of
   // 40 such paths took 24 s to validate, each path within the limit on its own.
   const auto path = [](int id, int segments) {
     std::string p =
