@@ -63,6 +63,12 @@ file(GLOB _fp_io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 add_library(flightpath_runtime ${_fp_runtime_sources})
 flightpath_layer(flightpath_runtime runtime)
 target_link_libraries(flightpath_runtime PUBLIC Eigen3::Eigen)
+# The batch loops are also compiled for AVX2 and AVX-512 and chosen at run time (lanes.hpp):
+# without contraction into fused multiply-adds (which AVX-512 has) every width gives the
+# baseline's bits, and without errno std::sqrt is one instruction a lane.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(flightpath_runtime PRIVATE -ffp-contract=off -fno-math-errno)
+endif()
 
 # flightpath::build: keyframes to paths, arc-length maps (Ceres), timelines, frames, plans.
 add_library(flightpath_build ${_fp_build_sources})

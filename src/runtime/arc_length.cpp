@@ -65,6 +65,28 @@ inline double local_on(const ArcLengthMap::Interval& iv, double s) noexcept {
   return detail::clamp_value(detail::horner(iv.coefficients, kTerms, x), 0.0, 1.0);
 }
 
+// u at n distances s[k] inside one interval, in SIMD lanes at the width simd_width() chooses
+// (lanes.hpp); the interval's coefficients hoisted. Chunks of 64 distances, each padded to whole
+// vectors with copies of its last distance.
+template <int kPad>
+FLIGHTPATH_INLINE_KERNEL void parameter_kernel(const ArcLengthMap::Interval* interval,
+                                               std::size_t n, const double* s, double* u) noexcept {
+  constexpr int kChunk = 64;
+  const ArcLengthMap::Interval iv = *interval;
+  const double segment = iv.segment;
+  double sc[kChunk], uc[kChunk];
+  for (std::size_t b = 0; b < n; b += kChunk) {
+    const int m = static_cast<int>(std::min<std::size_t>(kChunk, n - b));
+    const int lanes = detail::padded(m, kPad);
+    std::copy(s + b, s + b + m, sc);
+    for (int r = m; r < lanes; ++r) sc[r] = sc[m - 1];
+    for (int r = 0; r < lanes; ++r) uc[r] = segment + local_on(iv, sc[r]);
+    std::copy(uc, uc + m, u + b);
+  }
+}
+
+FLIGHTPATH_SIMD_VARIANTS(parameter_run, parameter_kernel)
+
 }  // namespace
 
 double ArcLengthMap::local_parameter(size_t j, double s) const noexcept {
@@ -166,11 +188,7 @@ void ArcLengthMap::parameters_at(Span<const double> s, std::size_t* hint,
     const double hi = j + 1 < starts_.size() ? starts_[j + 1] : length;
     size_t e = k + 1;
     while (e < n && !special(s[e]) && s[e] >= lo && s[e] < hi) ++e;
-    const Interval iv = intervals_[j];
-    const double segment = iv.segment;
-    const double* sp = s.begin();
-    double* up = u.begin();
-    for (size_t r = k; r < e; ++r) up[r] = segment + local_on(iv, sp[r]);
+    parameter_run(&intervals_[j], e - k, s.begin() + k, u.begin() + k);
     k = e;
   }
   *hint = j;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "detail/numerics.hpp"
+#include "runtime/lanes.hpp"
 #include "runtime/rotation_minimizing.hpp"
 
 namespace flightpath {
@@ -180,7 +181,7 @@ Eigen::Quaterniond FrameTrack::frame_quaternion(const Vec3& t, const Vec3& up,
 
 namespace {
 
-constexpr int kLanes = 32;  // Samples a run computes at once.
+constexpr int kLanes = 64;  // Samples a run computes at most.
 
 // The frame at m ≤ kLanes samples (s[k], unit t[k]) of one node's interval, into out[k]; general[k]
 // set where the least rotation does not apply (a tangent opposite the node's: a hairpin inside
@@ -188,33 +189,41 @@ constexpr int kLanes = 32;  // Samples a run computes at once.
 // its own tangent (local −Z) is cos(δ/2)·q + sin(δ/2)·p, here up to scale from y = tan(δ/4) (see
 // the constructor); then the least rotation from the node's tangent a to t, [1 + a·t, a × t];
 // normalized once at the end: one square root and one division. The samples are independent
-// and the loops branch-free, so the compiler computes them in SIMD lanes (the square root and
-// reciprocal over arrays by Eigen); a single query is a run of one, with the same operations in
+// and the loops branch-free, so the compiler computes them in SIMD lanes at the width
+// simd_width() chooses (lanes.hpp); a single query is a run of one, with the same operations in
 // the same order, so the bits are the same either way. `Carry` is deduced: it is private.
-template <class Carry>
-void carry_run(const Carry& a, int m, const double* s, const Vec3* t, Eigen::Quaterniond* out,
-               bool* general) noexcept {
-  double tx[kLanes], ty[kLanes], tz[kLanes], fs[kLanes], dot[kLanes], w[kLanes], qx[kLanes],
+template <int kPad, class Carry>
+FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const double* s,
+                                           const Vec3* t, Eigen::Quaterniond* out,
+                                           bool* general) noexcept {
+  const Carry& a = *carry;
+  double sk[kLanes], tx[kLanes], ty[kLanes], tz[kLanes], dot[kLanes], w[kLanes], qx[kLanes],
       qy[kLanes], qz[kLanes], norm[kLanes], side[kLanes];
   for (int k = 0; k < m; ++k) {
+    sk[k] = s[k];
     tx[k] = t[k].x();
     ty[k] = t[k].y();
     tz[k] = t[k].z();
   }
+  // The run padded to whole vectors with copies of its last sample (lanes.hpp).
+  const int lanes = detail::padded(m, kPad);
+  for (int k = m; k < lanes; ++k) {
+    sk[k] = sk[m - 1];
+    tx[k] = tx[m - 1];
+    ty[k] = ty[m - 1];
+    tz[k] = tz[m - 1];
+  }
   const double ax = a.tangent.x(), ay = a.tangent.y(), az = a.tangent.z();
-  const double a0 = a.a0, y1 = a.y1, a1 = a.a1;
-  // f = (s − s_j)/h clamped to [0, 1], over arrays (a clamp inside the loop below would keep it
-  // from vectorizing).
-  Eigen::Map<Eigen::ArrayXd> f_lanes(fs, m);
-  f_lanes = ((Eigen::Map<const Eigen::ArrayXd>(s, m) - a.s) * a.inv_h).max(0.0).min(1.0);
+  const double a0 = a.a0, y1 = a.y1, a1 = a.a1, s0 = a.s, inv_h = a.inv_h;
   const double q0 = a.q[0], q1 = a.q[1], q2 = a.q[2], q3 = a.q[3];
   const double p0 = a.p[0], p1 = a.p[1], p2 = a.p[2], p3 = a.p[3];
-  for (int k = 0; k < m; ++k) {
+  for (int k = 0; k < lanes; ++k) {
     const double d = ax * tx[k] + ay * ty[k] + az * tz[k];
     const double rw = 1.0 + d;
     const double rx = ay * tz[k] - az * ty[k], ry = az * tx[k] - ax * tz[k],
                  rz = ax * ty[k] - ay * tx[k];
-    const double f = fs[k];
+    // f = (s − s_j)/h clamped to [0, 1] (by blends: lanes.hpp).
+    const double f = detail::clamp_value((sk[k] - s0) * inv_h, 0.0, 1.0);
     const double g = 1.0 - f;
     const double y = f * g * g * a0 + f * f * ((3.0 - 2.0 * f) * y1 + (f - 1.0) * a1);
     const double c = 1.0 - y * y, sn = 2.0 * y;
@@ -231,11 +240,20 @@ void carry_run(const Carry& a, int m, const double* s, const Vec3* t, Eigen::Qua
     // jumps.
     side[k] = qw * q0 + vx * q1 + vy * q2 + vz * q3;
   }
-  Eigen::Map<Eigen::ArrayXd> lanes(norm, m);
-  lanes = lanes.sqrt().inverse();
+  for (int k = 0; k < lanes; ++k) {
+    const double inv = 1.0 / std::sqrt(norm[k]);
+    const double scale = side[k] < 0.0 ? -inv : inv;
+    w[k] *= scale;
+    qx[k] *= scale;
+    qy[k] *= scale;
+    qz[k] *= scale;
+  }
   for (int k = 0; k < m; ++k) {
-    const double scale = side[k] < 0.0 ? -norm[k] : norm[k];
-    out[k] = Eigen::Quaterniond(scale * w[k], scale * qx[k], scale * qy[k], scale * qz[k]);
+    double* o = out[k].coeffs().data();  // [x, y, z, w].
+    o[0] = qx[k];
+    o[1] = qy[k];
+    o[2] = qz[k];
+    o[3] = w[k];
   }
   if (!a.least) {
     std::fill(general, general + m, true);
@@ -244,13 +262,15 @@ void carry_run(const Carry& a, int m, const double* s, const Vec3* t, Eigen::Qua
   for (int k = 0; k < m; ++k) general[k] = !(dot[k] > -0.9);
 }
 
+FLIGHTPATH_SIMD_VARIANTS(carry_run, carry_kernel)
+
 }  // namespace
 
 Eigen::Quaterniond FrameTrack::orientation_from(std::size_t j, double s, const Vec3& x,
                                                 const Vec3& t) const noexcept {
   Eigen::Quaterniond q;
   bool general;
-  carry_run(carry_[j], 1, &s, &t, &q, &general);
+  carry_run(&carry_[j], 1, &s, &t, &q, &general);
   if (general) return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
   return q;
 }
@@ -291,7 +311,7 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
     std::size_t end = k + 1;
     while (end < n && end - k < kLanes && in_interval(j, s[end])) ++end;
     const int m = static_cast<int>(end - k);
-    carry_run(carry_[j], m, &s[k], &t[k], &out[k], general);
+    carry_run(&carry_[j], m, &s[k], &t[k], &out[k], general);
     for (int i = 0; i < m; ++i)
       if (general[i])
         out[k + i] = frame_quaternion(t[k + i], up_at(j, s[k + i], x[k + i], t[k + i]),

@@ -50,6 +50,38 @@ inline double rate(const Piece& p, double x) noexcept {
   return detail::max_zero((((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]) / p.dt);
 }
 
+// s and, unless v is null, ds/dt at n times t[k] inside one piece, in SIMD lanes at the width
+// simd_width() chooses (lanes.hpp); the piece's coefficients hoisted. Chunks of 64 times, each
+// padded to whole vectors with copies of its last time.
+template <int kPad>
+FLIGHTPATH_INLINE_KERNEL void distance_kernel(const Piece* piece, std::size_t n, const double* t,
+                                              double* s, double* v, double start, double end,
+                                              double length) noexcept {
+  constexpr int kChunk = 64;
+  const Piece p = *piece;
+  double tc[kChunk], sc[kChunk], vc[kChunk];
+  for (std::size_t b = 0; b < n; b += kChunk) {
+    const int m = static_cast<int>(std::min<std::size_t>(kChunk, n - b));
+    const int lanes = detail::padded(m, kPad);
+    for (int r = 0; r < m; ++r) tc[r] = detail::clamp_value(t[b + r], start, end);
+    for (int r = m; r < lanes; ++r) tc[r] = tc[m - 1];
+    if (v) {
+      for (int r = 0; r < lanes; ++r) {
+        const double x = fraction(p, tc[r]);
+        sc[r] = distance_on(p, tc[r], x, start, end, length);
+        vc[r] = rate(p, x);
+      }
+      std::copy(vc, vc + m, v + b);
+    } else {
+      for (int r = 0; r < lanes; ++r)
+        sc[r] = distance_on(p, tc[r], fraction(p, tc[r]), start, end, length);
+    }
+    std::copy(sc, sc + m, s + b);
+  }
+}
+
+FLIGHTPATH_SIMD_VARIANTS(distance_run, distance_kernel)
+
 }  // namespace
 
 std::size_t Timeline::piece_index(double t) const noexcept {
@@ -150,23 +182,8 @@ void Timeline::distances_at(Span<const double> t, std::size_t* hint, Span<double
       if (!(c >= lo && c < hi)) break;
       ++e;
     }
-    const Piece p = pieces_[i];
-    const double* tr = t.begin();
-    double* sr = s.begin();
-    if (with_speed) {
-      double* vr = speed.begin();
-      for (std::size_t r = k; r < e; ++r) {
-        const double tc = detail::clamp_value(tr[r], start, end);
-        const double x = fraction(p, tc);
-        sr[r] = distance_on(p, tc, x, start, end, length);
-        vr[r] = rate(p, x);
-      }
-    } else {
-      for (std::size_t r = k; r < e; ++r) {
-        const double tc = detail::clamp_value(tr[r], start, end);
-        sr[r] = distance_on(p, tc, fraction(p, tc), start, end, length);
-      }
-    }
+    distance_run(&pieces_[i], e - k, t.begin() + k, s.begin() + k,
+                 with_speed ? speed.begin() + k : nullptr, start, end, length);
     k = e;
   }
   *hint = i;

@@ -12,20 +12,81 @@ namespace flightpath {
 namespace {
 
 constexpr int kBlock = 64;  // Samples a batch stage computes at once.
-using Lanes = Eigen::Map<Eigen::ArrayXd>;
+
+// Positions and, unless `tangent` is null, the frame's unit tangents and the speeds' norms at
+// w ≤ kBlock points local[k] of one cubic segment c, into x[k], tangent[k] and norm[k]: the
+// position is CubicSegment::position(), the tangent the hodograph over its norm, by one
+// reciprocal instead of three divisions (the same direction to an ulp; where the norm vanishes
+// or overflows the caller patches it). Plain loops over arrays with c's coefficients hoisted,
+// computed in SIMD lanes at the width simd_width() chooses (lanes.hpp).
+template <int kPad>
+FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, int w,
+                                                  const double* local, Vec3* x, Vec3* tangent,
+                                                  double* norm) noexcept {
+  double tl[kBlock], px[kBlock], py[kBlock], pz[kBlock], dx[kBlock], dy[kBlock], dz[kBlock];
+  // The run padded to whole vectors with copies of its last point (lanes.hpp).
+  const int lanes = detail::padded(w, kPad);
+  for (int r = 0; r < w; ++r) tl[r] = local[r];
+  for (int r = w; r < lanes; ++r) tl[r] = local[w - 1];
+  const CubicSegment& c = *segment;
+  const Vec3 a = c.a(), b = c.b(), cc = c.c();
+  const auto& p = c.control_points();
+  const double ax = a.x(), ay = a.y(), az = a.z(), bx = b.x(), by = b.y(), bz = b.z();
+  const double cx = cc.x(), cy = cc.y(), cz = cc.z();
+  const double ex = p[3].x(), ey = p[3].y(), ez = p[3].z();
+  const double ox = p[0].x(), oy = p[0].y(), oz = p[0].z();
+  for (int r = 0; r < lanes; ++r) {
+    const double t = tl[r];
+    // CubicSegment::position(): the end point itself at t = 1.
+    const bool end = t >= 1.0;
+    const double hx = detail::cubic_horner(ax, bx, cx, ox, t);
+    const double hy = detail::cubic_horner(ay, by, cy, oy, t);
+    const double hz = detail::cubic_horner(az, bz, cz, oz, t);
+    px[r] = end ? ex : hx;
+    py[r] = end ? ey : hy;
+    pz[r] = end ? ez : hz;
+  }
+  for (int r = 0; r < w; ++r) {
+    double* o = x[r].data();
+    o[0] = px[r];
+    o[1] = py[r];
+    o[2] = pz[r];
+  }
+  if (!tangent) return;
+  const Vec3 d0 = p[1] - p[0], d1 = p[2] - p[1], d2 = p[3] - p[2];
+  const double d0x = d0.x(), d0y = d0.y(), d0z = d0.z(), d1x = d1.x(), d1y = d1.y(), d1z = d1.z(),
+               d2x = d2.x(), d2y = d2.y(), d2z = d2.z();
+  for (int r = 0; r < lanes; ++r) {
+    const double t = tl[r];
+    const double vx = detail::cubic_hodograph(d0x, d1x, d2x, t);
+    const double vy = detail::cubic_hodograph(d0y, d1y, d2y, t);
+    const double vz = detail::cubic_hodograph(d0z, d1z, d2z, t);
+    const double n = std::sqrt(vx * vx + vy * vy + vz * vz);
+    const double inv = 1.0 / n;
+    norm[r] = n;
+    dx[r] = vx * inv;
+    dy[r] = vy * inv;
+    dz[r] = vz * inv;
+  }
+  for (int r = 0; r < w; ++r) {
+    double* o = tangent[r].data();
+    o[0] = dx[r];
+    o[1] = dy[r];
+    o[2] = dz[r];
+  }
+}
+
+FLIGHTPATH_SIMD_VARIANTS(cubic_points, cubic_points_kernel)
 
 // Positions and the frame's unit tangents at m ≤ kBlock located points (segment[k], local[k]),
-// into x[k] and, unless `tangent` is null, tangent[k]. The position is the path's position_on();
-// the tangent its tangent_on(), but from one reciprocal instead of three divisions where the
-// speed does not vanish on a cubic segment (the same direction to an ulp). Points running on
-// one cubic segment are computed together with its coefficients hoisted, the square roots and
-// reciprocals over arrays (SIMD lanes); everywhere else position_on() and tangent_on() with
-// their limits. Every position and orientation a Trajectory answers is computed here, a single
-// query as a run of one, so single queries and batches agree bit for bit.
+// into x[k] and, unless `tangent` is null, tangent[k]: on cubic segments cubic_points() over each
+// run of points on one segment; everywhere else (and where the speed vanishes or overflows)
+// position_on() and tangent_on() with their limits. Every position and orientation a Trajectory
+// answers is computed here, a single query as a run of one, so single queries and batches agree
+// bit for bit.
 void located_points(const Path& path, int m, const int* segment, const double* local, Vec3* x,
                     Vec3* tangent) noexcept {
-  double px[kBlock], py[kBlock], pz[kBlock], dx[kBlock], dy[kBlock], dz[kBlock], norm[kBlock],
-      inv[kBlock];
+  double norm[kBlock];
   for (int k = 0; k < m;) {
     const int i = segment[k];
     int e = k + 1;
@@ -39,38 +100,11 @@ void located_points(const Path& path, int m, const int* segment, const double* l
       continue;
     }
     const CubicSegment& c = path.cubic(i);
-    const Vec3 a = c.a(), b = c.b(), cc = c.c();
-    const auto& p = c.control_points();
-    for (int r = k; r < e; ++r) {
-      const double t = local[r];
-      px[r] = detail::cubic_horner(a.x(), b.x(), cc.x(), p[0].x(), t);
-      py[r] = detail::cubic_horner(a.y(), b.y(), cc.y(), p[0].y(), t);
-      pz[r] = detail::cubic_horner(a.z(), b.z(), cc.z(), p[0].z(), t);
-    }
-    for (int r = k; r < e; ++r) x[r] = Vec3(px[r], py[r], pz[r]);
-    for (int r = k; r < e; ++r)  // CubicSegment::position(): the end point itself at t = 1.
-      if (local[r] >= 1.0) x[r] = p[3];
+    cubic_points(&c, e - k, local + k, x + k, tangent ? tangent + k : nullptr, norm);
     if (tangent) {
-      const Vec3 d0 = p[1] - p[0], d1 = p[2] - p[1], d2 = p[3] - p[2];
-      for (int r = k; r < e; ++r) {
-        const double t = local[r];
-        dx[r] = detail::cubic_hodograph(d0.x(), d1.x(), d2.x(), t);
-        dy[r] = detail::cubic_hodograph(d0.y(), d1.y(), d2.y(), t);
-        dz[r] = detail::cubic_hodograph(d0.z(), d1.z(), d2.z(), t);
-      }
-      const int w = e - k;
-      Lanes vx(dx + k, w), vy(dy + k, w), vz(dz + k, w), vn(norm + k, w), vi(inv + k, w);
-      vn = (vx * vx + vy * vy + vz * vz).sqrt();
-      vi = vn.inverse();
-      for (int r = k; r < e; ++r) {
-        px[r] = dx[r] * inv[r];
-        py[r] = dy[r] * inv[r];
-        pz[r] = dz[r] * inv[r];
-      }
-      for (int r = k; r < e; ++r) tangent[r] = Vec3(px[r], py[r], pz[r]);
-      // Where the speed vanishes or overflows, tangent_on() and its limits.
       for (int r = k; r < e; ++r)
-        if (c.norm_vanishes(norm[r], 1) || !(norm[r] < std::numeric_limits<double>::infinity()))
+        if (c.norm_vanishes(norm[r - k], 1) ||
+            !(norm[r - k] < std::numeric_limits<double>::infinity()))
           tangent[r] = path.tangent_on(i, local[r]);
     }
     k = e;

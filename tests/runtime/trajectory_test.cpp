@@ -12,6 +12,7 @@
 
 #include "flightpath/build/plan.hpp"
 #include "flightpath/io/document.hpp"
+#include "flightpath/runtime/simd.hpp"
 
 namespace flightpath {
 namespace {
@@ -189,6 +190,82 @@ TEST(TrajectorySamplingJob, PoseBatchEqualsSingleQueriesBitForBit) {
       }
     }
   }
+}
+
+// The batch loops run at every SIMD width the processor has (simd.hpp) and each gives the
+// baseline build's bits: the pose job (sorted, unsorted, out-of-range and NaN times; every frame
+// mode), the single queries, and the timeline, map and frame-track batch stages.
+TEST(TrajectorySamplingJob, EveryWidthGivesTheBaselineBits) {
+  struct Output {
+    std::vector<Vec3> positions;
+    std::vector<Eigen::Quaterniond> orientations, frames;
+    std::vector<double> speeds, s, v, u;
+    std::vector<TrajectoryState> single;
+  };
+  const SimdWidth previous = set_simd_width_cap(SimdWidth::kBaseline);
+  EXPECT_EQ(simd_width(), SimdWidth::kBaseline);
+  for (auto mode : {FrameOptions::Mode::kUp, FrameOptions::Mode::kBank, FrameOptions::Mode::kRmf,
+                    FrameOptions::Mode::kNone}) {
+    const Plan plan = walk_plan(mode);
+    const Trajectory& tr = plan.trajectory();
+    std::vector<double> times(20001);
+    for (size_t k = 0; k < times.size(); ++k)
+      times[k] = tr.start_time() + tr.duration() * k / (times.size() - 1);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> any(tr.start_time() - 1, tr.end_time() + 1);
+    for (int k = 0; k < 500; ++k) times.push_back(any(rng));
+    times.push_back(std::numeric_limits<double>::quiet_NaN());
+    const size_t n = times.size();
+    const auto run = [&](SimdWidth width) {
+      set_simd_width_cap(width);
+      Output o;
+      o.positions.resize(n);
+      o.orientations.resize(n);
+      o.speeds.resize(n);
+      TrajectorySamplingJob job;
+      job.trajectory = &tr;
+      job.times = times;
+      job.positions = o.positions;
+      job.orientations = o.orientations;
+      job.speeds = o.speeds;
+      EXPECT_TRUE(job.run());
+      for (size_t k = 0; k < n; k += 97) o.single.push_back(tr.state_at_time(times[k]));
+      o.s.resize(n);
+      o.v.resize(n);
+      o.u.resize(n);
+      std::size_t piece = 0, interval = 0, node = 0;
+      tr.timeline().distances_at(times, &piece, o.s, o.v);
+      for (double& x : o.s) x = std::isnan(x) ? 0.0 : x;
+      tr.map().parameters_at(o.s, &interval, o.u);
+      std::vector<Vec3> t(n);
+      for (size_t k = 0; k < n; ++k) t[k] = tr.state_at_distance(o.s[k]).tangent;
+      o.frames.resize(n);
+      tr.frames().orientations(o.s, o.positions, t, &node, o.frames);
+      return o;
+    };
+    const Output base = run(SimdWidth::kBaseline);
+    for (int w = 1; w <= static_cast<int>(simd_width_supported()); ++w) {
+      const Output o = run(static_cast<SimdWidth>(w));
+      EXPECT_EQ(simd_width(), static_cast<SimdWidth>(w));
+      for (size_t k = 0; k < n; ++k) {
+        ASSERT_EQ(o.positions[k], base.positions[k]) << w << " " << k;
+        ASSERT_EQ(o.orientations[k].coeffs(), base.orientations[k].coeffs()) << w << " " << k;
+        ASSERT_EQ(o.speeds[k], base.speeds[k]) << w << " " << k;
+        ASSERT_EQ(o.s[k], base.s[k]) << w << " " << k;
+        ASSERT_EQ(o.v[k], base.v[k]) << w << " " << k;
+        ASSERT_EQ(o.u[k], base.u[k]) << w << " " << k;
+        ASSERT_EQ(o.frames[k].coeffs(), base.frames[k].coeffs()) << w << " " << k;
+      }
+      for (size_t k = 0; k < base.single.size(); ++k) {
+        ASSERT_EQ(o.single[k].position, base.single[k].position) << w << " " << k;
+        ASSERT_EQ(o.single[k].tangent, base.single[k].tangent) << w << " " << k;
+        ASSERT_EQ(o.single[k].orientation.coeffs(), base.single[k].orientation.coeffs())
+            << w << " " << k;
+        ASSERT_EQ(o.single[k].speed, base.single[k].speed) << w << " " << k;
+      }
+    }
+  }
+  set_simd_width_cap(previous);
 }
 
 // The frame-node cursor's work per sample is O(1): sorted times search only where they skip more
