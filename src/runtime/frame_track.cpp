@@ -195,7 +195,7 @@ constexpr int kLanes = 64;  // Samples a run computes at most.
 template <int kPad, class Carry>
 FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const double* s,
                                            const Vec3* t, Eigen::Quaterniond* out,
-                                           bool* general) noexcept {
+                                           bool* general, bool* any_general) noexcept {
   const Carry& a = *carry;
   double sk[kLanes], tx[kLanes], ty[kLanes], tz[kLanes], dot[kLanes], w[kLanes], qx[kLanes],
       qy[kLanes], qz[kLanes], norm[kLanes], side[kLanes];
@@ -257,9 +257,15 @@ FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const doub
   }
   if (!a.least) {
     std::fill(general, general + m, true);
+    *any_general = true;
     return;
   }
-  for (int k = 0; k < m; ++k) general[k] = !(dot[k] > -0.9);
+  int any = 0;
+  for (int k = 0; k < m; ++k) {
+    general[k] = !(dot[k] > -0.9);
+    any |= general[k];
+  }
+  *any_general = any != 0;
 }
 
 FLIGHTPATH_SIMD_VARIANTS(carry_run, carry_kernel)
@@ -269,8 +275,8 @@ FLIGHTPATH_SIMD_VARIANTS(carry_run, carry_kernel)
 Eigen::Quaterniond FrameTrack::orientation_from(std::size_t j, double s, const Vec3& x,
                                                 const Vec3& t) const noexcept {
   Eigen::Quaterniond q;
-  bool general;
-  carry_run(&carry_[j], 1, &s, &t, &q, &general);
+  bool general, any;
+  carry_run(&carry_[j], 1, &s, &t, &q, &general, &any);
   if (general) return frame_quaternion(t, up_at(j, s, x, t), nodes_[j].orientation);
   return q;
 }
@@ -311,8 +317,9 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
     std::size_t end = k + 1;
     while (end < n && end - k < kLanes && in_interval(j, s[end])) ++end;
     const int m = static_cast<int>(end - k);
-    carry_run(&carry_[j], m, &s[k], &t[k], &out[k], general);
-    for (int i = 0; i < m; ++i)
+    bool any;
+    carry_run(&carry_[j], m, &s[k], &t[k], &out[k], general, &any);
+    for (int i = 0; any && i < m; ++i)
       if (general[i])
         out[k + i] = frame_quaternion(t[k + i], up_at(j, s[k + i], x[k + i], t[k + i]),
                                       nodes_[j].orientation);

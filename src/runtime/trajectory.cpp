@@ -22,7 +22,7 @@ constexpr int kBlock = 64;  // Samples a batch stage computes at once.
 template <int kPad>
 FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, int w,
                                                   const double* local, Vec3* x, Vec3* tangent,
-                                                  double* norm) noexcept {
+                                                  double* norm, bool* vanishes) noexcept {
   double tl[kBlock], px[kBlock], py[kBlock], pz[kBlock], dx[kBlock], dy[kBlock], dz[kBlock];
   // The run padded to whole vectors with copies of its last point (lanes.hpp).
   const int lanes = detail::padded(w, kPad);
@@ -54,6 +54,10 @@ FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, i
   }
   if (!tangent) return;
   const Vec3 d0 = p[1] - p[0], d1 = p[2] - p[1], d2 = p[3] - p[2];
+  // CubicSegment::norm_vanishes(n, 1), or an overflow: the caller patches those points.
+  const double limit = 1e-12 * c.extent() * 3.0;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  int any = 0;
   const double d0x = d0.x(), d0y = d0.y(), d0z = d0.z(), d1x = d1.x(), d1y = d1.y(), d1z = d1.z(),
                d2x = d2.x(), d2y = d2.y(), d2z = d2.z();
   for (int r = 0; r < lanes; ++r) {
@@ -64,6 +68,7 @@ FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, i
     const double n = std::sqrt(vx * vx + vy * vy + vz * vz);
     const double inv = 1.0 / n;
     norm[r] = n;
+    any |= (n == 0.0) | !(n > limit) | !(n < kInf);
     dx[r] = vx * inv;
     dy[r] = vy * inv;
     dz[r] = vz * inv;
@@ -74,9 +79,30 @@ FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, i
     o[1] = dy[r];
     o[2] = dz[r];
   }
+  *vanishes = any != 0;
 }
 
 FLIGHTPATH_SIMD_VARIANTS(cubic_points, cubic_points_kernel)
+
+// Path::locate() at m parameters u[k] of a path of n ≥ 1 segments, by blends (lanes.hpp): the
+// same segment and t for every u, NaN included.
+template <int>
+FLIGHTPATH_INLINE_KERNEL void locate_kernel(int n, std::size_t m, const double* u, int* segment,
+                                            double* local) noexcept {
+  const double last = n;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double uk = u[k];
+    const bool low = !(uk > 0.0), high = !low & (uk >= last);
+    const double inside = low | high ? 0.0 : uk;
+    const int i = static_cast<int>(inside);  // 0 < u < n: truncation is the floor.
+    const double t = uk - i;
+    const double t_low = low ? 0.0 : t;
+    segment[k] = high ? n - 1 : i;
+    local[k] = high ? 1.0 : t_low;
+  }
+}
+
+FLIGHTPATH_SIMD_VARIANTS(locate_points, locate_kernel)
 
 // Positions and the frame's unit tangents at m ≤ kBlock located points (segment[k], local[k]),
 // into x[k] and, unless `tangent` is null, tangent[k]: on cubic segments cubic_points() over each
@@ -100,8 +126,9 @@ void located_points(const Path& path, int m, const int* segment, const double* l
       continue;
     }
     const CubicSegment& c = path.cubic(i);
-    cubic_points(&c, e - k, local + k, x + k, tangent ? tangent + k : nullptr, norm);
-    if (tangent) {
+    bool vanishes = false;
+    cubic_points(&c, e - k, local + k, x + k, tangent ? tangent + k : nullptr, norm, &vanishes);
+    if (vanishes) {
       for (int r = k; r < e; ++r)
         if (c.norm_vanishes(norm[r - k], 1) ||
             !(norm[r - k] < std::numeric_limits<double>::infinity()))
@@ -242,7 +269,7 @@ void Trajectory::poses_at_times(Span<const double> times, Cursor* cursor, Span<V
       std::fill(clamped, clamped + m, 0.0);
     }
     map_->parameters_at(Span<const double>(s, m), &cursor->interval, Span<double>(u, m));
-    for (std::size_t k = 0; k < m; ++k) path.locate(u[k], &segment[k], &local[k]);
+    locate_points(path.segment_count(), m, u, segment, local);
     Vec3* xb = positions.empty() ? x : positions.begin() + b;
     located_points(path, static_cast<int>(m), segment, local, xb, framed ? tangent : nullptr);
     if (with_speed) std::copy(v, v + m, speeds.begin() + b);
