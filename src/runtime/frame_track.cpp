@@ -194,8 +194,8 @@ constexpr int kLanes = 64;  // Samples a run computes at most.
 // the same order, so the bits are the same either way. `Carry` is deduced: it is private.
 template <int kPad, class Carry>
 FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const double* s,
-                                           const Vec3* t, Eigen::Quaterniond* out,
-                                           bool* general, bool* any_general) noexcept {
+                                           const Vec3* t, Eigen::Quaterniond* out, bool* general,
+                                           bool* any_general) noexcept {
   const Carry& a = *carry;
   double sk[kLanes], tx[kLanes], ty[kLanes], tz[kLanes], dot[kLanes], w[kLanes], qx[kLanes],
       qy[kLanes], qz[kLanes], norm[kLanes], side[kLanes];
@@ -306,6 +306,7 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
     return s_[j] <= sk && (j + 1 == nodes || sk < s_[j + 1]);
   };
   bool general[kLanes];
+  const bool sorted = detail::non_decreasing(s.begin(), n);
   for (std::size_t k = 0; k < n;) {
     // Most sorted queries stay in their node's interval: find_node() only when they leave it
     // (it gives the same node where this test holds). Then the run of queries in this interval.
@@ -315,7 +316,11 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
       searches += searched;
     }
     std::size_t end = k + 1;
-    while (end < n && end - k < kLanes && in_interval(j, s[end])) ++end;
+    const std::size_t cap = std::min<std::size_t>(n, k + kLanes);
+    if (sorted && in_interval(j, s[k]))  // Then s[k..] ≥ s_j: only the interval's end matters.
+      end = j + 1 == nodes ? cap : detail::sorted_run_end(s.begin(), k + 1, cap, s_[j + 1]);
+    else
+      while (end < cap && in_interval(j, s[end])) ++end;
     const int m = static_cast<int>(end - k);
     bool any;
     carry_run(&carry_[j], m, &s[k], &t[k], &out[k], general, &any);

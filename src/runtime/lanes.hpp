@@ -13,6 +13,8 @@
 // kernels call without inlining them stay baseline code.
 #pragma once
 
+#include <cstddef>
+
 #include "flightpath/runtime/simd.hpp"
 
 // GCC and Clang on x86-64 compile the variants (target attributes, __builtin_cpu_supports).
@@ -73,6 +75,29 @@ constexpr double clamp_value(double x, double lo, double hi) noexcept {
 
 /// m rounded up to a multiple of lanes (a power of two).
 constexpr int padded(int m, int lanes) noexcept { return (m + lanes - 1) & ~(lanes - 1); }
+
+/// Whether x[0], ..., x[n − 1] never decrease (false with a NaN): one branch-free pass.
+inline bool non_decreasing(const double* x, std::size_t n) noexcept {
+  int sorted = 1;
+  for (std::size_t r = 1; r < n; ++r) sorted &= x[r - 1] <= x[r];
+  return sorted != 0;
+}
+
+/// For non-decreasing x: the first r in [from, end) with !(x[r] < hi), or end. The runs of a
+/// sorted batch (the samples sharing a piece, interval or node) end there; counted over windows
+/// of 64 without branches instead of testing sample by sample.
+inline std::size_t sorted_run_end(const double* x, std::size_t from, std::size_t end,
+                                  double hi) noexcept {
+  constexpr std::size_t kWindow = 64;
+  while (from < end) {
+    const std::size_t w = end - from < kWindow ? end - from : kWindow;
+    std::size_t below = 0;
+    for (std::size_t r = 0; r < w; ++r) below += x[from + r] < hi;
+    if (below < w) return from + below;
+    from += w;
+  }
+  return end;
+}
 
 /// std::max(0.0, x) by value: the same result for every x.
 constexpr double max_zero(double x) noexcept { return 0.0 < x ? x : 0.0; }
