@@ -93,7 +93,7 @@ FLIGHTPATH_INLINE_KERNEL void locate_kernel(int n, std::size_t m, const double* 
   for (std::size_t k = 0; k < m; ++k) {
     const double uk = u[k];
     const bool low = !(uk > 0.0), high = !low & (uk >= last);
-    const double inside = low | high ? 0.0 : uk;
+    const double inside = (low | high) ? 0.0 : uk;
     const int i = static_cast<int>(inside);  // 0 < u < n: truncation is the floor.
     const double t = uk - i;
     const double t_low = low ? 0.0 : t;
