@@ -1,12 +1,13 @@
 // Benchmarks of the engine runtime: Trajectory state at a time (position + orientation + speed)
-// per call and as a sorted batch job, against plain Horner position evaluation on the same
-// path in the same run.
+// per call and as a sorted batch job (at the widest SIMD width the processor has, and held to
+// the baseline's), against plain Horner position evaluation on the same path in the same run.
 //   build/tests/bench/trajectory_bench --benchmark_min_time=0.5 --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
 #include <random>
 
 #include "flightpath/build/plan.hpp"
+#include "flightpath/runtime/simd.hpp"
 
 namespace {
 
@@ -79,6 +80,17 @@ void BM_Trajectory_JobPositionOrientationSpeedSortedTimes(benchmark::State& stat
   run_job(state, true);
 }
 BENCHMARK(BM_Trajectory_JobPositionOrientationSpeedSortedTimes)->Unit(benchmark::kMillisecond);
+
+// The same job with the batch loops held to the baseline build's two SIMD lanes (no AVX2 or
+// AVX-512 variants): what a processor without them runs, with the same bits.
+void BM_Trajectory_JobPositionOrientationSortedTimesBaselineLanes(benchmark::State& state) {
+  const flightpath::SimdWidth previous =
+      flightpath::set_simd_width_cap(flightpath::SimdWidth::kBaseline);
+  run_job(state, false);
+  flightpath::set_simd_width_cap(previous);
+}
+BENCHMARK(BM_Trajectory_JobPositionOrientationSortedTimesBaselineLanes)
+    ->Unit(benchmark::kMillisecond);
 
 // One call per random time, as an engine asking for one object's state each frame.
 void BM_Trajectory_StateAtRandomTime(benchmark::State& state) {

@@ -10,6 +10,7 @@
 #include "flightpath/build/plan.hpp"
 #include "flightpath/build/tangents.hpp"
 #include "flightpath/runtime/closest_point.hpp"
+#include "flightpath/runtime/simd.hpp"
 #include "flightpath/runtime/trajectory.hpp"
 
 namespace {
@@ -107,6 +108,14 @@ TEST(RuntimeAllocations, QueriesDoNotAllocate) {
   TrajectorySamplingJob poses = by_time;  // The pose-only fast path (blocked stages).
   poses.states = {};
   EXPECT_TRUE(poses.validate() && poses.run());
+  // At every SIMD width the processor has (the width's choice itself included).
+  const SimdWidth widest = set_simd_width_cap(SimdWidth::kBaseline);
+  for (int w = 0; w <= static_cast<int>(simd_width_supported()); ++w) {
+    set_simd_width_cap(static_cast<SimdWidth>(w));
+    sink += static_cast<int>(simd_width());
+    EXPECT_TRUE(poses.run());
+  }
+  set_simd_width_cap(widest);
   Trajectory::Cursor pose_cursor;
   Vec3 pose_position;
   Eigen::Quaterniond pose_orientation;
