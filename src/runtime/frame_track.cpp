@@ -213,8 +213,13 @@ FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const doub
     ty[k] = ty[m - 1];
     tz[k] = tz[m - 1];
   }
+  // f = (s − s_j)/h clamped to [0, 1], over arrays (a clamp inside the loop below would keep it
+  // from vectorizing below AVX-512).
+  double fs[kLanes];
+  Eigen::Map<Eigen::ArrayXd> f_lanes(fs, lanes);
+  f_lanes = ((Eigen::Map<const Eigen::ArrayXd>(sk, lanes) - a.s) * a.inv_h).max(0.0).min(1.0);
   const double ax = a.tangent.x(), ay = a.tangent.y(), az = a.tangent.z();
-  const double a0 = a.a0, y1 = a.y1, a1 = a.a1, s0 = a.s, inv_h = a.inv_h;
+  const double a0 = a.a0, y1 = a.y1, a1 = a.a1;
   const double q0 = a.q[0], q1 = a.q[1], q2 = a.q[2], q3 = a.q[3];
   const double p0 = a.p[0], p1 = a.p[1], p2 = a.p[2], p3 = a.p[3];
   for (int k = 0; k < lanes; ++k) {
@@ -222,8 +227,7 @@ FLIGHTPATH_INLINE_KERNEL void carry_kernel(const Carry* carry, int m, const doub
     const double rw = 1.0 + d;
     const double rx = ay * tz[k] - az * ty[k], ry = az * tx[k] - ax * tz[k],
                  rz = ax * ty[k] - ay * tx[k];
-    // f = (s − s_j)/h clamped to [0, 1] (by blends: lanes.hpp).
-    const double f = detail::clamp_value((sk[k] - s0) * inv_h, 0.0, 1.0);
+    const double f = fs[k];
     const double g = 1.0 - f;
     const double y = f * g * g * a0 + f * f * ((3.0 - 2.0 * f) * y1 + (f - 1.0) * a1);
     const double c = 1.0 - y * y, sn = 2.0 * y;

@@ -95,8 +95,12 @@ FLIGHTPATH_INLINE_KERNEL void count_below_kernel(const double* x, std::size_t n,
 FLIGHTPATH_SIMD_VARIANTS(non_decreasing_run, non_decreasing_kernel)
 FLIGHTPATH_SIMD_VARIANTS(count_below, count_below_kernel)
 
-/// Whether x[0], ..., x[n − 1] never decrease (false with a NaN): one branch-free pass.
+/// Whether x[0], ..., x[n − 1] never decrease (false with a NaN): one branch-free pass. Always
+/// false at the baseline width (see below): callers use it to choose a route, never for results.
 inline bool non_decreasing(const double* x, std::size_t n) noexcept {
+  // SSE2 has no 64-bit lane compares to count with: there the sample-by-sample tests of the
+  // unsorted route are faster, so the sorted route is not taken.
+  if (::flightpath::simd_width() == ::flightpath::SimdWidth::kBaseline) return false;
   bool sorted;
   non_decreasing_run(x, n, &sorted);
   return sorted;

@@ -37,14 +37,9 @@ FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, i
   const double ox = p[0].x(), oy = p[0].y(), oz = p[0].z();
   for (int r = 0; r < lanes; ++r) {
     const double t = tl[r];
-    // CubicSegment::position(): the end point itself at t = 1.
-    const bool end = t >= 1.0;
-    const double hx = detail::cubic_horner(ax, bx, cx, ox, t);
-    const double hy = detail::cubic_horner(ay, by, cy, oy, t);
-    const double hz = detail::cubic_horner(az, bz, cz, oz, t);
-    px[r] = end ? ex : hx;
-    py[r] = end ? ey : hy;
-    pz[r] = end ? ez : hz;
+    px[r] = detail::cubic_horner(ax, bx, cx, ox, t);
+    py[r] = detail::cubic_horner(ay, by, cy, oy, t);
+    pz[r] = detail::cubic_horner(az, bz, cz, oz, t);
   }
   for (int r = 0; r < w; ++r) {
     double* o = x[r].data();
@@ -52,6 +47,8 @@ FLIGHTPATH_INLINE_KERNEL void cubic_points_kernel(const CubicSegment* segment, i
     o[1] = py[r];
     o[2] = pz[r];
   }
+  for (int r = 0; r < w; ++r)  // CubicSegment::position(): the end point itself at t = 1.
+    if (tl[r] >= 1.0) x[r] = Vec3(ex, ey, ez);
   if (!tangent) return;
   const Vec3 d0 = p[1] - p[0], d1 = p[2] - p[1], d2 = p[3] - p[2];
   // CubicSegment::norm_vanishes(n, 1), or an overflow: the caller patches those points.
