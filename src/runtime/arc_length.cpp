@@ -176,7 +176,6 @@ void ArcLengthMap::parameters_at(Span<const double> s, std::size_t* hint,
   // parameter_at's ends: 0 at or before the start (NaN too), u_max at or past the end.
   const auto special = [&](double sk) { return !(sk > 0.0) || sk >= length; };
   size_t j = *hint;
-  const bool sorted = detail::non_decreasing(s.begin(), n);
   for (size_t k = 0; k < n;) {
     if (special(s[k])) {
       u[k] = s[k] >= length ? u_max : 0.0;
@@ -188,10 +187,7 @@ void ArcLengthMap::parameters_at(Span<const double> s, std::size_t* hint,
     const double lo = starts_[j];
     const double hi = j + 1 < starts_.size() ? starts_[j + 1] : length;
     size_t e = k + 1;
-    if (sorted && s[k] >= lo)  // Then s[k..] ≥ lo > 0: only hi and the end matter.
-      e = detail::sorted_run_end(s.begin(), k + 1, n, std::min(hi, length));
-    else
-      while (e < n && !special(s[e]) && s[e] >= lo && s[e] < hi) ++e;
+    while (e < n && !special(s[e]) && s[e] >= lo && s[e] < hi) ++e;
     parameter_run(&intervals_[j], e - k, s.begin() + k, u.begin() + k);
     k = e;
   }

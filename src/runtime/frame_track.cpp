@@ -310,7 +310,6 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
     return s_[j] <= sk && (j + 1 == nodes || sk < s_[j + 1]);
   };
   bool general[kLanes];
-  const bool sorted = detail::non_decreasing(s.begin(), n);
   for (std::size_t k = 0; k < n;) {
     // Most sorted queries stay in their node's interval: find_node() only when they leave it
     // (it gives the same node where this test holds). Then the run of queries in this interval.
@@ -320,11 +319,7 @@ std::size_t FrameTrack::orientations(Span<const double> s, Span<const Vec3> x, S
       searches += searched;
     }
     std::size_t end = k + 1;
-    const std::size_t cap = std::min<std::size_t>(n, k + kLanes);
-    if (sorted && in_interval(j, s[k]))  // Then s[k..] ≥ s_j: only the interval's end matters.
-      end = j + 1 == nodes ? cap : detail::sorted_run_end(s.begin(), k + 1, cap, s_[j + 1]);
-    else
-      while (end < cap && in_interval(j, s[end])) ++end;
+    while (end < n && end - k < kLanes && in_interval(j, s[end])) ++end;
     const int m = static_cast<int>(end - k);
     bool any;
     carry_run(&carry_[j], m, &s[k], &t[k], &out[k], general, &any);

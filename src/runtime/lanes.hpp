@@ -13,8 +13,6 @@
 // kernels call without inlining them stay baseline code.
 #pragma once
 
-#include <cstddef>
-
 #include "flightpath/runtime/simd.hpp"
 
 // GCC and Clang on x86-64 compile the variants (target attributes, __builtin_cpu_supports).
@@ -75,52 +73,6 @@ constexpr double clamp_value(double x, double lo, double hi) noexcept {
 
 /// m rounded up to a multiple of lanes (a power of two).
 constexpr int padded(int m, int lanes) noexcept { return (m + lanes - 1) & ~(lanes - 1); }
-
-template <int>
-FLIGHTPATH_INLINE_KERNEL void non_decreasing_kernel(const double* x, std::size_t n,
-                                                    bool* sorted) noexcept {
-  long order = 1;  // A 64-bit flag: the comparisons' lanes are 64-bit (AVX2 and up vectorize it).
-  for (std::size_t r = 1; r < n; ++r) order &= x[r - 1] <= x[r];
-  *sorted = order != 0;
-}
-
-template <int>
-FLIGHTPATH_INLINE_KERNEL void count_below_kernel(const double* x, std::size_t n, double hi,
-                                                 std::size_t* below) noexcept {
-  std::size_t count = 0;
-  for (std::size_t r = 0; r < n; ++r) count += x[r] < hi;
-  *below = count;
-}
-
-FLIGHTPATH_SIMD_VARIANTS(non_decreasing_run, non_decreasing_kernel)
-FLIGHTPATH_SIMD_VARIANTS(count_below, count_below_kernel)
-
-/// Whether x[0], ..., x[n − 1] never decrease (false with a NaN): one branch-free pass. Always
-/// false at the baseline width (see below): callers use it to choose a route, never for results.
-inline bool non_decreasing(const double* x, std::size_t n) noexcept {
-  // SSE2 has no 64-bit lane compares to count with: there the sample-by-sample tests of the
-  // unsorted route are faster, so the sorted route is not taken.
-  if (::flightpath::simd_width() == ::flightpath::SimdWidth::kBaseline) return false;
-  bool sorted;
-  non_decreasing_run(x, n, &sorted);
-  return sorted;
-}
-
-/// For non-decreasing x: the first r in [from, end) with !(x[r] < hi), or end. The runs of a
-/// sorted batch (the samples sharing a piece, interval or node) end there; counted over windows
-/// of 64 without branches instead of testing sample by sample.
-inline std::size_t sorted_run_end(const double* x, std::size_t from, std::size_t end,
-                                  double hi) noexcept {
-  constexpr std::size_t kWindow = 64;
-  while (from < end) {
-    const std::size_t w = end - from < kWindow ? end - from : kWindow;
-    std::size_t below;
-    count_below(x + from, w, hi, &below);
-    if (below < w) return from + below;
-    from += w;
-  }
-  return end;
-}
 
 /// std::max(0.0, x) by value: the same result for every x.
 constexpr double max_zero(double x) noexcept { return 0.0 < x ? x : 0.0; }

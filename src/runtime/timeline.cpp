@@ -165,7 +165,6 @@ void Timeline::distances_at(Span<const double> t, std::size_t* hint, Span<double
   const double start = start_, end = end_time(), length = length_;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::size_t i = *hint;
-  const bool sorted = detail::non_decreasing(t.begin(), n);
   for (std::size_t k = 0; k < n;) {
     if (std::isnan(t[k])) {  // As motion_at: no motion, the hint kept.
       s[k] = 0.0;
@@ -178,18 +177,10 @@ void Timeline::distances_at(Span<const double> t, std::size_t* hint, Span<double
     const double lo = pieces_[i].t_start;
     const double hi = i + 1 < pieces_.size() ? pieces_[i + 1].t_start : kInf;
     std::size_t e = k + 1;
-    const double ck = std::clamp(t[k], start, end);
-    if (sorted && ck >= lo && ck < hi && hi <= end) {
-      // Then clamp(t[r]) ≥ lo for r ≥ k, and clamp(t[r]) < hi ≤ end exactly where t[r] < hi.
-      e = detail::sorted_run_end(t.begin(), k + 1, n, hi);
-    } else if (sorted && ck >= lo && ck < hi) {
-      e = n;  // The piece reaches the end (hi > end): every later time clamps into it.
-    } else {
-      while (e < n) {
-        const double c = std::clamp(t[e], start, end);
-        if (!(c >= lo && c < hi)) break;
-        ++e;
-      }
+    while (e < n) {
+      const double c = std::clamp(t[e], start, end);
+      if (!(c >= lo && c < hi)) break;
+      ++e;
     }
     distance_run(&pieces_[i], e - k, t.begin() + k, s.begin() + k,
                  with_speed ? speed.begin() + k : nullptr, start, end, length);
