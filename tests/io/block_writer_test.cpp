@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "detail/number_format.hpp"
 #include "flightpath/io/writers.hpp"
 
 namespace flightpath {
@@ -120,6 +124,57 @@ TEST(BlockWriter, FixedPrecisionIsClampedToWhatADoubleHolds) {
   std::ostringstream out;
   write_plan_csv(samples, WriteOptions{40}, out);
   EXPECT_NE(out.str().find("\n0.33333333333333331,"), std::string::npos) << out.str();
+}
+
+// The writers' own shortest form against the standard library's, byte for byte: random bit
+// patterns (every exponent, NaN and infinity included), the coordinates of paths, each binary
+// exponent around the fast path's range, integers, decimal fractions and their neighbours (the
+// ties and near-ties of rounding), and the powers of two (the uneven rounding interval).
+TEST(NumberFormat, ShortestFormIsStdToCharsByteForByte) {
+  std::size_t checked = 0, wrong = 0;
+  const auto check = [&](double v) {
+    char want[64], got[64];
+    const std::string expected(want, std::to_chars(want, want + sizeof want, v).ptr);
+    const std::string written(got, put_number(got, v, 0));
+    ++checked;
+    if (written != expected && ++wrong <= 10)
+      ADD_FAILURE() << "bits " << std::hexfloat << v << ": " << written << " for " << expected;
+  };
+  std::mt19937_64 rng(2024);
+  for (int i = 0; i < 300000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    check(v);
+  }
+  std::uniform_real_distribution<double> coordinate(-1e4, 1e4);
+  for (int i = 0; i < 300000; ++i) check(coordinate(rng));
+  for (int e = -70; e <= 56; ++e)
+    for (int i = 0; i < 3000; ++i) {
+      const double v = std::ldexp(1.0 + static_cast<double>(rng() >> 11) * 0x1p-53, e);
+      check(v);
+      check(-v);
+      check(std::ldexp(1.0, e));
+    }
+  for (int i = -100000; i <= 100000; ++i) {
+    check(i);
+    check(i / 8.0);
+    check(i * 0.1);
+    check(i * 1e-3);
+    check(i * 1e-7);
+  }
+  for (int e = -8; e <= 16; ++e)
+    for (int j = 1; j < 2000; ++j) {
+      const double v = j * std::pow(10.0, e);
+      check(v);
+      check(std::nextafter(v, 0.0));
+      check(std::nextafter(v, 1e300));
+    }
+  EXPECT_EQ(wrong, 0u) << "of " << checked;
+  std::string appended;
+  append_number(appended, -1234.5678901234567);
+  append_number(appended, 0.1);
+  EXPECT_EQ(appended, "-1234.56789012345670.1");
 }
 
 }  // namespace
