@@ -72,8 +72,8 @@ void format_samples(const Samples& samples, size_t first, size_t last, unsigned 
   for (size_t k = first; k < last; ++k) {
     char* p = row;
     if (k - first + index) *p++ = ',';
-    p = put(p, "\n{");
-    // Every field is written after a comma; the first one's is taken out at the end.
+    *p++ = '\n';
+    // Every field is written after a comma; the first one's becomes the opening brace.
     char* const open = p;
     if (fields & kFieldU) p = put_number(put(p, ",\"u\":"), samples.u[k], precision);
     if (fields & kFieldS) p = put_number(put(p, ",\"s\":"), samples.s[k], precision);
@@ -104,10 +104,10 @@ void format_samples(const Samples& samples, size_t first, size_t last, unsigned 
     if (fields & kFieldFov) p = put_number(put(p, ",\"fov\":"), samples.fov[k], precision);
     if (fields & kFieldFocusDistance)
       p = put_number(put(p, ",\"focus_distance\":"), samples.focus_distance[k], precision);
-    if (p > open) {
-      std::memmove(open, open + 1, static_cast<size_t>(p - open - 1));
-      --p;
-    }
+    if (p > open)
+      *open = '{';
+    else
+      *p++ = '{';
     *p++ = '}';
     buf.append(row, static_cast<size_t>(p - row));
   }
