@@ -125,24 +125,46 @@ void write_header(const Plan& plan, const WriteOptions& options, std::ostream& o
         .raw(",\"duration\":")
         .num(plan.timeline().duration());
   w.raw(",\n\"keyframes\":[");
-  for (size_t k = 0; k < plan.keyframe_u().size(); ++k) {
-    w.raw(k ? ",{\"u\":" : "{\"u\":")
-        .num(plan.keyframe_u()[k])
-        .raw(",\"s\":")
-        .num(plan.keyframe_s()[k]);
-    if (k < plan.keyframe_time().size()) w.raw(",\"time\":").num(plan.keyframe_time()[k]);
-    w.raw("}");
-  }
+  w.flush();
+  // The keyframes and the segments' control points (10^5 numbers for 10^4 keys) are formatted
+  // in parallel blocks too.
+  const int precision = options.precision;
+  detail::write_rows(out, plan.keyframe_u().size(), 2048,
+                     [&](size_t first, size_t last, std::string& text) {
+                       for (size_t k = first; k < last; ++k) {
+                         text += k ? ",{\"u\":" : "{\"u\":";
+                         append_number(text, plan.keyframe_u()[k], precision);
+                         text += ",\"s\":";
+                         append_number(text, plan.keyframe_s()[k], precision);
+                         if (k < plan.keyframe_time().size()) {
+                           text += ",\"time\":";
+                           append_number(text, plan.keyframe_time()[k], precision);
+                         }
+                         text += '}';
+                       }
+                     });
   w.raw("],\n\"segments\":[");
-  for (int i = 0; i < plan.path().segment_count(); ++i) {
-    w.raw(i ? ",\n{\"points\":[" : "\n{\"points\":[");
-    const auto& pts = plan.path().segment(i).control_points();
-    for (size_t k = 0; k < pts.size(); ++k) {
-      if (k) w.raw(",");
-      w.vec(pts[k]);
-    }
-    w.raw("],\"length\":").num(plan.segment_length()[static_cast<size_t>(i)]).raw("}");
-  }
+  w.flush();
+  const Path& path = plan.path();
+  detail::write_rows(out, static_cast<size_t>(path.segment_count()), 512,
+                     [&](size_t first, size_t last, std::string& text) {
+                       for (size_t i = first; i < last; ++i) {
+                         text += i ? ",\n{\"points\":[" : "\n{\"points\":[";
+                         const auto& pts = path.segment(static_cast<int>(i)).control_points();
+                         for (size_t k = 0; k < pts.size(); ++k) {
+                           text += k ? ",[" : "[";
+                           append_number(text, pts[k].x(), precision);
+                           text += ',';
+                           append_number(text, pts[k].y(), precision);
+                           text += ',';
+                           append_number(text, pts[k].z(), precision);
+                           text += ']';
+                         }
+                         text += "],\"length\":";
+                         append_number(text, plan.segment_length()[i], precision);
+                         text += '}';
+                       }
+                     });
   w.raw("],\n\"samples\":[");
 }
 
