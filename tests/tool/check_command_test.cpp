@@ -117,10 +117,10 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
              R"(,0,10],"time":0},{"position":[)" + std::to_string(i * 1e-3) +
              R"(,5,10],"time":10}]})";
   crowd += "]}}";
-  const test::CliRun r = test::run({"check", "-", "--max-work", "10000"}, crowd);
+  const test::CliRun r = test::run({"check", "-", "--max-work", "2000"}, crowd);
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(r.err.rfind("flightpath: error: /fleet/safety/max_work: the check needs more than "
-                        "10000 units of work",
+                        "2000 units of work",
                         0),
             0u)
       << r.err;
@@ -132,10 +132,10 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
   std::string limited = crowd;
   const std::string paths_key = R"({"paths")";
   limited.replace(limited.find(paths_key), paths_key.size(),
-                  R"({"safety":{"max_work":10000},"paths")");
+                  R"({"safety":{"max_work":2000},"paths")");
   const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, limited);
   EXPECT_EQ(svg.code, 3) << svg.err;
-  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 10000 units of work"),
+  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 2000 units of work"),
             std::string::npos)
       << svg.err;
   EXPECT_NE(svg.err.find("(raise the limit with safety.max_work)"), std::string::npos) << svg.err;
@@ -373,6 +373,35 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   const test::CliRun r = test::run({"check", test::source_path("examples/camera_timed.json")});
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("expected a fleet document"), std::string::npos);
+}
+
+TEST(CheckCommand, AOnePathFleetSaysItHasNoPairAndNoFrameCheck) {
+  const test::CliRun r = test::run(
+      {"check", "-", "--frame-check", "24"},
+      R"({"fleet": {"paths": [{"id": "a", "keyframes": [{"position": [0, 0, 5], "time": 0},
+         {"position": [10, 0, 5], "time": 10}]}]}})");
+  EXPECT_EQ(r.code, 5) << r.err;  // It starts and stops at speed.
+  EXPECT_EQ(r.out.rfind("fleet: 1 path, 0 s to 10 s\nmin separation: none (a single path); no "
+                        "frame check\n",
+                        0),
+            0u)
+      << r.out;
+}
+
+TEST(CheckCommand, AFleetGivenToASinglePathCommandSaysWhatItTakes) {
+  // It used to say `/fleet: unknown key "fleet"`, as if the fleet were a misspelt path.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"closest", show("show.json"), "--point", "0,0,0"},
+        std::vector<std::string>{"compare", show("show.json")},
+        std::vector<std::string>{"surface", show("show.json")}}) {
+    const test::CliRun r = test::run(args);
+    EXPECT_EQ(r.code, 3) << args[0];
+    EXPECT_EQ(r.err,
+              "flightpath: error: /fleet: a fleet document: this command takes one path (fleets "
+              "are read by plan, validate and check)\n")
+        << args[0];
+    EXPECT_TRUE(r.out.empty()) << args[0];
+  }
 }
 
 }  // namespace
