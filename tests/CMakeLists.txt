@@ -28,6 +28,7 @@ flightpath_test(build quality_test)
 flightpath_test(build timeline_test)
 flightpath_test(build timing_limits_test)
 target_include_directories(timing_limits_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+flightpath_test(build timing_random_test)
 flightpath_test(build frames_test)
 flightpath_test(build plan_test)
 flightpath_test(build camera_build_test)
@@ -125,6 +126,9 @@ add_test(NAME asset_fuzz_replay
 # The example show is what its generator writes (examples/show/generate_show.py).
 add_test(NAME example_show_is_generated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_show_generated.sh
+    ${PROJECT_SOURCE_DIR})
+add_test(NAME closed_pipe_is_an_io_error
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/closed_pipe_test.sh $<TARGET_FILE:flightpath_tool>
     ${PROJECT_SOURCE_DIR})
 add_test(NAME fleet_gltf_validates
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool/fleet_gltf_test.sh $<TARGET_FILE:flightpath_tool>

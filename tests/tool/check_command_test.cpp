@@ -128,18 +128,24 @@ TEST(CheckCommand, HostileClocksAnswerAndCrowdsAreRefusedWithTheLimitToRaise) {
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_TRUE(r.out.empty());
-  // plan's SVG marks the closest approach, so it runs the same check under the same limit.
+  // plan's SVG circles the closest approach when a check within the limit finds it; past the
+  // limit it draws the paths and says why the circle is missing (a preview is not the check).
   std::string limited = crowd;
   const std::string paths_key = R"({"paths")";
   limited.replace(limited.find(paths_key), paths_key.size(),
                   R"({"safety":{"max_work":2000},"paths")");
   const test::CliRun svg = test::run({"plan", "-", "--format", "svg"}, limited);
-  EXPECT_EQ(svg.code, 3) << svg.err;
-  EXPECT_NE(svg.err.find("/fleet/safety/max_work: the check needs more than 2000 units of work"),
-            std::string::npos)
-      << svg.err;
-  EXPECT_NE(svg.err.find("(raise the limit with safety.max_work)"), std::string::npos) << svg.err;
-  EXPECT_TRUE(svg.out.empty());
+  EXPECT_EQ(svg.code, 0) << svg.err;
+  EXPECT_TRUE(svg.err.empty()) << svg.err;
+  EXPECT_NE(svg.out.find("closest approach not drawn: finding it needs more than 2000 units of "
+                         "work (flightpath check finds it)"),
+            std::string::npos);
+  EXPECT_EQ(std::count(svg.out.begin(), svg.out.end(), '\n') > 100, true);
+  EXPECT_EQ(svg.out.find("<circle"), std::string::npos);
+  const test::CliRun drawn = test::run({"plan", "-", "--format", "svg"}, crowd);
+  EXPECT_EQ(drawn.code, 0) << drawn.err;
+  EXPECT_NE(drawn.out.find("<circle"), std::string::npos);
+  EXPECT_NE(drawn.out.find("fill=\"red\">closest: "), std::string::npos);
 }
 
 TEST(CheckCommand, CheckOverridesEveryPathsStrategyAsPlanDoes) {
@@ -373,6 +379,28 @@ TEST(CheckCommand, ASinglePathDocumentIsNotAFleet) {
   const test::CliRun r = test::run({"check", test::source_path("examples/camera_timed.json")});
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("expected a fleet document"), std::string::npos);
+}
+
+TEST(CheckCommand, MaxWorkIsAWholeNumberInTheDocumentsRange) {
+  // CLI11's range let 10^20 through as 2^63 − 1 and refused 1e15 as not an integer.
+  const test::CliRun huge =
+      test::run({"check", show("show.json"), "--max-work", "99999999999999999999"});
+  EXPECT_EQ(huge.code, 2);
+  EXPECT_EQ(huge.err,
+            "flightpath: error: --max-work: expected a whole number from 1 to 1e+15, got "
+            "99999999999999999999 (see flightpath --help)\n");
+  const test::CliRun half = test::run({"check", show("show.json"), "--max-work", "1.5"});
+  EXPECT_EQ(half.code, 2);
+  const test::CliRun ok =
+      test::run({"check", show("show.json"), "--max-work", "1e15", "--format", "json"});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"max_work\":1000000000000000}"), std::string::npos);
+  const test::CliRun samples = test::run(
+      {"plan", test::source_path("examples/seed_piecewise_1.json"), "--max-samples", "1e30"});
+  EXPECT_EQ(samples.code, 2);
+  EXPECT_NE(samples.err.find("--max-samples: expected a whole number from 1 to 1e+12"),
+            std::string::npos)
+      << samples.err;
 }
 
 TEST(CheckCommand, AOnePathFleetSaysItHasNoPairAndNoFrameCheck) {

@@ -347,6 +347,21 @@ int write_split(const Fleet& fleet, const std::vector<PlanSampler>& samplers,
 
 }  // namespace
 
+CLI::Validator whole_number(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(v == std::floor(v)) ||
+            !(v >= static_cast<double>(lo)) || !(v <= static_cast<double>(hi)))
+          return "expected a whole number from " + std::to_string(lo) + " to " +
+                 num(static_cast<double>(hi)) + ", got " + text;
+        text = std::to_string(static_cast<long long>(v));
+        return {};
+      },
+      "N");
+}
+
 CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
   CLI::App* cmd = app->add_subcommand(
       "check", "certified safety check of a fleet: separation, speeds, acceleration, altitude");
@@ -374,7 +389,7 @@ CLI::App* add_check_command(CLI::App* app, CheckCommand* c) {
       ->check(CLI::IsMember(names));
   cmd->add_option("--max-work", c->max_work,
                   "largest work accepted, in bounds computed (overrides safety.max_work)")
-      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+      ->transform(whole_number(1, 1'000'000'000'000'000LL));
   cmd->footer(
       "Exit codes: 0 every limit holds, 5 a limit is violated (the report is written).\n"
       "Example: flightpath check examples/show/show.json --format json");
@@ -457,16 +472,24 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
                    : fail(err, locate_fleet_error(written.error(), doc, fleet.ids.size()));
   }
   if (format == "svg" && split_dir.empty()) {
-    Result<FleetReport> report = check_fleet(fleet, doc.safety);
+    // The preview circles the closest approach when a check of at most kPreviewWork units (a few
+    // seconds) finds it; a fleet that needs more is drawn without it, saying so: a preview is
+    // not the check (`flightpath check` spends the whole max_work).
+    constexpr std::size_t kPreviewWork = 5'000'000;
+    SafetyOptions preview = doc.safety;
+    preview.max_work = std::min(preview.max_work, kPreviewWork);
+    Result<FleetReport> report = check_fleet(fleet, preview);
+    std::string note;
     if (!report) {
       Error e = locate_fleet_error(report.error(), doc, fleet.ids.size());
-      if (e.code == ErrorCode::kLimitExceeded)
-        e.message += " (raise the limit with safety.max_work)";
-      return fail(err, e);
+      if (e.code != ErrorCode::kLimitExceeded) return fail(err, e);
+      note = "closest approach not drawn: finding it needs more than " +
+             std::to_string(preview.max_work) + " units of work (flightpath check finds it)";
     }
-    const Approach* closest = fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
+    const Approach* closest =
+        report && fleet.ids.size() >= 2 ? &report.value().min_separation : nullptr;
     Result<bool> written = io.write([&](std::ostream& os) -> Result<bool> {
-      write_fleet_svg(fleet, closest, os);
+      write_fleet_svg(fleet, closest, os, note);
       return true;
     });
     return written ? kExitOk : fail(err, written.error());
