@@ -14,12 +14,13 @@
 
 namespace {
 
-// A plan of 10^4 keys touches some 20 MB of fresh heap, about 5000 page faults one 4 KiB page at
-// a time; on a virtual machine a fault costs ~20 µs, so they were a third of the fixed cost of a
-// run. The heap instead grows from brk in one 64 MiB step (address space only: untouched pages
-// cost nothing), in transparent huge pages where the kernel gives them on request (its
-// `madvise` mode), and every thread allocates from it; blocks below 32 MiB stay in it instead
-// of being mapped and unmapped each time.
+// A plan of 10^4 keys touches some 20 MB of fresh heap, about 4400 page faults one 4 KiB page at
+// a time; on a virtual machine a fault costs ~20 µs, so they were half the fixed cost of a run
+// (0.15 s of CPU time before its first sample, 0.08 s without them). The heap instead grows
+// from brk in one 64 MiB step (address space only: untouched pages cost nothing), in
+// transparent huge pages where the kernel gives them on request (its `madvise` mode), and every
+// thread allocates from it; blocks below 32 MiB stay in it instead of being mapped and unmapped
+// each time.
 void prepare_heap() {
 #if defined(__linux__) && defined(__GLIBC__)
   constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21, kPage = 4096;
