@@ -72,8 +72,8 @@ void format_samples(const Samples& samples, size_t first, size_t last, unsigned 
   for (size_t k = first; k < last; ++k) {
     char* p = row;
     if (k - first + index) *p++ = ',';
-    p = put(p, "\n{");
-    // Every field is written after a comma; the first one's is taken out at the end.
+    *p++ = '\n';
+    // Every field is written after a comma; the first one's becomes the opening brace.
     char* const open = p;
     if (fields & kFieldU) p = put_number(put(p, ",\"u\":"), samples.u[k], precision);
     if (fields & kFieldS) p = put_number(put(p, ",\"s\":"), samples.s[k], precision);
@@ -104,10 +104,10 @@ void format_samples(const Samples& samples, size_t first, size_t last, unsigned 
     if (fields & kFieldFov) p = put_number(put(p, ",\"fov\":"), samples.fov[k], precision);
     if (fields & kFieldFocusDistance)
       p = put_number(put(p, ",\"focus_distance\":"), samples.focus_distance[k], precision);
-    if (p > open) {
-      std::memmove(open, open + 1, static_cast<size_t>(p - open - 1));
-      --p;
-    }
+    if (p > open)
+      *open = '{';
+    else
+      *p++ = '{';
     *p++ = '}';
     buf.append(row, static_cast<size_t>(p - row));
   }
@@ -125,24 +125,46 @@ void write_header(const Plan& plan, const WriteOptions& options, std::ostream& o
         .raw(",\"duration\":")
         .num(plan.timeline().duration());
   w.raw(",\n\"keyframes\":[");
-  for (size_t k = 0; k < plan.keyframe_u().size(); ++k) {
-    w.raw(k ? ",{\"u\":" : "{\"u\":")
-        .num(plan.keyframe_u()[k])
-        .raw(",\"s\":")
-        .num(plan.keyframe_s()[k]);
-    if (k < plan.keyframe_time().size()) w.raw(",\"time\":").num(plan.keyframe_time()[k]);
-    w.raw("}");
-  }
+  w.flush();
+  // The keyframes and the segments' control points (10^5 numbers for 10^4 keys) are formatted
+  // in parallel blocks too.
+  const int precision = options.precision;
+  detail::write_rows(out, plan.keyframe_u().size(), 2048,
+                     [&](size_t first, size_t last, std::string& text) {
+                       for (size_t k = first; k < last; ++k) {
+                         text += k ? ",{\"u\":" : "{\"u\":";
+                         append_number(text, plan.keyframe_u()[k], precision);
+                         text += ",\"s\":";
+                         append_number(text, plan.keyframe_s()[k], precision);
+                         if (k < plan.keyframe_time().size()) {
+                           text += ",\"time\":";
+                           append_number(text, plan.keyframe_time()[k], precision);
+                         }
+                         text += '}';
+                       }
+                     });
   w.raw("],\n\"segments\":[");
-  for (int i = 0; i < plan.path().segment_count(); ++i) {
-    w.raw(i ? ",\n{\"points\":[" : "\n{\"points\":[");
-    const auto& pts = plan.path().segment(i).control_points();
-    for (size_t k = 0; k < pts.size(); ++k) {
-      if (k) w.raw(",");
-      w.vec(pts[k]);
-    }
-    w.raw("],\"length\":").num(plan.segment_length()[static_cast<size_t>(i)]).raw("}");
-  }
+  w.flush();
+  const Path& path = plan.path();
+  detail::write_rows(out, static_cast<size_t>(path.segment_count()), 512,
+                     [&](size_t first, size_t last, std::string& text) {
+                       for (size_t i = first; i < last; ++i) {
+                         text += i ? ",\n{\"points\":[" : "\n{\"points\":[";
+                         const auto& pts = path.segment(static_cast<int>(i)).control_points();
+                         for (size_t k = 0; k < pts.size(); ++k) {
+                           text += k ? ",[" : "[";
+                           append_number(text, pts[k].x(), precision);
+                           text += ',';
+                           append_number(text, pts[k].y(), precision);
+                           text += ',';
+                           append_number(text, pts[k].z(), precision);
+                           text += ']';
+                         }
+                         text += "],\"length\":";
+                         append_number(text, plan.segment_length()[i], precision);
+                         text += '}';
+                       }
+                     });
   w.raw("],\n\"samples\":[");
 }
 
