@@ -799,16 +799,19 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
           // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
           // planned on is the base itself, its split is `fine` already, and eroding only lowers.
+          // A key's max_speed lowers no cap but its own: it is met by a dwell of w seconds at
+          // it (with_dwells), not by slowing the distance a faster motion covers in a window.
           const bool own = current == &base;
           timing_detail::SpeedGrid safe =
               own ? timing_detail::eroded(
-                        split ? std::move(fine_copy) : timing_detail::caps_of(base), D)
-              : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D)
-                      : timing_detail::eroded(timing_detail::caps_of(base), D);
+                        split ? std::move(fine_copy) : timing_detail::caps_of(base), D, false)
+              : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D, false)
+                      : timing_detail::eroded(timing_detail::caps_of(base), D, false);
           for (std::size_t i = 0; !own && i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
           for (std::size_t i = 0; !own && i < safe.cell_cap.size(); ++i)
             safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
+          if (key_speeds) safe = timing_detail::with_dwells(safe, S, key_cap, w);
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
           pieces = timing_detail::grid_pieces(safe, v, A, 0.0, as_motion);
           const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;

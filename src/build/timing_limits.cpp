@@ -264,7 +264,7 @@ class RangeMin {
 
 }  // namespace
 
-SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D) {
+SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D, bool point_caps) {
   // In place: the range minima below read a copy of the cell caps (with their nodes'), and each
   // node or cell reads only its own cap otherwise. (The cells' curvature is not carried: nothing
   // planned on this grid reads it.)
@@ -277,7 +277,7 @@ SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D) {
   // no lower than theirs): the least over the cells meeting a window then covers its nodes
   // (a key's a little more conservatively, from either cell next to it).
   std::vector<double> with_nodes = g.cell_cap;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; point_caps && i < n; ++i) {
     const double left = i > 0 ? g.cell_cap[i - 1] : kInf, right = i < cells ? g.cell_cap[i] : kInf;
     if (!(g.node_cap[i] < std::min(left, right))) continue;
     if (i > 0) with_nodes[i - 1] = std::min(with_nodes[i - 1], g.node_cap[i]);
@@ -348,6 +348,59 @@ SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D) {
     low1 = lower(low1, g.s[c + 1] + d);
     const auto [first, last] = cells_meeting(up0, low1);
     out.cell_cap[c] = std::min(g.cell_cap[c], least(first, last));
+  }
+  return out;
+}
+
+SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<double>& key_s,
+                      const std::vector<double>& key_cap, double w) {
+  struct Zone {
+    double a, b, cap;
+  };
+  std::vector<Zone> zones;
+  std::vector<double> ends;
+  const double L = g.s.back();
+  for (std::size_t k = 0; k < key_s.size() && k < key_cap.size(); ++k) {
+    const double c = key_cap[k];
+    if (!std::isfinite(c)) continue;
+    // The margin covers the rounding of the nodes; a zone narrower than the spacing of doubles
+    // at s is widened to a few of them (slower, never faster).
+    const double r = std::max(1.01 * c * w, 8.0 * std::numeric_limits<double>::epsilon() *
+                                                std::max(1.0, std::abs(key_s[k])));
+    const Zone z{std::max(g.s.front(), key_s[k] - r), std::min(L, key_s[k] + r), c};
+    zones.push_back(z);
+    ends.push_back(z.a);
+    ends.push_back(z.b);
+  }
+  if (zones.empty() || g.cell_cap.empty()) return g;
+  std::sort(ends.begin(), ends.end());
+  SpeedGrid out;
+  const bool curved = !g.cell_curvature.empty();
+  out.s.reserve(g.s.size() + ends.size());
+  out.s.push_back(g.s[0]);
+  out.node_cap.push_back(g.node_cap[0]);
+  std::size_t e = 0;
+  for (std::size_t c = 0; c < g.cell_cap.size(); ++c) {
+    const auto add = [&](double s, double node_cap) {
+      out.s.push_back(s);
+      out.node_cap.push_back(node_cap);
+      out.cell_cap.push_back(g.cell_cap[c]);
+      if (curved) out.cell_curvature.push_back(g.cell_curvature[c]);
+    };
+    while (e < ends.size() && ends[e] <= g.s[c]) ++e;
+    for (; e < ends.size() && ends[e] < g.s[c + 1]; ++e)
+      if (ends[e] > out.s.back()) add(ends[e], g.cell_cap[c]);
+    add(g.s[c + 1], g.node_cap[c + 1]);
+  }
+  for (const Zone& z : zones) {
+    const auto first = std::lower_bound(out.s.begin(), out.s.end(), z.a);
+    const auto last = std::upper_bound(out.s.begin(), out.s.end(), z.b);
+    const std::size_t i0 = static_cast<std::size_t>(first - out.s.begin());
+    const std::size_t i1 = static_cast<std::size_t>(last - out.s.begin());
+    for (std::size_t i = i0; i < i1; ++i) {
+      out.node_cap[i] = std::min(out.node_cap[i], z.cap);
+      if (i + 1 < i1) out.cell_cap[i] = std::min(out.cell_cap[i], z.cap);
+    }
   }
   return out;
 }

@@ -41,7 +41,17 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// motion under these caps, averaged over a window in which it travels at most D around a place,
 /// stays under the original caps there (each averaged speed is a mean of speeds whose places
 /// lie within D of the averaged place).
-SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D);
+/// With `point_caps` false a node whose cap is below both its cells' (a key's max_speed) keeps its
+/// own cap but lowers no other: such a cap is met by with_dwells() instead.
+SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D, bool point_caps = true);
+/// The grid with the caps within r = c·w (a little more) of each key at distance key_s[k] lowered
+/// to its cap c = key_cap[k] (infinity: none), nodes added at s ± r. A motion under these caps
+/// takes at least w seconds from s − r to s and from s to s + r, so the averaged motion (a mean
+/// of positions and speeds over w seconds) is at s while its whole window lies within the zone:
+/// its speed there is at most c. The distance is c·w, millimetres at a key of millimetres per
+/// second, where eroding by the distance a faster motion travels in w seconds slows metres.
+SpeedGrid with_dwells(const SpeedGrid& grid, const std::vector<double>& key_s,
+                      const std::vector<double>& key_cap, double w);
 /// A copy of the grid's nodes and caps without the cells' curvature (what eroded() keeps).
 SpeedGrid caps_of(const SpeedGrid& grid);
 

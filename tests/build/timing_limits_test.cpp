@@ -260,6 +260,33 @@ TEST(TimingLimits, KeySpeedLimitsHoldAtTheirKeys) {
   EXPECT_EQ(keyed.error().location.to_string(), "key 1 time");
 }
 
+// A key's max_speed of 1 mm/s halfway along a straight of 20 under max_jerk: the motion stops
+// and goes within seconds. No motion can beat two rest-to-rest double-S over 10 (the key is
+// passed at 10⁻³, which saves far less than 10⁻³ of it); the planned one adds at most its window
+// 2·A/J of averaging and a dwell of two windows at the key, one on each side of it (it once slowed
+// the 1.8 m around the key to 1 mm/s: 1257.6 s in mode fastest, 7502.9 s in the default mode).
+TEST(TimingLimits, AKeysSpeedLimitUnderAJerkLimitSlowsOnlyItsNeighbourhood) {
+  const auto map = keyed_map({Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(20, 0, 0)});
+  const std::vector<double> S = joins(*map);
+  const double V = 5.0, A = 2.0, J = 3.0, c = 1e-3;
+  const DoubleS half = textbook(10.0, V, A, J);
+  const double stop_and_go = 2.0 * (2.0 * half.Ta + half.Tv), w = 2.0 * A / J;
+  for (bool fastest : {false, true}) {
+    TimingOptions o;
+    o.max_speed = V;
+    o.max_accel = A;
+    o.max_jerk = J;
+    if (fastest) o.mode = TimingOptions::Mode::kFastest;
+    std::vector<KeyTiming> keys(3);
+    keys[1].max_speed = c;
+    const Timeline tl = build_timeline(*map, S, {}, o, keys).value();
+    EXPECT_GE(tl.duration(), stop_and_go * (1 - 1e-3)) << fastest;
+    EXPECT_LE(tl.duration(), stop_and_go + 3.0 * w) << fastest;
+    EXPECT_LE(tl.speed_at(tl.time_at_distance(S[1])), c * (1 + 1e-9)) << fastest;
+    expect_within_limits(tl, *map, o, 1000);
+  }
+}
+
 // On a grid whose cells are longer than a ramp (a key's max_speed that does not bind puts the
 // motion on the grid), the end cells accelerate at max_accel and then cruise: the trapezoid's
 // L/V + V/A exactly (each cell once ran at constant acceleration from node to node, 1.25 s
