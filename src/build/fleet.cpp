@@ -11,7 +11,8 @@
 
 namespace flightpath {
 
-Result<Fleet> build_fleet(const FleetSpec& spec, unsigned workers, std::size_t* failed_path) {
+Result<Fleet> build_fleet(const FleetSpec& spec, unsigned workers, std::size_t* failed_path,
+                          const WorkLimits& limits) {
   const std::size_t n = spec.paths.size();
   std::size_t unused = 0;
   std::size_t& failed = failed_path ? *failed_path : unused;
@@ -37,6 +38,20 @@ Result<Fleet> build_fleet(const FleetSpec& spec, unsigned workers, std::size_t* 
       failed = i;
       return Error::at(ErrorCode::kInvalidInput, Location::option("surface"),
                        "a fleet's paths are keyframes or segments documents, not surfaces");
+    }
+  }
+  long long build = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int highest = 0;
+    const long long work = document_build_work(spec.paths[i].document, &highest);
+    build = work > limits.max_work - build ? limits.max_work + 1 : build + work;
+    if (build > limits.max_work) {
+      failed = i;
+      return Error::at(ErrorCode::kLimitExceeded, Location::segment(highest),
+                       "the fleet's paths up to this one need more than " +
+                           std::to_string(limits.max_work) +
+                           " units of work to build (8192·(d+1)² a segment of degree d > 3, "
+                           "summed over the paths; about 3 s of one core at the default)");
     }
   }
   std::vector<std::optional<Result<Plan>>> built(n);

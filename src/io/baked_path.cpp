@@ -144,18 +144,33 @@ std::string save_baked_trajectory(const TrajectoryAsset& asset) {
 }
 
 bool is_baked_document(std::string_view text) noexcept {
-  size_t i = 0;
-  const auto skip = [&] {
-    while (i < text.size() &&
-           (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
-      ++i;
-  };
-  skip();
-  if (i >= text.size() || text[i] != '{') return false;
-  ++i;
-  skip();
-  constexpr std::string_view kKey = "\"flightpath_baked\"";
-  return text.substr(i, kKey.size()) == kKey;
+  // One linear scan of the top level's member names, strings skipped by their escapes, so that
+  // a baked file whose members a JSON tool reordered (sorted keys) is still read as one.
+  constexpr std::string_view kKey = "flightpath_baked";
+  size_t depth = 0;
+  bool expect_name = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      const size_t start = ++i;
+      while (i < text.size() && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
+      if (i >= text.size()) return false;
+      if (depth == 1 && expect_name && text.substr(start, i - start) == kKey) return true;
+      expect_name = false;
+    } else if (c == '{' || c == '[') {
+      if (depth == 0 && c != '{') return false;
+      ++depth;
+      expect_name = depth == 1;
+    } else if (c == '}' || c == ']') {
+      if (depth <= 1) return false;
+      --depth;
+    } else if (c == ',') {
+      expect_name = depth == 1;
+    } else if (depth == 0 && c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+      return false;
+    }
+  }
+  return false;
 }
 
 namespace {

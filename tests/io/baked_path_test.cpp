@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/tangents.hpp"
 #include "test_util.hpp"
@@ -191,6 +193,36 @@ TEST(BakedPath, UnknownMembersAreErrorsNotDropped) {
       replaced(v2, "\"mode\":\"parameter\"", "\"mode\":\"parameter\",\"fsp\":3"), "x");
   ASSERT_FALSE(nested.ok());
   EXPECT_EQ(nested.error().where, "/sampling/fsp");
+}
+
+TEST(BakedPath, IsRecognizedWhateverTheOrderOfItsMembers) {
+  std::mt19937_64 rng(72);
+  const auto pts = test::random_points(rng, 6, 5.0);
+  std::vector<Keyframe> keys(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) keys[i].position = pts[i];
+  auto path = std::make_shared<const Path>(build_path(keys, false, {}).value());
+  const ArcLengthMap map = build_arc_length_map(path).value();
+  const std::string text = save_baked_path(map);
+  // nlohmann dumps members sorted by name: "closed" and "degree" come before "flightpath_baked".
+  const std::string sorted = nlohmann::json::parse(text).dump(1);
+  ASSERT_NE(sorted.find("\"closed\""), std::string::npos);
+  ASSERT_LT(sorted.find("\"closed\""), sorted.find("\"flightpath_baked\""));
+  EXPECT_TRUE(is_baked_document(text));
+  EXPECT_TRUE(is_baked_document(sorted));
+  const Result<ArcLengthMap> loaded = load_baked_path(sorted, "sorted.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().to_string();
+  for (int k = 0; k <= 100; ++k) {
+    const double s = map.length() * k / 100;
+    EXPECT_EQ(loaded.value().position_at_distance(s), map.position_at_distance(s));
+  }
+  // Only a top-level member name counts.
+  EXPECT_FALSE(is_baked_document(R"({"keyframes": [], "note": "flightpath_baked"})"));
+  EXPECT_FALSE(is_baked_document(R"({"a": {"flightpath_baked": 1}})"));
+  EXPECT_FALSE(is_baked_document(R"(["flightpath_baked"])"));
+  EXPECT_FALSE(is_baked_document(R"({"x\"flightpath_baked": 1})"));
+  EXPECT_FALSE(is_baked_document(R"({"a": "unterminated)"));
+  EXPECT_FALSE(is_baked_document(R"({} {"flightpath_baked": 1})"));
+  EXPECT_TRUE(is_baked_document(R"( {"a": [1, {"b": "}"}], "flightpath_baked": 2})"));
 }
 
 TEST(BakedPath, ADuplicateMemberIsAnErrorNotTheLastOneKept) {

@@ -80,22 +80,6 @@ Result<Loaded> load_fleet(const std::string& text, const std::string& source,
   if (overrides)
     for (FleetPathSpec& p : doc.value().spec.paths)
       if (Result<bool> o = overrides(&p.document); !o) return o.error();
-  // One document may ask for up to the default work limit to build (three degree-255
-  // segments); a fleet is bounded by the same limit over all its paths, not once a path.
-  long long build = 0;
-  for (std::size_t i = 0; i < doc.value().spec.paths.size(); ++i) {
-    int highest = 0;
-    const long long work = document_build_work(doc.value().spec.paths[i].document, &highest);
-    build = work > kDefaultMaxWork - build ? kDefaultMaxWork + 1 : build + work;
-    if (build > kDefaultMaxWork)
-      return locate_fleet_error(
-          Error::at(ErrorCode::kLimitExceeded, Location::segment(highest),
-                    "the fleet's paths up to this one need more than " +
-                        std::to_string(kDefaultMaxWork) +
-                        " units of work to build (8192·(d+1)² a segment of degree d > 3, "
-                        "summed over the paths; about 3 s of one core)"),
-          doc.value(), i);
-  }
   std::size_t failed = 0;
   Result<Fleet> fleet = build_fleet(doc.value().spec, 0, &failed);
   if (!fleet) return locate_fleet_error(fleet.error(), doc.value(), failed);

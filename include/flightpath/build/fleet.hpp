@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flightpath/build/document_spec.hpp"
+#include "flightpath/build/limits.hpp"
 #include "flightpath/build/plan.hpp"
 #include "flightpath/runtime/error.hpp"
 #include "flightpath/runtime/trajectory.hpp"
@@ -41,9 +42,12 @@ struct Fleet {
 /// result does not depend on the thread count: each path is built on its own, into its own
 /// slot. Errors: kInvalidInput when the fleet is empty, an id is empty or repeated, or a path is
 /// not timed or not a keyframes or segments document; otherwise the first failing path's own
-/// error (in document order). `*failed_path` (when not null) receives the index of the path the
-/// error is about, or the path count for an error about the whole fleet.
+/// error (in document order). Before anything is built, the work of building every path's
+/// segments (document_build_work, summed over the paths) is checked against `limits.max_work`:
+/// kLimitExceeded at the segment of highest degree of the path where the sum passes it, since one
+/// document may ask for up to the whole limit. `*failed_path` (when not null) receives the index
+/// of the path the error is about, or the path count for an error about the whole fleet.
 Result<Fleet> build_fleet(const FleetSpec& spec, unsigned workers = 0,
-                          std::size_t* failed_path = nullptr);
+                          std::size_t* failed_path = nullptr, const WorkLimits& limits = {});
 
 }  // namespace flightpath

@@ -21,8 +21,8 @@ std::string save_baked_trajectory(const TrajectoryAsset& asset);
 /// "length", "segments", "intervals"}.
 std::string save_baked_path(const ArcLengthMap& map);
 
-/// True when `text` is a JSON object whose first member is "flightpath_baked" (as both savers
-/// write it).
+/// True when `text` is a JSON object with a top-level member "flightpath_baked" (both savers
+/// write it first; a tool that sorts the members may move it). One linear scan, no parse.
 bool is_baked_document(std::string_view text) noexcept;
 
 /// Loads a baked document of either version (version 1: untimed, no frames, its keys at the
