@@ -655,6 +655,27 @@ Result<Timeline> check_keyed(const ArcLengthMap& map, const std::vector<double>&
                           format_number(*o.max_lateral_accel));
 }
 
+// The joins where the direction of travel jumps (a hairpin, tangent_in ≠ tangent_out, segments
+// meeting at an angle), as key indices (key k is the join at u = k), with the angle turned.
+// Passed at speed v such a join turns the velocity by v·|ΔT| in no time: an unbounded
+// acceleration. A turn under 1e-9 (a velocity step below the limits' relative slack) is rounding
+// of a smooth join.
+struct Corner {
+  std::size_t key;
+  double degrees;
+};
+std::vector<Corner> corners_of(const Path& path, std::size_t key_count) {
+  std::vector<Corner> corners;
+  const int n = path.segment_count();
+  for (int k = 1; k < n && static_cast<std::size_t>(k) < key_count; ++k) {
+    const Vec3 in = path.tangent_on(k - 1, 1.0), out = path.tangent_on(k, 0.0);
+    if ((in - out).norm() > 1e-9)
+      corners.push_back({static_cast<std::size_t>(k),
+                         std::atan2(in.cross(out).norm(), in.dot(out)) * 180.0 / M_PI});
+  }
+  return corners;
+}
+
 }  // namespace
 
 Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<double>& S,
@@ -682,6 +703,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     windows = windows || kt.time_min || kt.time_max;
     if (kt.max_speed) key_cap[k] = *kt.max_speed, key_speeds = true;
   }
+  // Under any acceleration limit the motion stops at a corner (to 1e-9 of its speed bound, below).
+  const std::vector<Corner> corners = corners_of(map.path(), S.size());
+  const bool stops = !corners.empty() && (o.max_accel || o.max_lateral_accel || o.max_jerk);
   const bool fastest = o.mode == TimingOptions::Mode::kFastest;
   if (fastest || windows) {
     const char* other = !T.empty()                             ? "the keyframe times"
@@ -705,24 +729,43 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                           "acceleration at each key)");
     Result<Timeline> tl = build_timeline(L, S, T, o);
     if (!tl) return tl;
+    if (stops) {
+      const double scale = L / std::max(tl.value().duration(), 1e-300);
+      for (const Corner& c : corners) {
+        const double v = tl.value().speed_at(T[c.key]);
+        if (v > 1e-9 * scale)
+          return timing_error(
+              Location::key(static_cast<int>(c.key), "time"),
+              "the path turns a corner of " + format_number(c.degrees) +
+                  " degrees at this key, where an acceleration limit needs the motion to stop, "
+                  "and the key times pass it at a speed of " +
+                  format_number(v) + " (smooth the corner, or time the path from its limits)");
+      }
+    }
     return check_keyed(map, S, T, o, key_cap, std::move(tl).value());
   }
   // Mode fastest without curvature, key limits or windows: the profile is already the fastest
   // rest-to-rest motion within max_speed, max_accel and max_jerk (the double-S is time-optimal).
-  const bool on_grid = o.max_lateral_accel || key_speeds || windows;
+  const bool on_grid = o.max_lateral_accel || key_speeds || windows || stops;
   if (!on_grid || !(L > 0.0)) {
     Result<Timeline> tl = build_timeline(L, S, T, o);
     if (tl && report) report->forward_backward_duration = tl.value().duration();
     return tl;
   }
+  // What puts the motion on the grid, for the errors below.
+  const std::string grid_reason = o.max_lateral_accel || key_speeds || !stops
+                                      ? "max_lateral_accel or a key's max_speed"
+                                      : "a corner under an acceleration limit (key " +
+                                            std::to_string(corners.front().key) + " turns by " +
+                                            format_number(corners.front().degrees) +
+                                            " degrees, where the motion stops)";
   if (o.duration)
     return timing_error(Location::option("timing.duration"),
-                        "not supported with max_lateral_accel or a key's max_speed (give "
-                        "\"speed\" or \"max_speed\")");
+                        "not supported with " + grid_reason + " (give \"speed\" or \"max_speed\")");
   if (o.ease != TimingOptions::Ease::kNone)
-    return timing_error(Location::option("timing.ease"),
-                        "not supported with max_lateral_accel or a key's max_speed (max_accel "
-                        "and max_jerk shape the ramps)");
+    return timing_error(
+        Location::option("timing.ease"),
+        "not supported with " + grid_reason + " (max_accel and max_jerk shape the ramps)");
   const std::optional<double> bound = o.speed ? o.speed : o.max_speed;
   if (!bound)
     return timing_error(Location::option("timing"),
@@ -733,6 +776,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                         "needs a speed of " + format_number(*o.speed) + ", above max_speed " +
                             format_number(*o.max_speed));
 
+  if (stops) {
+    for (const Corner& c : corners) key_cap[c.key] = std::min(key_cap[c.key], 1e-9 * *bound);
+    key_speeds = true;
+  }
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
   if (report) report->grid_seconds = seconds_since(started);

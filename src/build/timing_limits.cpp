@@ -22,6 +22,7 @@ constexpr int kSamplesPerCell = 9;
 constexpr int kCellsPerSegment = 8;
 constexpr double kSpread = 0.1;
 constexpr int kMaxDepth = 10;
+constexpr int kMaxSingularDepth = 48;
 
 // One-sided curvature |B' × B''| / |B'|³ of segment i at t ∈ [0, 1]; infinite where the speed
 // vanishes (a clamped end, a cusp) and the direction turns.
@@ -34,41 +35,129 @@ double curvature_on(const Path& path, int i, double t) {
 }
 
 struct CellBound {
-  double kappa = 0.0;   // The bound taken for the cell: largest sample plus the samples' spread.
-  bool refine = false;  // The samples spread too much: halve the cell.
+  double kappa = 0.0;     // The bound taken for the cell: an upper bound of the curvature on it.
+  bool refine = false;    // The bound is loose against the samples (or infinite): halve the cell.
+  bool singular = false;  // No finite bound: the direction may turn by a right angle in the cell.
+  bool loose = false;     // A bound far above the samples (near a cusp): halve the cell further.
+  double sampled = 0.0;   // The samples' largest value plus their spread.
 };
 
 using Samples = std::array<double, kSamplesPerCell>;
 
+// The Bernstein control points of a polynomial curve (control points c[0..m] on [0, 1]) on
+// [t0, t1], in place, by two de Casteljau splits.
+void restrict_to(Vec3* c, int m, double t0, double t1) {
+  for (int r = 1; r <= m; ++r)  // Left part of the split at t1: [0, t1].
+    for (int k = m; k >= r; --k) c[k] = (1.0 - t1) * c[k - 1] + t1 * c[k];
+  const double t = t1 > 0.0 ? t0 / t1 : 0.0;
+  for (int r = 1; r <= m; ++r)  // Right part of its split at t0 / t1: [t0, t1].
+    for (int k = 0; k + r <= m; ++k) c[k] = (1.0 - t) * c[k] + t * c[k + 1];
+}
+
+// An upper bound of the curvature κ = |B' × B''| / |B'|³ of segment `seg` (degree d) over
+// t ∈ [t0, t1], from Bernstein control points on [t0, t1] (Farouki & Rajan 1988, products of
+// Bernstein forms): B' = Σ D_i b_i^{d−1}, B'' = Σ E_j b_j^{d−2}, so B' × B'' = Σ C_k b_k^{2d−3}
+// with C_k = Σ_{i+j=k} binom(d−1, i) binom(d−2, j) / binom(2d−3, k) D_i × E_j, and
+// |B' × B''| ≤ max |C_k| (convex hull). With e the unit direction of B' at the middle,
+// |B'| ≥ B'·e ≥ min_i D_i·e, when positive (else infinite: the direction may turn by a right
+// angle or more in the cell, near a cusp). Control points of a subdivided polynomial approach
+// its values quadratically in the cell's width, so the bound tends to the largest curvature as
+// the cell shrinks. Each side is widened by the rounding of the control points.
+double curvature_bound(const Path& path, int seg, double t0, double t1) {
+  const std::vector<Vec3>& p = path.segment(seg).control_points();
+  const int d = static_cast<int>(p.size()) - 1;
+  if (d < 2) return 0.0;
+  constexpr std::size_t kMax = 256;
+  std::array<Vec3, kMax> D, E;
+  double size = 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(d); ++k) {
+    D[k] = d * (p[k + 1] - p[k]);
+    size = std::max(size, D[k].norm());
+  }
+  for (std::size_t k = 0; k + 1 < static_cast<std::size_t>(d); ++k)
+    E[k] = (d - 1) * (D[k + 1] - D[k]);
+  const int m = d - 1, n = d - 2;
+  restrict_to(D.data(), m, t0, t1);
+  restrict_to(E.data(), n, t0, t1);
+  Vec3 e = path.derivative_on(seg, 0.5 * (t0 + t1), 1);
+  if (!(e.norm() > 0.0)) e = D[0] + D[static_cast<std::size_t>(m)];
+  if (!(e.norm() > 0.0)) return kInf;
+  e.normalize();
+  double a_min = kInf, d_max = 0.0, e_max = 0.0;
+  for (std::size_t i = 0; i <= static_cast<std::size_t>(m); ++i) {
+    a_min = std::min(a_min, D[i].dot(e));
+    d_max = std::max(d_max, D[i].norm());
+  }
+  for (std::size_t j = 0; j <= static_cast<std::size_t>(n); ++j)
+    e_max = std::max(e_max, E[j].norm());
+  // binom(m, i) binom(n, j) / binom(m + n, i + j), by the ratios of consecutive binomials.
+  std::array<double, kMax> bm, bn;
+  std::array<double, 2 * kMax> bmn;
+  bm[0] = bn[0] = bmn[0] = 1.0;
+  for (int i = 1; i <= m; ++i)
+    bm[static_cast<std::size_t>(i)] = bm[static_cast<std::size_t>(i) - 1] * (m - i + 1) / i;
+  for (int j = 1; j <= n; ++j)
+    bn[static_cast<std::size_t>(j)] = bn[static_cast<std::size_t>(j) - 1] * (n - j + 1) / j;
+  for (int k = 1; k <= m + n; ++k)
+    bmn[static_cast<std::size_t>(k)] = bmn[static_cast<std::size_t>(k) - 1] * (m + n - k + 1) / k;
+  double c_max = 0.0;
+  for (int k = 0; k <= m + n; ++k) {
+    Vec3 c = Vec3::Zero();
+    for (int i = std::max(0, k - n); i <= std::min(k, m); ++i)
+      c += (bm[static_cast<std::size_t>(i)] * bn[static_cast<std::size_t>(k - i)]) *
+           D[static_cast<std::size_t>(i)].cross(E[static_cast<std::size_t>(k - i)]);
+    c_max = std::max(c_max, c.norm() / bmn[static_cast<std::size_t>(k)]);
+  }
+  // Rounding: the control points carry a few units of their size per de Casteljau step (each a
+  // convex combination) and the sums a unit per term.
+  const double unit = std::numeric_limits<double>::epsilon();
+  const double dd = 8.0 * (d + 4) * unit * size;
+  c_max += (dd * e_max + d * dd * d_max + 4.0 * (m + n + 2) * unit * d_max * e_max);
+  a_min -= dd;
+  if (!(a_min > 0.0)) return kInf;
+  return c_max / (a_min * a_min * a_min) * (1.0 + 1e-12);
+}
+
 // Samples the curvature of segment `seg` over [s0, s1] (distances inside it) into `kappa`; with
 // `inherited`, the even samples are already there (a half of a refined cell shares them with
-// the cell: its ends and every other sample).
+// the cell: its ends and every other sample). The cell's bound is the rigorous one above; the
+// samples say whether it is loose.
 CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint,
                      bool inherited, Samples* kappa) {
   const Path& path = map.path();
   double lo = kInf, hi = 0.0;
-  bool singular = false;
+  double t_lo = 1.0, t_hi = 0.0;
   for (int k = 0; k < kSamplesPerCell; ++k) {
     double& x = (*kappa)[static_cast<std::size_t>(k)];
-    if (!inherited || k % 2 == 1) {
+    const bool end = k == 0 || k == kSamplesPerCell - 1;
+    if (!inherited || k % 2 == 1 || end) {
       const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
       const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
-      x = curvature_on(path, seg, t);
+      if (k == 0) t_lo = t;
+      if (k == kSamplesPerCell - 1) t_hi = t;
+      if (!inherited || k % 2 == 1) x = curvature_on(path, seg, t);
     }
-    // Where the speed vanishes the curvature is unbounded at that point alone; the other samples
-    // of the (refined) cell bound it around the point.
-    if (!std::isfinite(x)) {
-      singular = true;
-      continue;
-    }
+    if (!std::isfinite(x)) continue;
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   }
-  if (!(hi >= lo)) return {0.0, singular};
-  // The largest value between samples exceeds the largest sample by less than the spread of
-  // the samples where the curvature is smooth at the cell's scale (refined until it spreads by
-  // under kSpread).
-  return {hi + (hi - lo), singular || hi - lo > kSpread * hi};
+  // The map's parameters are within its tolerance of the exact ones: widen [t_lo, t_hi] by a
+  // little so that the cell's exact points lie inside.
+  const double widen = 1e-9 * (t_hi - t_lo) + 4.0 * std::numeric_limits<double>::epsilon();
+  const double bound =
+      curvature_bound(path, seg, std::max(0.0, t_lo - widen), std::min(1.0, t_hi + widen));
+  // Halved while the samples spread (the caps then follow the curvature closely) or the bound is
+  // loose against them; further (as deep as a singular cell) while the bound is more than twice
+  // the samples: near a cusp the bound's least speed is far below the speed between them. A
+  // bound below 1e-9 over the cell's length is rounding on a straight, never loose.
+  const double straight = 1e-9 / std::max(s1 - s0, 1e-300);
+  if (std::isfinite(bound))
+    return {bound, hi - lo > kSpread * hi || (bound > (1.0 + kSpread) * hi && bound > straight),
+            false, bound > 2.0 * hi && bound > straight, hi + (hi - lo)};
+  // Where the speed vanishes (a clamped end, a cusp) the curvature is unbounded at that point
+  // alone: the finite samples of the (refined) cell bound it around the point.
+  if (!(hi >= lo)) return {0.0, true, true, false, 0.0};
+  return {hi + (hi - lo), true, true, false, hi + (hi - lo)};
 }
 
 }  // namespace
@@ -138,9 +227,21 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         if (map && max_lateral_accel)
           bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint, cell.inherited, &cell.kappa);
         // A cell whose bound leaves the lateral limit above the speed bound needs no
-        // refinement: the limit does not bind anywhere in it.
-        const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
-        if (bound_here.refine && binds && cell.depth < kMaxDepth) {
+        // refinement: the limit does not bind anywhere in it. A cell without a finite bound may
+        // hide any curvature: it is halved whatever its samples.
+        const bool binds = bound_here.singular ||
+                           bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
+        // Near a cusp the direction turns within cells of the size of the radius there: a cell
+        // with no finite bound is halved further (to the rounding of s at most).
+        const int depth_limit =
+            bound_here.singular || bound_here.loose ? kMaxSingularDepth : kMaxDepth;
+        // Not below ten times the arc-length map's accuracy (1e-12 of the length) on the
+        // stretch, nor the rounding of s: a turn sharper than that is left to the samples.
+        const bool resolvable =
+            cell.s1 - cell.s0 >
+            std::max(1e-11 * (b - a), 64.0 * std::numeric_limits<double>::epsilon() *
+                                          std::max(1.0, std::abs(cell.s1)));
+        if (bound_here.refine && binds && cell.depth < depth_limit && resolvable) {
           // Each half's even samples are the cell's samples on it (the same points, up to the
           // rounding of s).
           const double mid = 0.5 * (cell.s0 + cell.s1);
@@ -154,6 +255,11 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
           stack.push_back(left);
           continue;
         }
+        // A singular cell the halving cannot resolve (a turn sharper than the map's accuracy, at
+        // a cusp or a clamped end) takes its samples' bound: the curvature is unbounded at the
+        // point alone, and the bound's least speed there says nothing about the rest.
+        if (bound_here.singular || (bound_here.loose && cell.depth >= kMaxDepth))
+          bound_here.kappa = bound_here.sampled;
         const double cap =
             bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
         part.s.push_back(cell.s1);

@@ -871,5 +871,98 @@ TEST(TimingLimits, SteffenSlopesAreSteffens) {
   EXPECT_DOUBLE_EQ(detail::steffen_slope(2, 1, 0.0, 5.0), 0.0);
 }
 
+// The plan of a JSON document (which must build).
+Plan plan_of(const std::string& json) {
+  const Result<Document> doc = read_document(json, "test.json");
+  EXPECT_TRUE(doc.ok()) << doc.error().to_string();
+  Result<Plan> plan = build_plan(doc.value());
+  EXPECT_TRUE(plan.ok()) << plan.error().to_string();
+  return std::move(plan).value();
+}
+
+// A corner (a hairpin between equal neighbours, tangent_in ≠ tangent_out, segments meeting at an
+// angle) passed at speed turns the velocity in no time. Under an acceleration limit the motion
+// stops there: a hairpin of 10 and back at max_accel 2, max_speed 5 is two rest-to-rest
+// triangles of 2·sqrt(10/2) s each (the top speed sqrt(2·2·5) < 5); it went through at 5.
+TEST(TimingLimits, ACornerUnderAnAccelerationLimitIsPassedAtRest) {
+  const double triangles = 4.0 * std::sqrt(5.0);
+  for (const std::string body :
+       {R"("keyframes": [[0, 0, 0], [10, 0, 0], [0, 0, 0]])",
+        R"("keyframes": [[0, 0, 0], {"position": [10, 0, 0], "tangent_in": [10, 0, 0],
+           "tangent_out": [0, 10, 0]}, [10, 10, 0]])",
+        R"("segments": [[[0, 0, 0], [10, 0, 0]], [[10, 0, 0], [10, 10, 0]]])"}) {
+    for (const std::string limits :
+         {R"("max_speed": 5, "max_accel": 2)", R"("max_speed": 5, "max_accel": 2, "mode": "fastest")",
+          R"("max_speed": 5, "max_accel": 2, "max_lateral_accel": 1)"}) {
+      const Plan plan = plan_of("{" + body + R"(, "timing": {)" + limits + "}}");
+      const Timeline& tl = plan.timeline();
+      const double s1 = plan.keyframe_s()[1];
+      EXPECT_NEAR(s1, 10.0, 1e-9);
+      EXPECT_LE(tl.speed_at(tl.time_at_distance(s1)), 5e-9 * (1 + 1e-9)) << body << limits;
+      EXPECT_NEAR(tl.duration(), triangles, 1e-6) << body << limits;
+      expect_within_limits(tl, plan.trajectory().map(), plan.timing(), 20000);
+    }
+    // Under a jerk limit the motion dwells at the corner (a window each side, as at a key's
+    // max_speed) and passes it at 1e-9 of its bound.
+    const Plan jerk = plan_of("{" + body +
+                              R"(, "timing": {"max_speed": 5, "max_accel": 2, "max_jerk": 3}})");
+    const Timeline& tl = jerk.timeline();
+    EXPECT_LE(tl.speed_at(tl.time_at_distance(jerk.keyframe_s()[1])), 5e-9 * (1 + 1e-9)) << body;
+    expect_within_limits(tl, jerk.trajectory().map(), jerk.timing(), 20000);
+  }
+  // A smooth join is no corner: the same limits on a straight of 20 give one trapezoid,
+  // 20/5 + 5/2 s.
+  const Plan straight =
+      plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [20, 0, 0]],
+                  "timing": {"max_speed": 5, "max_accel": 2}})");
+  EXPECT_NEAR(straight.timeline().duration(), 6.5, 1e-9);
+  // Key times cannot stop at a corner: an error at the key, naming the angle.
+  const Result<Document> keyed = read_document(
+      R"({"keyframes": [{"position": [0, 0, 0], "time": 0}, {"position": [10, 0, 0], "time": 4},
+          {"position": [0, 0, 0], "time": 8}], "timing": {"max_accel": 20}})",
+      "keyed.json");
+  ASSERT_TRUE(keyed.ok());
+  const Result<Plan> refused = build_plan(keyed.value());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().location.to_string(), "key 1 time");
+  EXPECT_NE(refused.error().message.find("corner of 180 degrees"), std::string::npos)
+      << refused.error().message;
+}
+
+// The lateral limit holds between the grid's curvature samples: each cell is capped by an upper
+// bound of the curvature over it (Bernstein hulls of B' and B' × B''), halved further near a
+// cusp. On these single cubics (one a near-cusp, one from a closed Kochanek–Bartels loop) the
+// sampled grid missed the peak and the lateral acceleration reached 79, 5.7e8 and 12 times the
+// limit. Checked here on 10^6 points a segment in u, the curvature from the path itself.
+TEST(TimingLimits, TheLateralLimitHoldsAtNarrowCurvaturePeaks) {
+  for (const std::string json :
+       {R"({"segments": [[[0, 0, 0], [10, 10, 0], [0, 11, 0], [10, 0, 0]]],
+            "timing": {"max_speed": 5, "max_accel": 100, "max_lateral_accel": 1}})",
+        R"({"segments": [[[0, 0, 0], [10, 10, 0], [0, 10.03, 0], [10, 0, 0]]],
+            "timing": {"max_speed": 5, "max_accel": 100, "max_lateral_accel": 1}})",
+        R"({"keyframes": [[2.2891233023292017, -0.4484305608543302, 5.356271760051694],
+            [-7.350371090132302, 2.2024858439390655, 1.6419957461453087],
+            [8.65586472130326, -0.17658154552582062, 7.6308146218347055],
+            [-8.113991465689203, 7.004487039673851, 7.556436273947266],
+            [4.940350818642827, -3.605633966989588, -3.868082049392352]], "closed": true,
+            "tangents": {"strategy": "kochanek-bartels"},
+            "timing": {"max_speed": 0.9318852686809549, "max_accel": 5.8516308070925405,
+                       "max_lateral_accel": 6.465677320329763}})"}) {
+    const Plan plan = plan_of(json);
+    const ArcLengthMap& map = plan.trajectory().map();
+    const Timeline& tl = plan.timeline();
+    const double limit = *plan.timing().max_lateral_accel;
+    double worst = 0.0;
+    const int n = map.path().segment_count(), per = 1000000 / n;
+    for (int k = 0; k <= n * per; ++k) {
+      const double u = static_cast<double>(k) / per;
+      const double v = tl.speed_at(tl.time_at_distance(map.distance_at(u)));
+      worst = std::max(worst, v * v * map.path().curvature(u));
+    }
+    EXPECT_LE(worst, limit * (1 + 1e-6)) << json;
+    EXPECT_GT(worst, 0.5 * limit) << json;  // The limit binds: the bound is not loose.
+  }
+}
+
 }  // namespace
 }  // namespace flightpath
