@@ -53,7 +53,7 @@ constexpr double kLeafSpread = 0.25;
 constexpr std::size_t kTouchScan = 8;
 // A window where at least this many paths, and nine in ten of its paths, come within the
 // threshold of another is swept before it is halved (dense_leaf).
-constexpr std::size_t kDenseWindow = 64;
+constexpr std::size_t kDenseWindow = 2;
 // The per-path peaks' bounds are refined to this fraction of the larger of the limit and the
 // peak (of 1 m, m/s or m/s² when both are smaller), in at most this many intervals a quantity.
 constexpr double kPeakTolerance = 1e-6;
@@ -139,6 +139,7 @@ struct PathInfo {
   double join = 0.0;   // Largest step in ṡ at a timeline piece join (the coefficients' rounding).
   bool jumps_at_start = false, jumps_at_end = false;  // Velocity steps from or to rest.
   std::vector<double> m2;      // Per segment: max |P''| over the segment (hull of its hodograph).
+  std::vector<double> m3;      // Per segment: max |P'''| (hull of the third derivative's points).
   std::vector<double> starts;  // The map intervals' first distances.
   std::size_t weight = 1;      // Units of work a bound of this path counts (path_weight).
 };
@@ -165,6 +166,7 @@ PathInfo make_info(const Trajectory& tr) {
   const int n = path.segment_count();
   double extent = 0.0, m1 = 0.0;
   info.m2.assign(static_cast<std::size_t>(n), 0.0);
+  info.m3.assign(static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < n; ++i) {
     const BezierCurve& seg = path.segment(i);
     for (const Vec3& p : seg.control_points()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
@@ -177,6 +179,12 @@ PathInfo make_info(const Trajectory& tr) {
       double m = 0.0;
       for (const Vec3& p : second.control_points()) m = std::max(m, p.norm());
       info.m2[static_cast<std::size_t>(i)] = m;
+    }
+    if (seg.degree() >= 3) {
+      const BezierCurve third = seg.derivative_curve(3);
+      double m = 0.0;
+      for (const Vec3& p : third.control_points()) m = std::max(m, p.norm());
+      info.m3[static_cast<std::size_t>(i)] = m * (1 + 1e-12);
     }
   }
   for (const ArcLengthMap::Interval& iv : tr.map().intervals()) info.starts.push_back(iv.s_start);
@@ -222,6 +230,14 @@ struct Bound {
   double vmax = 0.0;      // max ṡ.
   double accel = kInf;    // A; infinite where the second order is invalid.
   double extra = 0.0;     // What the second order adds for this path: rounding, steps.
+  // The third order (bound_pair): the computed positions at t0 and t1, a bound J on |p⃛| over
+  // the interval, infinite where p̈ is not continuous on it (a timeline piece join, a start or
+  // stop, a map interval or segment change, the runtime's clamp of u), and how far a computed
+  // position may lie from the smooth composition (rounding), with the path's speed bound Λ·V.
+  Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();
+  double jerk = kInf;
+  double err3 = 0.0;
+  double speed = 0.0;
 };
 
 // With `second_order` false only the first-order part from the s range and ε (accel stays
@@ -238,7 +254,8 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
   const double sm = tl.distance_at(tm);
   b.p = map.position_at_distance(sm);
   const bool moving_at_tm = tm > start && tm < end;
-  double smin = sm, smax = sm, sddot = 0.0;
+  double smin = sm, smax = sm, sddot = 0.0, sdddot = 0.0;
+  int parts = 0;
   const double ta = std::max(t0, start), tb = std::min(t1, end);
   if (t0 <= start) smin = std::min(smin, 0.0);
   if (t1 >= end) smax = std::max(smax, L);
@@ -250,6 +267,12 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
       b.vmax = std::max(b.vmax, abs_max(poly_range(d1, 3, a, e)) / piece.dt);
       const double d2[3] = {2 * piece.c[2], 6 * piece.c[3], 12 * piece.c[4]};
       sddot = std::max(sddot, abs_max(poly_range(d2, 2, a, e)) / (piece.dt * piece.dt));
+      if (second_order) {
+        const double d3[2] = {6 * piece.c[3], 24 * piece.c[4]};
+        sdddot =
+            std::max(sdddot, abs_max(poly_range(d3, 1, a, e)) / (piece.dt * piece.dt * piece.dt));
+      }
+      ++parts;
     });
   }
   smin = std::clamp(smin, 0.0, L), smax = std::clamp(smax, 0.0, L);
@@ -258,8 +281,9 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
   b.rho = spread + 2 * info.eps + 2 * info.round;
   if (!second_order) return b;
   if (b.vmax == 0.0) {  // ṡ ≡ 0: s and so p hold still on the whole interval.
-    b.rho = b.extra = 2 * info.round;
-    b.accel = 0.0;
+    b.rho = b.extra = b.err3 = 2 * info.round;
+    b.accel = b.jerk = 0.0;
+    b.p0 = b.p1 = b.p;
     return b;
   }
   const bool start_inside = t0 < start && start < t1, end_inside = t0 < end && end < t1;
@@ -310,6 +334,27 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
     b.v = tl.speed_at(tm) * horner(d1, 6, xm) * w * path.derivative_on(k, um, 1);
   }
   b.extra = 2 * info.round + step + lip * info.join * h + 1e-12 * b.v.norm() * h;
+  // p⃛ = P'''g'³ + 3P''g'g'' + P'g''' with g = u∘s: g' = u'ṡ, g'' = u''ṡ² + u's̈,
+  // g''' = u'''ṡ³ + 3u''ṡs̈ + u's⃛. Only inside one timeline piece, with the path moving on the
+  // whole interval (s̈ may step at a join, at the start and at the stop). Where the runtime
+  // clamps u (by `over` ≤ 1e-9) the bound is of the unclamped cubic, within `step` of it, its
+  // P' and P'' widened by what P'' and the constant P''' add over that reach.
+  if (parts == 1 && ta == t0 && tb == t1 && (over == 0.0 || path.segment(k).degree() <= 3)) {
+    double d3[5];
+    for (int q = 0; q < 5; ++q) d3[q] = (q + 1) * (q + 2) * (q + 3) * c[q + 3];
+    const double u3 = abs_max(poly_range(d3, 4, xa, xb)) * w * w * w;
+    const double g1 = u1 * V, g2 = u2 * V * V + u1 * sddot;
+    const double g3 = u3 * V * V * V + 3 * u2 * V * sddot + u1 * sdddot;
+    const double m3 = info.m3[static_cast<std::size_t>(k)];
+    const double m2e = m2 + m3 * over, m1e = m1 + m2e * over;
+    b.jerk = (m3 * g1 * g1 * g1 + 3 * m2e * g1 * g2 + m1e * g3) * (1 + 1e-12);
+    b.p0 = map.position_at_distance(tl.distance_at(t0));
+    b.p1 = map.position_at_distance(tl.distance_at(t1));
+    // tm is the rounded midpoint: Δp there may differ from Δp at the exact one by the speed
+    // times half a unit of |tm|.
+    b.speed = m1e * u1 * V * (1 + 1e-12);
+    b.err3 = 2 * info.round + step + b.speed * kUnit * std::fabs(tm);
+  }
   return b;
 }
 
@@ -332,6 +377,31 @@ PairBound bound_pair(const Bound& a, const Bound& b, double h) {
     const double far = std::max((d + w * half).norm(), (d - w * half).norm());
     const double rest = (a.accel + b.accel) * h * h / 8 + a.extra + b.extra +
                         4 * kUnit * (r.value + std::sqrt(ww) * half);
+    r.lb = std::max(r.lb, near - rest);
+    r.ub = std::min(r.ub, far + rest);
+  }
+  if (std::isfinite(a.jerk) && std::isfinite(b.jerk)) {
+    // Third order, from the relative motion alone: Q(σ) = d + wσ + cσ², σ ∈ [−1, 1], the
+    // quadratic through the computed Δp at t0, tm and t1. The smooth Δp differs from the
+    // quadratic through its exact values by |ω(t)|/6·max|Δp⃛| (ω = (t − t0)(t − tm)(t − t1),
+    // the divided difference is an average of Δp⃛), at most (J_a + J_b)h³/(72√3) ≤ …h³/124,
+    // and that quadratic from Q by the Lebesgue constant 5/4 times the values' errors. Two
+    // paths turning together (concentric arcs) keep Δp's three values close to a constant,
+    // which the Bernstein hull of |Q|², a quartic in σ, sees; the sum of the accelerations
+    // never enters.
+    const Vec3 d0 = a.p0 - b.p0, d1 = a.p1 - b.p1;
+    const Vec3 w = 0.5 * (d1 - d0), c = 0.5 * (d1 + d0) - d;
+    const double q[5] = {d.squaredNorm(), 2 * d.dot(w), w.squaredNorm() + 2 * d.dot(c),
+                         2 * w.dot(c), c.squaredNorm()};
+    const auto range = poly_range(q, 4, -1.0, 1.0);
+    const double size = d.norm() + w.norm() + c.norm();
+    // The coefficients' rounding (products of the vectors' norms), and of d0, d, d1 and of w, c.
+    const double qerr = 8 * kUnit * size * size;
+    const double values = d0.norm() + r.value + d1.norm();
+    const double rest = 1.25 * (a.err3 + b.err3 + 8 * kUnit * values) +
+                        (a.jerk + b.jerk) * h * h * h / 124 + 4 * kUnit * size;
+    const double near = std::sqrt(std::max(0.0, range.first - qerr));
+    const double far = std::sqrt(std::max(0.0, range.second + qerr));
     r.lb = std::max(r.lb, near - rest);
     r.ub = std::min(r.ub, far + rest);
   }
@@ -419,10 +489,20 @@ struct WindowResult {
   bool unsettled = false;  // A trial sweep stopped at a pair that needs refining.
 };
 
-// A pair's window bound needs no refining: certified (within the tolerance of its value) and
-// wholly inside or outside the separation.
-bool settled(const Item& it, double separation, double tol) {
-  return it.lb >= it.value - tol && (it.lb >= separation || it.ub < separation);
+// Both of a pair window's bounds are within the tolerance of its value: halving may tighten
+// them, but where the tolerance is the rounding floor it cannot decide anything more.
+bool at_tolerance(double lb, double value, double ub, double tol) {
+  return lb >= value - tol && ub <= value + tol;
+}
+
+// A pair's window needs no halving in the broad phase (what is kept is refined after it): wholly
+// inside the separation, or outside it and no lower than the best value the sweep has seen less
+// the tolerance (`best` only falls, so the sweep drops the pair), or its bounds within the
+// tolerance of its value both ways.
+bool settled(const Item& it, double separation, double tol, double best) {
+  if (it.ub < separation) return true;
+  if (it.lb >= separation && it.lb >= best - tol) return true;
+  return at_tolerance(it.lb, it.value, it.ub, tol);
 }
 
 // Sorts `paths` along the axis of widest spread of their spheres' centres (by the spheres'
@@ -473,7 +553,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
       swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value, pb.ub});
-      if (trial && !settled(swept.back(), separation, tol)) {
+      if (trial && !settled(swept.back(), separation, tol, r.best.value)) {
         r.unsettled = true;
         return r;
       }
@@ -621,7 +701,7 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
 // The time intervals a pair spends closer than `separation` inside [t0, t1], appended to
 // `*leaves` as [enter, exit] pieces in time order.
 void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint32_t b, double t0,
-                   double t1, double separation, double tol,
+                   double t1, double separation, double tol, bool rounding_limited,
                    std::vector<std::array<double, 2>>* leaves, std::size_t* evaluated,
                    Budget* budget, double lb, double ub) {
   // The window's own bounds are known (the broad phase computed them): a window wholly inside
@@ -647,7 +727,11 @@ void inside_leaves(const std::vector<PathInfo>& info, std::uint32_t a, std::uint
     }
     const double closing = std::max(ba.vmax + bb.vmax, 1e-300);
     const double mid = 0.5 * (lo + hi);
-    if (hi - lo <= tol / closing || !(mid > lo && mid < hi)) {
+    // At the time the pair needs to close the tolerance, or, where the tolerance is the
+    // positions' rounding (two paths 10^14 m out), once the bounds are at it: halving further
+    // cannot tell inside from outside.
+    if (hi - lo <= tol / closing || !(mid > lo && mid < hi) ||
+        (rounding_limited && at_tolerance(pb.lb, pb.value, pb.ub, tol))) {
       if (pb.value < separation || pb.lb < separation - tol) leaves->push_back({lo, hi});
       continue;
     }
@@ -1284,8 +1368,8 @@ Result<FleetReport> check_fleet(const Fleet& fleet, const SafetyOptions& safety,
           within.closest = closest;
           std::vector<std::array<double, 2>> leaves;
           for (const Item& it : pair_items)
-            inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, &leaves,
-                          &evaluated[g], &budget, it.lb, it.ub);
+            inside_leaves(info, it.a, it.b, it.t0, it.t1, safety.separation, tol, tol > requested,
+                          &leaves, &evaluated[g], &budget, it.lb, it.ub);
           for (const auto& leaf : leaves) {
             if (!within.intervals.empty() && within.intervals.back()[1] >= leaf[0])
               within.intervals.back()[1] = std::max(within.intervals.back()[1], leaf[1]);

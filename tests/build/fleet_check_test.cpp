@@ -648,5 +648,127 @@ TEST(FleetBuild, DuplicateIdsAndUntimedPathsAreRefusedNamingThePath) {
   EXPECT_EQ(failed, 1u);
 }
 
+// n paths on concentric arcs `gap` apart (radius r + i·gap), every one turning through 60° on
+// the same five key times over `seconds`, from rest to rest: each pair keeps its offset (about
+// (j − i)·gap, what Catmull–Rom's scaled copies of one curve keep) while both accelerate. The
+// generator of tests/bench/curved_crowd.py, in C++.
+std::vector<Document> curved_crowd(int n, double r, double seconds, double gap) {
+  std::vector<Document> docs;
+  for (int i = 0; i < n; ++i) {
+    Document doc;
+    for (int k = 0; k < 5; ++k) {
+      const double angle = std::acos(-1.0) / 3 * k / 4;
+      Keyframe key;
+      key.position = Vec3((r + i * gap) * std::cos(angle), (r + i * gap) * std::sin(angle), 10);
+      key.time = seconds * k / 4;
+      doc.keyframes.push_back(key);
+    }
+    doc.timed = true;
+    doc.timing.ease = TimingOptions::Ease::kInOut;
+    docs.push_back(doc);
+  }
+  return docs;
+}
+
+// The same crowd on parallel straight lines `gap` apart, on the same key times.
+std::vector<Document> straight_crowd(int n, double length, double seconds, double gap) {
+  std::vector<Document> docs;
+  for (int i = 0; i < n; ++i) {
+    Document doc;
+    for (int k = 0; k < 5; ++k) {
+      Keyframe key;
+      key.position = Vec3(i * gap, length * k / 4, 10);
+      key.time = seconds * k / 4;
+      doc.keyframes.push_back(key);
+    }
+    doc.timed = true;
+    doc.timing.ease = TimingOptions::Ease::kInOut;
+    docs.push_back(doc);
+  }
+  return docs;
+}
+
+TEST(FleetCheck, ACurvedCrowdCostsItsPairsAsAStraightOneDoes) {
+  // Concentric arcs 1 mm apart, 50 m out, turning together at up to 20 m/s, the separation
+  // 1.5 mm: neighbours within it, the next ones 2 mm apart. The second-order bound adds the two
+  // paths' accelerations, (A_a + A_b)h²/8, and closed the 1.5e-9 m tolerance only on windows
+  // of milliseconds, below which the broad phase halved every window of fewer than 64 paths
+  // to a quarter of the separation's motion (2·10^5 windows of 4 s: 1.9·10^7 units for 50 paths,
+  // 3.9·10^7 for 100; 300 refused past the work limit). The third order sees the relative motion
+  // alone: the pairs cost about what the same crowd on straight parallel lines costs.
+  SafetyOptions safety = loose();
+  safety.separation = 1.5e-3;
+  safety.max_work = 2'000'000;
+  const double tol = safety.tolerance * safety.separation;
+  std::map<int, std::size_t> work;
+  for (int n : {8, 16, 32}) {
+    const Fleet curved = build(curved_crowd(n, 50, 4, 1e-3));
+    Result<FleetReport> report = check_fleet(curved, safety);
+    ASSERT_TRUE(report) << n << ": " << report.error().to_string();
+    const FleetReport& r = report.value();
+    work[n] = r.work.total();
+    const Fleet straight = build(straight_crowd(n, 50 * std::acos(-1.0) / 3, 4, 1e-3));
+    Result<FleetReport> line = check_fleet(straight, safety);
+    ASSERT_TRUE(line) << line.error().to_string();
+    // Its pairs cost what the straight crowd's cost, or less (whose distances are constant,
+    // so every neighbour's bound is refined over the whole show, not near one minimum).
+    EXPECT_LE(work[n], line.value().work.total()) << n;
+    // Neighbours within, the minimum between two of them, certified.
+    EXPECT_EQ(r.pairs_within.size(), static_cast<std::size_t>(n - 1)) << n;
+    const Approach& m = r.min_separation;
+    EXPECT_TRUE(m.certified) << n;
+    EXPECT_LE(m.value - m.lower_bound, tol) << n;
+    EXPECT_EQ(m.b, m.a + 1) << n;
+    if (n == 8) {
+      // Against dense samples of every neighbouring pair (the others are twice as far).
+      double brute = std::numeric_limits<double>::infinity();
+      constexpr int kSamples = 40000;
+      for (std::size_t i = 0; i + 1 < 8; ++i)
+        for (int k = 0; k <= kSamples; ++k) {
+          const double t = curved.start_time + (curved.end_time - curved.start_time) * k / kSamples;
+          brute = std::min(brute, (curved.trajectories[i]->position_at_time(t) -
+                                   curved.trajectories[i + 1]->position_at_time(t))
+                                      .norm());
+        }
+      EXPECT_LE(m.lower_bound, brute);
+      EXPECT_LE(m.value, brute + tol);
+      EXPECT_GE(m.value, brute - tol);
+    }
+  }
+  // No more than the pairs' growth: O(n²), the windows the same at every size.
+  EXPECT_LE(work[16] * 28, work[8] * 120);
+  EXPECT_LE(work[32] * 120, work[16] * 496);
+}
+
+TEST(FleetCheck, PairsTheRoundingCannotResolveAreSettledAtOnce) {
+  // Two parallel paths 10^14 m out, one unit of their coordinates (2^-6 m) apart, flying 10^6 m
+  // at 1e-9 m/s (10^15 s), against a separation of 1 cm: the positions' rounding (1.4 m at this
+  // size) is above what the separation asks. Every window's bound stays undecided, so the broad
+  // phase halved to a quarter of the rounding's reach (4·10^6 windows, 10^7 units; 10^7 m ran
+  // past the work limit after 70 s and 2.7 GB). A bound within the tolerance (the rounding
+  // floor) of its value both ways is settled: the window is not halved, the pair is reported
+  // within (its bound is below the separation, not certified: a meeting is never dropped).
+  const double x = 1e14, unit = 1.0 / 64;
+  const Fleet fleet = build({straight({x, x, x}, {x + 1e6, x, x}, 1e-9),
+                             straight({x, x + unit, x}, {x + 1e6, x + unit, x}, 1e-9)});
+  SafetyOptions safety = loose();
+  safety.separation = 0.01;
+  safety.max_altitude = 1e15;
+  safety.max_work = 10'000;
+  Result<FleetReport> report = check_fleet(fleet, safety);
+  ASSERT_TRUE(report) << report.error().to_string();
+  const FleetReport& r = report.value();
+  EXPECT_GT(8 * r.rounding, safety.separation);
+  const Approach& m = r.min_separation;
+  EXPECT_FALSE(m.certified);
+  EXPECT_EQ(m.reason, "rounding");
+  EXPECT_EQ(m.value, unit);  // The computed positions keep their one unit.
+  EXPECT_LE(m.lower_bound, unit);
+  ASSERT_EQ(r.pairs_within.size(), 1u);
+  EXPECT_FALSE(r.pairs_within[0].closest.certified);
+  EXPECT_TRUE(r.violated());
+  EXPECT_LT(r.work.total(), 100u);
+}
+
 }  // namespace
 }  // namespace flightpath
