@@ -14,6 +14,11 @@
 //    of p(tm). Second order (ṗ continuous: no start or stop at speed inside), by Taylor,
 //    d(t) ≥ min over |τ| ≤ h/2 of |Δp(tm) + Δṗ(tm) τ| − (A_i + A_j) h²/8. Both shrink with h
 //    (the second quadratically), so the refinement converges to the rounding floor below.
+//  - third order, inside one timeline piece as well (p̈ continuous): |p⃛| ≤ J from the same
+//    hulls and u''', s⃛, and Δp lies within (J_i + J_j)h³/124 of the quadratic through its
+//    values at t0, tm and t1, whose norm's square, a quartic, has a Bernstein hull. Only the
+//    relative motion enters besides J: two paths turning together (concentric arcs) certify
+//    on windows of tenths of a second where the second order needed milliseconds.
 //  - across map intervals only the first order holds, from the map's verified error ε (the
 //    true arc length at the map's parameter is within ε of s): |p(a) − p(b)| ≤ |a − b| + 2ε.
 // Every bound also carries the rounding of evaluating positions at the path's scale (its
@@ -52,7 +57,9 @@ constexpr double kLeafSpread = 0.25;
 // before the path is kept without looking further (a crowd of large spheres costs n·this).
 constexpr std::size_t kTouchScan = 8;
 // A window where at least this many paths, and nine in ten of its paths, come within the
-// threshold of another is swept before it is halved (dense_leaf).
+// threshold of another is swept before it is halved (a trial sweep, in broad_phase). Two: a
+// pair or a small crowd moving together costs what a large one does (the trial costs at most
+// the pairs the leaves would sweep, about twice over the levels).
 constexpr std::size_t kDenseWindow = 2;
 // The per-path peaks' bounds are refined to this fraction of the larger of the limit and the
 // peak (of 1 m, m/s or m/s² when both are smaller), in at most this many intervals a quantity.
@@ -336,10 +343,12 @@ Bound bound_path(const PathInfo& info, double t0, double t1, bool second_order =
   b.extra = 2 * info.round + step + lip * info.join * h + 1e-12 * b.v.norm() * h;
   // p⃛ = P'''g'³ + 3P''g'g'' + P'g''' with g = u∘s: g' = u'ṡ, g'' = u''ṡ² + u's̈,
   // g''' = u'''ṡ³ + 3u''ṡs̈ + u's⃛. Only inside one timeline piece, with the path moving on the
-  // whole interval (s̈ may step at a join, at the start and at the stop). Where the runtime
-  // clamps u (by `over` ≤ 1e-9) the bound is of the unclamped cubic, within `step` of it, its
-  // P' and P'' widened by what P'' and the constant P''' add over that reach.
-  if (parts == 1 && ta == t0 && tb == t1 && (over == 0.0 || path.segment(k).degree() <= 3)) {
+  // whole interval (s̈ may step at a join, at the start and at the stop) and s strictly inside
+  // (0, L), where the runtime does not clamp it. Where the runtime clamps u (by `over` ≤ 1e-9)
+  // the bound is of the unclamped cubic, within `step` of it, its P' and P'' widened by what
+  // P'' and the constant P''' add over that reach.
+  if (parts == 1 && ta == t0 && tb == t1 && smin > 0.0 && smax < L &&
+      (over == 0.0 || path.segment(k).degree() <= 3)) {
     double d3[5];
     for (int q = 0; q < 5; ++q) d3[q] = (q + 1) * (q + 2) * (q + 3) * c[q + 3];
     const double u3 = abs_max(poly_range(d3, 4, xa, xb)) * w * w * w;
@@ -662,13 +671,15 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
               continue;
             }
             outs[k].kept = touching(bounds, w.paths, threshold);
-            // A crowd moving together (the red team's 1000 paths 1 mm apart at 10 m/s) stays
-            // whole down to leaves as short as its motion asks, each sweeping every pair: the
-            // pairs times 2^levels. Its pairs' bounds are exact on the whole window (parallel
-            // motion has Δṗ = 0), so a dense window is swept first, and is a leaf when the sweep
-            // leaves nothing to refine: every kept pair certified (its bound within the
-            // tolerance of its value) and wholly inside or outside the separation. Otherwise
-            // the sweep stops at the first pair that is not, and the window is halved.
+            // A crowd moving together (the red team's 1000 paths 1 mm apart at 10 m/s, or 300 on
+            // concentric arcs) stays whole down to leaves as short as its motion asks, each
+            // sweeping every pair: the pairs times 2^levels. Its pairs' bounds are tight on long
+            // windows (parallel motion has Δṗ = 0, turning together a small third-order term),
+            // so a dense window is swept first, and is a leaf when the sweep leaves nothing the
+            // halving would decide (settled: each kept pair wholly inside the separation, or
+            // outside it and not below the best less the tolerance, or at the tolerance both
+            // ways); what it keeps the branch and bound refines. Otherwise the sweep stops at
+            // the first pair that is not, and the window is halved.
             const std::size_t m = outs[k].kept.size();
             if (m >= kDenseWindow && 10 * m >= 9 * w.paths.size()) {
               WindowResult trial = sweep_window(info, w.t0, w.t1, threshold, separation, tol,
