@@ -504,14 +504,12 @@ bool at_tolerance(double lb, double value, double ub, double tol) {
   return lb >= value - tol && ub <= value + tol;
 }
 
-// A pair's window needs no halving in the broad phase (what is kept is refined after it): wholly
-// inside the separation, or outside it and no lower than the best value the sweep has seen less
-// the tolerance (`best` only falls, so the sweep drops the pair), or its bounds within the
-// tolerance of its value both ways.
-bool settled(const Item& it, double separation, double tol, double best) {
-  if (it.ub < separation) return true;
-  if (it.lb >= separation && it.lb >= best - tol) return true;
-  return at_tolerance(it.lb, it.value, it.ub, tol);
+// A pair's window needs no halving in the broad phase: wholly inside or wholly outside the
+// separation, or its bounds within the tolerance of its value both ways. What the leaf keeps
+// (every pair below the separation or the best value less the tolerance) the branch and bound
+// refines, best first.
+bool settled(const Item& it, double separation, double tol) {
+  return it.ub < separation || it.lb >= separation || at_tolerance(it.lb, it.value, it.ub, tol);
 }
 
 // Sorts `paths` along the axis of widest spread of their spheres' centres (by the spheres'
@@ -562,7 +560,7 @@ WindowResult sweep_window(const std::vector<PathInfo>& info, double t0, double t
       const PairBound pb = bound_pair((*bounds)[a], (*bounds)[b], h);
       r.best.offer(pb.value, tm, a, b);
       swept.push_back(Item{pb.lb, t0, t1, a, b, pb.value, pb.ub});
-      if (trial && !settled(swept.back(), separation, tol, r.best.value)) {
+      if (trial && !settled(swept.back(), separation, tol)) {
         r.unsettled = true;
         return r;
       }

@@ -689,55 +689,62 @@ std::vector<Document> straight_crowd(int n, double length, double seconds, doubl
 }
 
 TEST(FleetCheck, ACurvedCrowdCostsItsPairsAsAStraightOneDoes) {
-  // Concentric arcs 1 mm apart, 50 m out, turning together at up to 20 m/s, the separation
-  // 1.5 mm: neighbours within it, the next ones 2 mm apart. The second-order bound adds the two
-  // paths' accelerations, (A_a + A_b)h²/8, and closed the 1.5e-9 m tolerance only on windows
-  // of milliseconds, below which the broad phase halved every window of fewer than 64 paths
-  // to a quarter of the separation's motion (2·10^5 windows of 4 s: 1.9·10^7 units for 50 paths,
-  // 3.9·10^7 for 100; 300 refused past the work limit). The third order sees the relative motion
-  // alone: the pairs cost about what the same crowd on straight parallel lines costs.
-  SafetyOptions safety = loose();
-  safety.separation = 1.5e-3;
-  safety.max_work = 2'000'000;
-  const double tol = safety.tolerance * safety.separation;
-  std::map<int, std::size_t> work;
-  for (int n : {8, 16, 32}) {
-    const Fleet curved = build(curved_crowd(n, 50, 4, 1e-3));
-    Result<FleetReport> report = check_fleet(curved, safety);
-    ASSERT_TRUE(report) << n << ": " << report.error().to_string();
-    const FleetReport& r = report.value();
-    work[n] = r.work.total();
-    const Fleet straight = build(straight_crowd(n, 50 * std::acos(-1.0) / 3, 4, 1e-3));
-    Result<FleetReport> line = check_fleet(straight, safety);
-    ASSERT_TRUE(line) << line.error().to_string();
-    // Its pairs cost what the straight crowd's cost, or less (whose distances are constant,
-    // so every neighbour's bound is refined over the whole show, not near one minimum).
-    EXPECT_LE(work[n], line.value().work.total()) << n;
-    // Neighbours within, the minimum between two of them, certified.
-    EXPECT_EQ(r.pairs_within.size(), static_cast<std::size_t>(n - 1)) << n;
-    const Approach& m = r.min_separation;
-    EXPECT_TRUE(m.certified) << n;
-    EXPECT_LE(m.value - m.lower_bound, tol) << n;
-    EXPECT_EQ(m.b, m.a + 1) << n;
-    if (n == 8) {
-      // Against dense samples of every neighbouring pair (the others are twice as far).
-      double brute = std::numeric_limits<double>::infinity();
-      constexpr int kSamples = 40000;
-      for (std::size_t i = 0; i + 1 < 8; ++i)
-        for (int k = 0; k <= kSamples; ++k) {
-          const double t = curved.start_time + (curved.end_time - curved.start_time) * k / kSamples;
-          brute = std::min(brute, (curved.trajectories[i]->position_at_time(t) -
-                                   curved.trajectories[i + 1]->position_at_time(t))
-                                      .norm());
-        }
-      EXPECT_LE(m.lower_bound, brute);
-      EXPECT_LE(m.value, brute + tol);
-      EXPECT_GE(m.value, brute - tol);
+  // Concentric arcs 1 mm apart, 50 m out, turning together at up to 18 m/s and 58 m/s², the
+  // separation 1.5 mm (neighbours within it, the next ones 2 mm apart) or 0.9 mm (no pair
+  // within, every neighbour near it). The second-order bound adds the two paths'
+  // accelerations, (A_a + A_b)h²/8, and closed the 1e-9 m tolerance only on windows of about
+  // 10^-5 s, and the broad phase halved every window of fewer than 64 paths, or with a pair
+  // not certified, to a quarter of the separation's motion (2·10^5 windows of 4 s: 1.9·10^7
+  // units for 50 paths, 3.9·10^7 for 100; 300 refused past the work limit, and 3.2·10^7 units
+  // at 0.9 mm). The third order sees the relative motion alone, the broad phase leaves what is
+  // wholly inside or outside to the branch and bound: the pairs cost about what the same crowd
+  // on straight parallel lines costs.
+  for (const double separation : {1.5e-3, 0.9e-3}) {
+    SafetyOptions safety = loose();
+    safety.separation = separation;
+    safety.max_work = 2'000'000;
+    const double tol = safety.tolerance * safety.separation;
+    std::map<int, std::size_t> work;
+    for (int n : {8, 16, 32}) {
+      const Fleet curved = build(curved_crowd(n, 50, 4, 1e-3));
+      Result<FleetReport> report = check_fleet(curved, safety);
+      ASSERT_TRUE(report) << n << ": " << report.error().to_string();
+      const FleetReport& r = report.value();
+      work[n] = r.work.total();
+      const Fleet straight = build(straight_crowd(n, 50 * std::acos(-1.0) / 3, 4, 1e-3));
+      Result<FleetReport> line = check_fleet(straight, safety);
+      ASSERT_TRUE(line) << line.error().to_string();
+      // Its pairs cost what the straight crowd's cost, or less (whose distances are constant,
+      // so every neighbour's bound is refined over the whole show, not near one minimum).
+      EXPECT_LE(work[n], line.value().work.total()) << n << " " << separation;
+      // Neighbours within (or none), the minimum between two of them, certified.
+      EXPECT_EQ(r.pairs_within.size(), separation > 1e-3 ? static_cast<std::size_t>(n - 1) : 0u)
+          << n;
+      const Approach& m = r.min_separation;
+      EXPECT_TRUE(m.certified) << n;
+      EXPECT_LE(m.value - m.lower_bound, tol) << n;
+      EXPECT_EQ(m.b, m.a + 1) << n;
+      if (n == 8) {
+        // Against dense samples of every neighbouring pair (the others are twice as far).
+        double brute = std::numeric_limits<double>::infinity();
+        constexpr int kSamples = 40000;
+        for (std::size_t i = 0; i + 1 < 8; ++i)
+          for (int k = 0; k <= kSamples; ++k) {
+            const double t =
+                curved.start_time + (curved.end_time - curved.start_time) * k / kSamples;
+            brute = std::min(brute, (curved.trajectories[i]->position_at_time(t) -
+                                     curved.trajectories[i + 1]->position_at_time(t))
+                                        .norm());
+          }
+        EXPECT_LE(m.lower_bound, brute);
+        EXPECT_LE(m.value, brute + tol);
+        EXPECT_GE(m.value, brute - tol);
+      }
     }
+    // No more than the pairs' growth: O(n²).
+    EXPECT_LE(work[16] * 28, work[8] * 120) << separation;
+    EXPECT_LE(work[32] * 120, work[16] * 496) << separation;
   }
-  // No more than the pairs' growth: O(n²), the windows the same at every size.
-  EXPECT_LE(work[16] * 28, work[8] * 120);
-  EXPECT_LE(work[32] * 120, work[16] * 496);
 }
 
 TEST(FleetCheck, PairsTheRoundingCannotResolveAreSettledAtOnce) {
