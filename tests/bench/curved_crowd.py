@@ -5,7 +5,8 @@ both paths accelerate. The separation sits between one and two gaps: neighbours 
 the next ones just outside, every pair near the threshold. The hostile case for a bound that
 adds the two paths' accelerations instead of bounding their difference.
 
-  python3 curved_crowd.py N [RADIUS] [SECONDS] [GAP] > crowd.json
+  python3 curved_crowd.py N [RADIUS] [SECONDS] [GAP] [SEPARATION] > crowd.json
+  (50 m, 4 s, 1 mm and 1.5 GAP by default; a SEPARATION below GAP leaves no pair within it)
   build/flightpath check crowd.json --format json
 """
 import json
@@ -16,6 +17,7 @@ n = int(sys.argv[1]) if len(sys.argv) > 1 else 100
 radius = float(sys.argv[2]) if len(sys.argv) > 2 else 50.0
 seconds = float(sys.argv[3]) if len(sys.argv) > 3 else 4.0
 gap = float(sys.argv[4]) if len(sys.argv) > 4 else 0.001
+separation = float(sys.argv[5]) if len(sys.argv) > 5 else 1.5 * gap
 keys = 5          # keys on each arc
 turn = math.pi / 3  # the angle every path turns through
 
@@ -30,7 +32,7 @@ for i in range(n):
     paths.append({"id": "c%03d" % i, "keyframes": frames})
 fleet = {"fleet": {
     "defaults": {"timing": {"ease": "in-out"}},
-    "safety": {"separation": 1.5 * gap, "max_speed_horizontal": 1000, "max_speed_up": 1000,
+    "safety": {"separation": separation, "max_speed_horizontal": 1000, "max_speed_up": 1000,
                "max_speed_down": 1000, "max_accel": 1000, "max_altitude": 1000},
     "paths": paths}}
 json.dump(fleet, sys.stdout)
