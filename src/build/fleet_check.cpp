@@ -17,8 +17,8 @@
 //  - third order, inside one timeline piece as well (p̈ continuous): |p⃛| ≤ J from the same
 //    hulls and u''', s⃛, and Δp lies within (J_i + J_j)h³/124 of the quadratic through its
 //    values at t0, tm and t1, whose norm's square, a quartic, has a Bernstein hull. Only the
-//    relative motion enters besides J: two paths turning together (concentric arcs) certify
-//    on windows of tenths of a second where the second order needed milliseconds.
+//    relative motion enters besides J: paths turning together (concentric arcs 1 mm apart)
+//    certify on long windows, where the second order's (A_i + A_j)h²/8 asked for 10^-5 s.
 //  - across map intervals only the first order holds, from the map's verified error ε (the
 //    true arc length at the map's parameter is within ε of s): |p(a) − p(b)| ≤ |a − b| + 2ε.
 // Every bound also carries the rounding of evaluating positions at the path's scale (its
@@ -674,10 +674,10 @@ std::vector<WindowResult> broad_phase(const std::vector<PathInfo>& info, double 
             // sweeping every pair: the pairs times 2^levels. Its pairs' bounds are tight on long
             // windows (parallel motion has Δṗ = 0, turning together a small third-order term),
             // so a dense window is swept first, and is a leaf when the sweep leaves nothing the
-            // halving would decide (settled: each kept pair wholly inside the separation, or
-            // outside it and not below the best less the tolerance, or at the tolerance both
-            // ways); what it keeps the branch and bound refines. Otherwise the sweep stops at
-            // the first pair that is not, and the window is halved.
+            // halving would decide (settled: each pair wholly inside or wholly outside the
+            // separation, or at the tolerance both ways); what it keeps the branch and bound
+            // refines. Otherwise the sweep stops at the first pair that is not, and the window
+            // is halved.
             const std::size_t m = outs[k].kept.size();
             if (m >= kDenseWindow && 10 * m >= 9 * w.paths.size()) {
               WindowResult trial = sweep_window(info, w.t0, w.t1, threshold, separation, tol,
