@@ -724,6 +724,13 @@ TEST(FleetCheck, ACurvedCrowdCostsItsPairsAsAStraightOneDoes) {
       EXPECT_TRUE(m.certified) << n;
       EXPECT_LE(m.value - m.lower_bound, tol) << n;
       EXPECT_EQ(m.b, m.a + 1) << n;
+      if (n == 16) {  // The trial sweeps decide per window: the same on one thread.
+        Result<FleetReport> one = check_fleet(curved, safety, 1);
+        ASSERT_TRUE(one);
+        EXPECT_EQ(one.value().min_separation.value, m.value);
+        EXPECT_EQ(one.value().min_separation.lower_bound, m.lower_bound);
+        EXPECT_EQ(one.value().work.total(), r.work.total());
+      }
       if (n == 8) {
         // Against dense samples of every neighbouring pair (the others are twice as far).
         double brute = std::numeric_limits<double>::infinity();
