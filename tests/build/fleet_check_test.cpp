@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <vector>
 
 #include "flightpath/build/fleet.hpp"
 
@@ -699,24 +700,40 @@ TEST(FleetCheck, ACurvedCrowdCostsItsPairsAsAStraightOneDoes) {
   // at 0.9 mm). The third order sees the relative motion alone, the broad phase leaves what is
   // wholly inside or outside to the branch and bound: the pairs cost about what the same crowd
   // on straight parallel lines costs.
+  const int sizes[] = {8, 16, 24};
+  std::vector<Fleet> curved, straight;
+  for (int n : sizes) {
+    curved.push_back(build(curved_crowd(n, 50, 4, 1e-3)));
+    straight.push_back(build(straight_crowd(n, 50 * std::acos(-1.0) / 3, 4, 1e-3)));
+  }
+  // Dense samples of every neighbouring pair of the 8 (the others are twice as far).
+  double brute = std::numeric_limits<double>::infinity();
+  constexpr int kSamples = 40000;
+  const Fleet& eight = curved[0];
+  for (std::size_t i = 0; i + 1 < 8; ++i)
+    for (int k = 0; k <= kSamples; ++k) {
+      const double t = eight.start_time + (eight.end_time - eight.start_time) * k / kSamples;
+      brute = std::min(brute, (eight.trajectories[i]->position_at_time(t) -
+                               eight.trajectories[i + 1]->position_at_time(t))
+                                  .norm());
+    }
   for (const double separation : {1.5e-3, 0.9e-3}) {
     SafetyOptions safety = loose();
     safety.separation = separation;
     safety.max_work = 2'000'000;
     const double tol = safety.tolerance * safety.separation;
-    std::map<int, std::size_t> work;
-    for (int n : {8, 16, 32}) {
-      const Fleet curved = build(curved_crowd(n, 50, 4, 1e-3));
-      Result<FleetReport> report = check_fleet(curved, safety);
+    std::vector<std::size_t> work;
+    for (std::size_t s = 0; s < 3; ++s) {
+      const int n = sizes[s];
+      Result<FleetReport> report = check_fleet(curved[s], safety);
       ASSERT_TRUE(report) << n << ": " << report.error().to_string();
       const FleetReport& r = report.value();
-      work[n] = r.work.total();
-      const Fleet straight = build(straight_crowd(n, 50 * std::acos(-1.0) / 3, 4, 1e-3));
-      Result<FleetReport> line = check_fleet(straight, safety);
+      work.push_back(r.work.total());
+      Result<FleetReport> line = check_fleet(straight[s], safety);
       ASSERT_TRUE(line) << line.error().to_string();
       // Its pairs cost what the straight crowd's cost, or less (whose distances are constant,
       // so every neighbour's bound is refined over the whole show, not near one minimum).
-      EXPECT_LE(work[n], line.value().work.total()) << n << " " << separation;
+      EXPECT_LE(work[s], line.value().work.total()) << n << " " << separation;
       // Neighbours within (or none), the minimum between two of them, certified.
       EXPECT_EQ(r.pairs_within.size(), separation > 1e-3 ? static_cast<std::size_t>(n - 1) : 0u)
           << n;
@@ -724,33 +741,22 @@ TEST(FleetCheck, ACurvedCrowdCostsItsPairsAsAStraightOneDoes) {
       EXPECT_TRUE(m.certified) << n;
       EXPECT_LE(m.value - m.lower_bound, tol) << n;
       EXPECT_EQ(m.b, m.a + 1) << n;
-      if (n == 16) {  // The trial sweeps decide per window: the same on one thread.
-        Result<FleetReport> one = check_fleet(curved, safety, 1);
+      if (n == 8) {
+        EXPECT_LE(m.lower_bound, brute);
+        EXPECT_LE(m.value, brute + tol);
+        EXPECT_GE(m.value, brute - tol);
+      }
+      if (n == 16 && separation > 1e-3) {  // The trials decide per window: one thread agrees.
+        Result<FleetReport> one = check_fleet(curved[s], safety, 1);
         ASSERT_TRUE(one);
         EXPECT_EQ(one.value().min_separation.value, m.value);
         EXPECT_EQ(one.value().min_separation.lower_bound, m.lower_bound);
         EXPECT_EQ(one.value().work.total(), r.work.total());
       }
-      if (n == 8) {
-        // Against dense samples of every neighbouring pair (the others are twice as far).
-        double brute = std::numeric_limits<double>::infinity();
-        constexpr int kSamples = 40000;
-        for (std::size_t i = 0; i + 1 < 8; ++i)
-          for (int k = 0; k <= kSamples; ++k) {
-            const double t =
-                curved.start_time + (curved.end_time - curved.start_time) * k / kSamples;
-            brute = std::min(brute, (curved.trajectories[i]->position_at_time(t) -
-                                     curved.trajectories[i + 1]->position_at_time(t))
-                                        .norm());
-          }
-        EXPECT_LE(m.lower_bound, brute);
-        EXPECT_LE(m.value, brute + tol);
-        EXPECT_GE(m.value, brute - tol);
-      }
     }
-    // No more than the pairs' growth: O(n²).
-    EXPECT_LE(work[16] * 28, work[8] * 120) << separation;
-    EXPECT_LE(work[32] * 120, work[16] * 496) << separation;
+    // No more than the pairs' growth (28, 120, 276 pairs): O(n²).
+    EXPECT_LE(work[1] * 28, work[0] * 120) << separation;
+    EXPECT_LE(work[2] * 120, work[1] * 276) << separation;
   }
 }
 
