@@ -34,6 +34,29 @@ Result<bool> positive(const std::optional<double>& v, Location at) {
                                     " (the documented limit), got " + format_number(*v));
 }
 
+// A field of view a glTF camera can hold: below 180 degrees, and in radians below π as float32
+// (glTF's yfov), which also rounds a tiny focal length's 180 - 1e-300 up to π.
+bool below_half_turn(double fov_degrees) {
+  return fov_degrees < 180.0 &&
+         static_cast<double>(static_cast<float>(fov_degrees * M_PI / 180.0)) < M_PI;
+}
+
+Result<bool> lens(const std::optional<double>& fov, const std::optional<double>& focal_length,
+                  double sensor, Location fov_at, Location focal_at) {
+  if (fov && !below_half_turn(*fov))
+    return invalid(std::move(fov_at),
+                   "expected a field of view whose float32 radians (glTF's "
+                   "yfov) are below π, got " +
+                       format_number(*fov) + " degrees");
+  if (focal_length && !below_half_turn(CameraTrack::fov_of_focal_length(*focal_length, sensor)))
+    return invalid(std::move(focal_at),
+                   "expected a focal length whose field of view with the " + format_number(sensor) +
+                       " mm sensor is below 180 degrees (as float32 radians, glTF's yfov, "
+                       "below π), got " +
+                       format_number(*focal_length) + " mm");
+  return true;
+}
+
 // A location inside the target document, as one inside the camera's.
 Error in_target(Error e) {
   const Location& l = e.location;
@@ -63,6 +86,9 @@ Result<std::shared_ptr<const Trajectory>> build_target(const Document& doc) {
                    Location::option("camera.target.keyframes." + std::to_string(i) + ".position"));
         !r)
       return r.error();
+  for (Result<bool> r :
+       {check_key_intervals(t.keyframes), check_closing_key(t.keyframes, t.closed)})
+    if (!r) return in_target(r.error());
   Result<Path> built = build_path(t.keyframes, t.closed, t.tangents);
   if (!built) return in_target(built.error());
   auto path = std::make_shared<const Path>(std::move(built).value());
@@ -204,6 +230,11 @@ Result<std::shared_ptr<const CameraTrack>> build_camera_track(const Document& do
     if (Result<bool> r = positive(*v, Location::option(option)); !r) return r.error();
   if (Result<bool> r = positive(spec.sensor, Location::option("camera.sensor")); !r)
     return r.error();
+  if (Result<bool> r =
+          lens(spec.fov, spec.focal_length, spec.sensor, Location::option("camera.fov"),
+               Location::option("camera.focal_length"));
+      !r)
+    return r.error();
   for (std::size_t i = 0; i < doc.keyframes.size(); ++i) {
     const Keyframe& k = doc.keyframes[i];
     const int at = static_cast<int>(i);
@@ -212,6 +243,10 @@ Result<std::shared_ptr<const CameraTrack>> build_camera_track(const Document& do
     if (Result<bool> r = positive(k.focal_length, Location::key(at, "focal_length")); !r)
       return r.error();
     if (Result<bool> r = positive(k.focus_distance, Location::key(at, "focus_distance")); !r)
+      return r.error();
+    if (Result<bool> r = lens(k.fov, k.focal_length, spec.sensor, Location::key(at, "fov"),
+                              Location::key(at, "focal_length"));
+        !r)
       return r.error();
     if (key_aim && !k.look_at)
       return invalid(Location::key(at),

@@ -68,7 +68,41 @@ Result<bool> check_positive(const std::optional<double>& v, const char* option) 
 
 }  // namespace
 
+Result<bool> check_key_intervals(const std::vector<Keyframe>& keys) {
+  for (size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].time && keys[i - 1].time && *keys[i].time - *keys[i - 1].time < kMinPositive)
+      return out_of_range(Location::key(static_cast<int>(i), "time"),
+                          "a time at least " + format_number(kMinPositive) +
+                              " s after the previous key's " + format_number(*keys[i - 1].time) +
+                              " (the shortest key interval)",
+                          *keys[i].time);
+  return true;
+}
+
+Result<bool> check_closing_key(const std::vector<Keyframe>& keys, bool closed) {
+  if (!closed || keys.size() < 2 || keys.back().position != keys.front().position) return true;
+  const Keyframe &first = keys.front(), &last = keys.back();
+  const int at = static_cast<int>(keys.size() - 1);
+  const auto unused = [&](const char* name) {
+    return Error::at(ErrorCode::kInvalidInput, Location::key(at, name),
+                     std::string("conflicts with key 0's ") + name +
+                         ": on a closed path this key repeats key 0, whose handles and roll "
+                         "hold at the join (give it on key 0)");
+  };
+  for (const auto& [field, name] :
+       {std::pair{&Keyframe::tangent, "tangent"}, std::pair{&Keyframe::tangent_in, "tangent_in"},
+        std::pair{&Keyframe::tangent_out, "tangent_out"}})
+    if (last.*field && last.*field != first.*field) return unused(name);
+  for (const auto& [field, name] :
+       {std::pair{&Keyframe::tension, "tension"}, std::pair{&Keyframe::continuity, "continuity"},
+        std::pair{&Keyframe::bias, "bias"}, std::pair{&Keyframe::roll, "roll"}})
+    if (last.*field != first.*field) return unused(name);
+  return true;
+}
+
 Result<bool> check_extents(const Document& doc) {
+  if (Result<bool> r = check_key_intervals(doc.keyframes); !r) return r;
+  if (Result<bool> r = check_closing_key(doc.keyframes, doc.closed); !r) return r;
   for (size_t i = 0; i < doc.keyframes.size(); ++i) {
     const Keyframe& key = doc.keyframes[i];
     const int at = static_cast<int>(i);

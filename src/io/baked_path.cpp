@@ -416,9 +416,9 @@ Result<TrajectoryAsset> parse_baked(const json& root) {
       Vec3 x;
       if (!p.is_array() || p.size() != 3 || !finite_number(p[0], &x[0]) ||
           !finite_number(p[1], &x[1]) || !finite_number(p[2], &x[2]) ||
-          !(x.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+          !(x.cwiseAbs().maxCoeff() <= kMaxAssetCoordinate))
         return bad(at + "/" + std::to_string(k),
-                   "expected 3 finite numbers within ±" + format_number(kMaxCoordinate));
+                   "expected 3 finite numbers within ±" + format_number(kMaxAssetCoordinate));
       pts.push_back(x);
     }
     if (i > 0) {  // Consecutive segments share end points, as the reader requires.

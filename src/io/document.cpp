@@ -389,6 +389,8 @@ class Reader {
                                          std::to_string(v[i].size()));
         }
         return true;
+      case Check::kSamplingMode:
+        return sampling_mode(v, at);
       case Check::kSurfaceResolution: {
         SurfaceSpec& s = doc_->surface;
         if (s.resolution_i == 0) {
@@ -414,6 +416,26 @@ class Reader {
         return fail(at.child(i).child("time"),
                     "expected a number greater than " + format_number(*keys[i - 1].time) +
                         " (the previous key's time), got " + format_number(*keys[i].time));
+    }
+    return true;
+  }
+
+  // A key of another mode would be silently unused: per_segment is parameter's, count and
+  // spacing arclength's, fps time's.
+  bool sampling_mode(const json& v, const Place& at) {
+    const auto given = v.find("mode");
+    const std::string mode = given != v.end() ? given->get<std::string>() : "parameter";
+    for (const auto& [key, used_by] :
+         {std::pair{"per_segment", "parameter"}, std::pair{"count", "arclength"},
+          std::pair{"spacing", "arclength"}, std::pair{"fps", "time"}}) {
+      ++checked_;
+      if (!v.contains(key) || mode == used_by) continue;
+      const std::string other =
+          given != v.end()
+              ? "mode \"" + mode + "\" (" + at.child("mode").str() + ")"
+              : "the default mode \"parameter\" (" + at.child("mode").str() + " not given)";
+      return fail(at.child(key), std::string("conflicts with ") + other + ": " + key +
+                                     " is used by mode \"" + used_by + "\" only");
     }
     return true;
   }

@@ -206,11 +206,13 @@ Node keyframes_node(
       member("tangent", vec3(key(&Keyframe::tangent))
                             .describe("The Hermite derivative per unit u on both sides of the "
                                       "key (handles at p ± tangent/3); overrides the strategy.")),
-      member(
-          "tangent_in",
-          vec3(key(&Keyframe::tangent_in)).describe("The incoming derivative; overrides tangent.")),
-      member("tangent_out", vec3(key(&Keyframe::tangent_out))
-                                .describe("The outgoing derivative; overrides tangent.")),
+      member("tangent_in",
+             vec3(key(&Keyframe::tangent_in))
+                 .describe("The incoming derivative (not with tangent); overrides the strategy.")),
+      member("tangent_out",
+             vec3(key(&Keyframe::tangent_out))
+                 .describe("The outgoing derivative (not with tangent); overrides the "
+                           "strategy.")),
       member("tension", kb(&Keyframe::tension, "Kochanek–Bartels tension (1 tight, -1 round).")),
       member("continuity",
              kb(&Keyframe::continuity, "Kochanek–Bartels continuity (non-zero makes a corner).")),
@@ -228,9 +230,12 @@ Node keyframes_node(
                              .describe("Timing without keyframe times: the key is passed no "
                                        "later than this.")),
   });
+  // tangent sets both sides; with tangent_in or tangent_out one side of it would be dropped.
+  keyframe.conflicts = {{{"tangent"}, {"tangent_in"}, "the key's tangent"},
+                        {{"tangent"}, {"tangent_out"}, "the key's tangent"}};
   if (camera_keys) {
     for (Member& m : camera_key_members()) keyframe.members.push_back(std::move(m));
-    keyframe.conflicts = {{{"fov"}, {"focal_length"}, "the field of view"}};
+    keyframe.conflicts.push_back({{"fov"}, {"focal_length"}, "the field of view"});
   }
   Node keys = array(choice("a keyframe object or a position [x, y, z]",
                            {Node(position).describe("A key given by its position alone."),
@@ -372,6 +377,7 @@ Node sampling_node() {
                         .describe("time: samples per second, up to the duration, end included.")),
   });
   sampling.conflicts = {{{"count"}, {"spacing"}, "the sample count"}};
+  sampling.check = Check::kSamplingMode;
   return sampling.describe("Where the samples are placed.");
 }
 
@@ -427,7 +433,8 @@ Node timing_node(
                                "least total time within every limit and key window.")),
       },
       std::move(given));
-  timing.conflicts = {{{"speed"}, {"duration"}, "the speed"}};
+  timing.conflicts = {{{"speed"}, {"duration"}, "the speed"},
+                      {{"ease_time"}, {"ease_fraction"}, "the ramp's length"}};
   return timing.describe("How the path is timed; without it samples carry no time.");
 }
 
@@ -536,6 +543,7 @@ Node camera_node() {
       {{"look_at"}, {"look_ahead"}, "the fixed aim point"},
       {{"target"}, {"look_ahead"}, "the target"},
       {{"fov"}, {"focal_length"}, "the field of view"},
+      {{"fov"}, {"sensor"}, "the field of view"},
   };
   return camera.describe(
       "The camera rig: where it looks (a fixed point, per-key look_at points, a target path or a "
@@ -599,6 +607,9 @@ const char* check_description(Check check) {
     case Check::kKeyTimes:
     case Check::kTargetKeyTimes:
       return "keyframe times are given for every key or for none, strictly increasing";
+    case Check::kSamplingMode:
+      return "per_segment is used by mode parameter only, count and spacing by arclength, fps "
+             "by time";
     case Check::kSharedEndPoints:
       return "consecutive segments share their end points";
     case Check::kEqualRows:

@@ -40,6 +40,7 @@ enum class Check {
   kSharedEndPoints,    ///< Consecutive segments share their end points.
   kEqualRows,          ///< Surface rows all as long as row 0.
   kSurfaceResolution,  ///< Not a check: the default resolution, 10 per degree.
+  kSamplingMode,       ///< Each sampling key belongs to one mode: no other mode's keys.
 };
 
 struct Count {  ///< An array's length, or an object's member count.

@@ -107,7 +107,7 @@ std::optional<Error> unknown_key(const json& v, const std::vector<std::string>& 
 std::string describe(const json& v) {
   if (v.is_number()) return format_number(v.get<double>());
   if (v.is_string()) return "the string " + quote(v.get_ref<const std::string&>());
-  if (v.is_array()) return "an array";
+  if (v.is_array()) return v.empty() ? "an empty array" : "an array";
   if (v.is_object()) return "an object";
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   return "null";

@@ -7,6 +7,7 @@
 
 #include "detail/number_format.hpp"
 #include "flightpath/io/fleet_writers.hpp"
+#include "io/gltf_time.hpp"
 
 namespace flightpath {
 namespace {
@@ -72,10 +73,14 @@ Result<bool> write_fleet_gltf(const Fleet& fleet, double fps, long long max_samp
     const double t = fleet.start_time + static_cast<double>(k) / fps;
     if (t >= fleet.end_time) break;
     const float f = static_cast<float>(t);
-    if (times.empty() || f > times.back()) times.push_back(f), at.push_back(t);
+    if (!times.empty() && !(f > times.back())) return float32_times_collapse(at.back(), t);
+    times.push_back(f), at.push_back(t);
   }
+  // The end one rounding after the last frame is that frame; further, it must be a time of its own.
   if (times.empty() || static_cast<float>(fleet.end_time) > times.back())
     times.push_back(static_cast<float>(fleet.end_time)), at.push_back(fleet.end_time);
+  else if (fleet.end_time - at.back() > 1e-6 / fps)
+    return float32_times_collapse(at.back(), fleet.end_time);
   json gltf = {{"asset", {{"version", "2.0"}, {"generator", "flightpath fleet"}}},
                {"scene", 0},
                {"accessors", json::array()},

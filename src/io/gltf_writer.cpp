@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "flightpath/io/writers.hpp"
+#include "io/gltf_time.hpp"
 
 namespace flightpath {
 namespace {
@@ -82,6 +83,14 @@ void put_u32(std::ostream& out, std::uint32_t v) {
 
 }  // namespace
 
+Result<bool> check_gltf_times(const Samples& samples) {
+  const auto time = [&](size_t k) { return samples.time.empty() ? samples.s[k] : samples.time[k]; };
+  for (size_t k = 1; k < samples.size(); ++k)
+    if (time(k) > time(k - 1) && !(static_cast<float>(time(k)) > static_cast<float>(time(k - 1))))
+      return float32_times_collapse(time(k - 1), time(k));
+  return true;
+}
+
 void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std::ostream& out) {
   json gltf = {{"asset", {{"version", "2.0"}, {"generator", "flightpath"}}},
                {"scene", 0},
@@ -123,12 +132,15 @@ void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std:
                 {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
   }
   constexpr int kArrayBuffer = 34962;
+  // A LINE_STRIP needs two vertices: a single sample (a zero-length path) is drawn as a point.
+  const int line_mode = line.size() >= 6 ? 3 : 0;
   const int line_acc = buf.add(gltf, std::move(line), 3, "VEC3", true, kArrayBuffer);
   const int key_acc = buf.add(gltf, std::move(keys), 3, "VEC3", true, kArrayBuffer);
   json nodes = json::array();
   json meshes = json::array();
-  meshes.push_back({{"name", "path"},
-                    {"primitives", {{{"attributes", {{"POSITION", line_acc}}}, {"mode", 3}}}}});
+  meshes.push_back(
+      {{"name", "path"},
+       {"primitives", {{{"attributes", {{"POSITION", line_acc}}}, {"mode", line_mode}}}}});
   meshes.push_back({{"name", "keyframes"},
                     {"primitives", {{{"attributes", {{"POSITION", key_acc}}}, {"mode", 0}}}}});
   nodes.push_back({{"name", "flightpath camera"}, {"camera", 0}});

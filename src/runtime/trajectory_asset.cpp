@@ -16,10 +16,25 @@ Error bad(const std::string& section, const std::string& what) {
   return Error(ErrorCode::kInvalidInput, section, what);
 }
 
-// Coordinates and times within the tool's documented extents (|x| ≤ 1e15), so that evaluating
-// a loaded table cannot overflow.
-constexpr double kMaxExtent = 1e15;
-bool finite(const Vec3& v) { return v.allFinite() && v.lpNorm<Eigen::Infinity>() <= kMaxExtent; }
+// Coordinates and magnitudes within what the builders produce from accepted documents and far
+// from overflow, so that evaluating a loaded table stays finite (trajectory_asset.hpp).
+constexpr double kMaxExtent = kMaxAssetMagnitude;
+bool finite(const Vec3& v) {
+  return v.allFinite() && v.lpNorm<Eigen::Infinity>() <= kMaxAssetCoordinate;
+}
+// A timeline piece's derivatives d^k s/dt^k = c_k·k!/dt^k stay below this: their squares and
+// products with the path's derivatives (lateral acceleration, jerk) stay finite.
+constexpr double kMaxDerivative = 1e60;
+bool derivatives_bounded(const Timeline::Piece& p) {
+  double factorial = 1.0;
+  for (std::size_t k = 1; k < p.c.size(); ++k) {
+    factorial *= static_cast<double>(k);
+    double d = std::abs(p.c[k]) * factorial;  // Divided step by step: dt^k may underflow.
+    for (std::size_t j = 0; j < k && d <= kMaxDerivative; ++j) d /= p.dt;
+    if (!(d <= kMaxDerivative)) return false;
+  }
+  return true;
+}
 
 Vec3 read_vec3(Reader& r) {
   const double x = r.f64(), y = r.f64(), z = r.f64();
@@ -66,7 +81,7 @@ bool channel_ok(const CameraChannel& c) {
   for (std::size_t i = 0; i < c.x.size(); ++i) {
     if (!(std::isfinite(c.x[i]) && std::abs(c.x[i]) <= kMaxExtent && std::isfinite(c.value[i]) &&
           std::abs(c.value[i]) <= kMaxExtent && std::isfinite(c.slope[i]) &&
-          std::abs(c.slope[i]) <= 1e18))
+          std::abs(c.slope[i]) <= kMaxDerivative))
       return false;
     if (i > 0 && !(c.x[i] > c.x[i - 1])) return false;
   }
@@ -138,7 +153,8 @@ Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
   // Map: intervals in order, covering [0, L]; within a segment t(x) runs from 0 at its first
   // interval's start through matching values at every join to 1 at its last interval's end.
   const double length = t.length;
-  if (!(std::isfinite(length) && length >= 0 && length <= 1e18)) return bad("map", "bad length");
+  if (!(std::isfinite(length) && length >= 0 && length <= kMaxExtent))
+    return bad("map", "bad length");
   std::vector<ArcLengthMap::Interval>& intervals = t.intervals;
   if ((length > 0) != !intervals.empty()) return bad("map", "intervals do not match the length");
   const double tol = 1e-9 * std::max(length, 1e-300);
@@ -187,8 +203,10 @@ Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables t) {
   for (std::size_t i = 0; i < t.pieces.size(); ++i) {
     const Timeline::Piece& p = t.pieces[i];
     bool ok = std::isfinite(p.t_start) && std::abs(p.t_start) <= kMaxExtent &&
-              std::isfinite(p.dt) && p.dt >= 1e-12 && p.dt <= kMaxExtent;
-    for (double c : p.c) ok = ok && std::isfinite(c) && std::abs(c) <= 1e16;
+              std::isfinite(p.dt) && p.dt > 0 && p.dt <= kMaxExtent &&
+              std::abs(p.t_start + p.dt) <= kMaxExtent;
+    for (double c : p.c) ok = ok && std::isfinite(c) && std::abs(c) <= kMaxExtent;
+    ok = ok && derivatives_bounded(p);
     if (!ok) return bad("timeline", "piece " + std::to_string(i) + ": not finite");
     if (i > 0) {
       const Timeline::Piece& q = t.pieces[i - 1];

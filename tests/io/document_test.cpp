@@ -9,6 +9,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "detail/number_format.hpp"
 #include "io/bad_corpus.hpp"
 #include "io/document_detail.hpp"
 #include "io/fields.hpp"
@@ -190,6 +191,64 @@ TEST(Document, ContentErrorsNameTheJsonPointer) {
     EXPECT_EQ(e.where, c.where) << c.text;
     EXPECT_EQ(e.message, c.message) << c.text;
   }
+}
+
+// Key intervals below 1e-9 s asked for derivatives beyond the double range: the plan failed
+// while writing (exit 1) and validate accepted them (red team finding 3).
+TEST(Document, KeyIntervalsShorterThanTheResolutionAreRefused) {
+  const Error e = error_of(
+      R"({"keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 1e-200}]})");
+  EXPECT_EQ(e.code, ErrorCode::kInvalidInput);
+  EXPECT_EQ(e.where, "/keyframes/1/time");
+  EXPECT_EQ(e.message, "expected a time at least " + format_number(kMinPositive) +
+                           " s after the previous key's 0 (the shortest key interval), got 1e-200");
+  // At the resolution itself, and far from 0 where it is a relative step of 1e-24, accepted.
+  for (
+      const char* text :
+      {R"({"keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 1e-9}]})",
+       R"({"keyframes": [{"position": [0,0,0], "time": 1e15}, {"position": [1,0,0], "time": 1.0000000000000002e15}]})"})
+    EXPECT_TRUE(read_document(text, "in.json").ok()) << text;
+}
+
+// Settings the build would drop are errors naming both sides (red team finding 7).
+TEST(Document, SettingsThatWouldBeDroppedAreErrorsNamingBothSides) {
+  struct Case {
+    const char* text;
+    const char* where;
+    const char* message;
+  };
+  const Case cases[] = {
+      {R"({"keyframes": [[0,0,0],[10,0,0]], "timing": {"duration": 10, "ease": "in", "ease_fraction": 0.2, "ease_time": 1}})",
+       "/timing/ease_fraction", "conflicts with the ramp's length (/timing/ease_time)"},
+      {R"({"keyframes": [{"position": [0,0,0], "tangent": [3,0,0], "tangent_out": [0,3,0]}, [1,0,0]]})",
+       "/keyframes/0/tangent_out", "conflicts with the key's tangent (/keyframes/0/tangent)"},
+      {R"({"keyframes": [{"position": [0,0,0], "tangent_in": [3,0,0], "tangent": [0,3,0]}, [1,0,0]]})",
+       "/keyframes/0/tangent_in", "conflicts with the key's tangent (/keyframes/0/tangent)"},
+      {R"({"keyframes": [[0,0,0],[1,0,0]], "sampling": {"mode": "parameter", "count": 10}})",
+       "/sampling/count",
+       "conflicts with mode \"parameter\" (/sampling/mode): count is used by mode "
+       "\"arclength\" only"},
+      {R"({"keyframes": [[0,0,0],[1,0,0]], "sampling": {"fps": 10}})", "/sampling/fps",
+       "conflicts with the default mode \"parameter\" (/sampling/mode not given): fps is used "
+       "by mode \"time\" only"},
+      {R"({"keyframes": [[0,0,0],[1,0,0]], "sampling": {"mode": "time", "per_segment": 3}})",
+       "/sampling/per_segment",
+       "conflicts with mode \"time\" (/sampling/mode): per_segment is used by mode "
+       "\"parameter\" only"},
+      {R"({"keyframes": [[0,0,0],[1,0,0]], "camera": {"fov": 20, "sensor": 36}})", "/camera/sensor",
+       "conflicts with the field of view (/camera/fov)"},
+  };
+  for (const Case& c : cases) {
+    const Error e = error_of(c.text);
+    EXPECT_EQ(e.where, c.where) << c.text;
+    EXPECT_EQ(e.message, c.message) << c.text;
+  }
+  // Each mode's own keys are still read.
+  for (const char* text :
+       {R"({"keyframes": [[0,0,0],[1,0,0]], "sampling": {"per_segment": 3}})",
+        R"({"keyframes": [[0,0,0],[1,0,0]], "sampling": {"mode": "arclength", "spacing": 0.5}})",
+        R"({"keyframes": [[0,0,0],[1,0,0]], "camera": {"focal_length": 50, "sensor": 36}})"})
+    EXPECT_TRUE(read_document(text, "in.json").ok()) << text;
 }
 
 TEST(Document, NumbersBeyondTheDoubleRangeAreNamedWithTheirPlace) {

@@ -256,7 +256,7 @@ TEST(CheckCommand, BadFleetsGiveOneErrorLineAtAPointerIntoTheFleet) {
       {R"({"fleet": {"safety": {"separaton": 2}, "paths": [{"id": "a", "keyframes": [[0,0,0]]}]}})",
        "/fleet/safety/separaton: unknown key \"separaton\" (did you mean \"separation\"?)"},
       {R"({"fleet": {"paths": []}})",
-       "/fleet/paths: expected an array of at least 1 path, got an array"},
+       "/fleet/paths: expected an array of at least 1 path, got an empty array"},
   };
   for (const auto& [text, line] : cases) {
     const test::CliRun r = test::run({"check", "-"}, text);

@@ -578,6 +578,194 @@ TEST(Cli, BakedJsonRefusesACameraRigThatOnlyTheBinaryAssetHolds) {
   EXPECT_EQ(fpb.code, 0);
 }
 
+// Red team finding 4: whatever plan writes as fpb or baked, plan reads back, with the same
+// output bytes: long clocks (durations beyond 1e15 s), coordinates at the ±1e15 limit (whose
+// handles and banked frames reach beyond it) and a timeline piece of 2e-16 s.
+TEST(Cli, EveryAssetPlanWritesLoadsBackWithTheSameOutput) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_asset_roundtrip";
+  std::filesystem::create_directories(dir);
+  const std::pair<const char*, const char*> documents[] = {
+      {"clock_1e16", R"({"keyframes":[[0,0,0],[1e7,0,0]],"timing":{"speed":1e-9}})"},
+      {"long_clock", R"({"keyframes":[[0,0,0],[1e14,0,0]],"timing":{"speed":1e-6}})"},
+      {"huge_coords",
+       R"({"keyframes": [[1e15, 1e15, 1e15], [-1e15, 1e15, -1e15], [1e15, -1e15, 1e15]],
+           "frames": {"mode": "bank"}, "timing": {"speed": 1e15}})"},
+      {"near_hairpin",
+       R"({"keyframes": [[0, 0, 0], [10, 0, 0], [0, 1e-06, 0]],
+           "timing": {"max_speed": 5, "max_accel": 2, "max_lateral_accel": 1},
+           "sampling": {"mode": "time", "fps": 10}})"},
+  };
+  for (const auto& [name, text] : documents) {
+    const std::string source = (dir / (std::string(name) + ".json")).string();
+    std::ofstream(source) << text;
+    const CliRun expected = run({"plan", source});
+    ASSERT_EQ(expected.code, 0) << name << expected.err;
+    for (const char* format : {"fpb", "baked"}) {
+      const std::string asset = (dir / (std::string(name) + "." + format)).string();
+      const CliRun saved = run({"plan", source, "--format", format, "-o", asset});
+      ASSERT_EQ(saved.code, 0) << name << saved.err;
+      const CliRun loaded = run({"plan", asset});
+      ASSERT_EQ(loaded.code, 0) << name << " " << format << ": " << loaded.err;
+      EXPECT_TRUE(loaded.out == expected.out) << name << " from " << format;
+      // And the loaded asset saves the same bytes again.
+      const CliRun resaved = run({"plan", asset, "--format", format});
+      ASSERT_EQ(resaved.code, 0) << name << resaved.err;
+      std::ifstream in(asset, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_TRUE(resaved.out == bytes) << name << " " << format;
+    }
+  }
+}
+
+// Red team finding 3: key times 1e-200 apart failed while writing (exit 1, "not finite (a
+// bug)", JSON already written), validate said valid and fpb wrote an asset plan refused.
+TEST(Cli, KeyIntervalsBelowTheResolutionAreRefusedUpFront) {
+  const std::string doc =
+      R"({"keyframes":[{"position":[0,0,0],"time":0},{"position":[1,0,0],"time":1e-200}]})";
+  const std::string line =
+      "flightpath: error: /keyframes/1/time: expected a time at least 1e-09 s after the previous "
+      "key's 0 (the shortest key interval), got 1e-200\n";
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"plan", "-"},
+                                               {"validate", "-"},
+                                               {"plan", "-", "--format", "fpb"}}) {
+    const CliRun r = run(args, doc);
+    EXPECT_EQ(r.code, 3) << args.back();
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, line);
+  }
+  // The camera target's keys are held to the same rule.
+  const CliRun target = run({"validate", "-"}, R"({"keyframes":[{"position":[0,0,0],"time":0},
+      {"position":[1,0,0],"time":1}], "camera": {"target": {"keyframes": [
+      {"position":[0,1,0],"time":0},{"position":[1,1,0],"time":1e-12}]}}})");
+  EXPECT_EQ(target.code, 3);
+  EXPECT_EQ(target.err.rfind("flightpath: error: /camera/target/keyframes/1/time: expected a "
+                             "time at least 1e-09 s",
+                             0),
+            0u)
+      << target.err;
+}
+
+// Red team finding 5: glTF's float32 time accessor cannot resolve samples a second apart at
+// 1e9 s: the glTF had no animation at all, silently (and 11 samples became 2 at 1e8 s).
+TEST(Cli, GltfRefusesSampleTimesFloat32CannotTellApart) {
+  for (const auto& [start, end] : {std::pair{"1e9", "1000000010"}, std::pair{"1e8", "100000010"}}) {
+    const std::string text = std::string(R"({"keyframes":[{"position":[0,0,0],"time":)") + start +
+                             R"(},{"position":[10,0,0],"time":)" + end +
+                             R"(}],"sampling":{"mode":"time","fps":1}})";
+    for (const char* format : {"gltf", "glb"}) {
+      const CliRun r = run({"plan", "-", "--format", format}, text);
+      EXPECT_EQ(r.code, 3) << start << " " << format;
+      EXPECT_EQ(r.out, "");
+      EXPECT_EQ(
+          r.err.rfind(std::string("flightpath: error: --format ") + format + ": the sample times ",
+                      0),
+          0u)
+          << r.err;
+      EXPECT_NE(r.err.find("round to the same float32 value"), std::string::npos) << r.err;
+    }
+  }
+  // Where float32 resolves the samples, every sample is a key of the animation, at its time.
+  const CliRun ok = run({"plan", "-", "--format", "gltf"},
+                        R"({"keyframes":[{"position":[0,0,0],"time":1e6},{"position":[10,0,0],
+                           "time":1000010}],"sampling":{"mode":"time","fps":1}})");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const auto gltf = nlohmann::json::parse(ok.out);
+  const auto& input = gltf["accessors"][gltf["animations"][0]["samplers"][0]["input"].get<int>()];
+  EXPECT_EQ(input["count"], 11);
+  EXPECT_EQ(input["min"][0], 1e6);
+  EXPECT_EQ(input["max"][0], 1000010.0);
+}
+
+// Red team finding 7: --split writes CSVs only; another --format with it was dropped.
+TEST(Cli, SplitWithAnotherFormatIsAUsageError) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_split_format";
+  std::filesystem::create_directories(dir);
+  const CliRun r =
+      run({"plan", example("show/show.json"), "--split", dir.string(), "--format", "gltf"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("--split writes one CSV per path; --format gltf"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  EXPECT_EQ(
+      run({"plan", example("show/show.json"), "--split", dir.string(), "--format", "csv"}).code, 0);
+}
+
+// Red team finding 7: the tangent and roll of a closed path's repeated closing key were
+// dropped silently.
+TEST(Cli, FieldsTheClosingKeyCannotUseAreErrors) {
+  const std::string keys =
+      R"({"keyframes": [{"position": [4, 0, 0], "time": 0}, {"position": [0, 4, 1], "time": 2},
+          {"position": [-4, 0, 2], "time": 4}, {"position": [4, 0, 0], "time": 8, )";
+  const CliRun tangent =
+      run({"validate", "-"}, keys + R"("tangent": [0, 9, 0]}], "closed": true})");
+  EXPECT_EQ(tangent.code, 3);
+  EXPECT_EQ(tangent.err,
+            "flightpath: error: /keyframes/3/tangent: conflicts with key 0's tangent: on a closed "
+            "path this key repeats key 0, whose handles and roll hold at the join (give it on key "
+            "0)\n");
+  const CliRun roll = run({"plan", "-"}, keys + R"("roll": 45}], "closed": true})");
+  EXPECT_EQ(roll.code, 3);
+  EXPECT_NE(roll.err.find("/keyframes/3/roll: conflicts with key 0's roll"), std::string::npos)
+      << roll.err;
+  // Repeating key 0's own values loses nothing; an open path uses the last key's fields.
+  EXPECT_EQ(run({"validate", "-"}, keys + R"("roll": 0}], "closed": true})").code, 0);
+  EXPECT_EQ(run({"validate", "-"}, keys + R"("tangent": [0, 9, 0]}]})").code, 0);
+}
+
+// Red team finding 9: ids in the fleet CSV were escaped JSON-style; RFC 4180 doubles the
+// quotes and keeps line breaks inside the quotes. Read back with an RFC 4180 reader.
+std::vector<std::vector<std::string>> read_rfc4180(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        rows.back().back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        rows.back().back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      rows.back().emplace_back();
+    } else if (c == '\n') {
+      rows.emplace_back(1);
+    } else {
+      rows.back().back() += c;
+    }
+  }
+  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
+  return rows;
+}
+
+TEST(Cli, FleetCsvIdsAreQuotedAsRfc4180Says) {
+  const std::string fleet =
+      R"({"fleet": {"paths": [{"id": "a,\"b\"", "keyframes": [{"position": [0, 0, 5], "time": 0},
+          {"position": [0, 10, 5], "time": 10}]}, {"id": "c\nd", "keyframes": [{"position":
+          [10, 0, 5], "time": 0}, {"position": [10, 10, 5], "time": 10}]}]}})";
+  const CliRun r = run({"plan", "-", "--format", "csv"}, fleet);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = read_rfc4180(r.out);
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_EQ(rows[0][0], "id");
+  std::map<std::string, int> ids;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].size(), rows[0].size()) << i;
+    ++ids[rows[i][0]];
+  }
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids.count("a,\"b\""), 1u);
+  EXPECT_EQ(ids.count("c\nd"), 1u);
+  EXPECT_EQ(ids["a,\"b\""], ids["c\nd"]);
+}
+
 TEST(Cli, ValidateChecksOnly) {
   const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
   EXPECT_EQ(ok.code, 0);

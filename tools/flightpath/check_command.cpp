@@ -67,6 +67,18 @@ std::string str(const std::string& s) {
   return out + "\"";
 }
 
+// A CSV field as RFC 4180 writes it: quoted when it holds a comma, a quote or a line break,
+// with each quote doubled (line breaks stay inside the quotes).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 // Reads and builds the fleet; on failure prints the error and returns its exit code in *code.
 struct Loaded {
   FleetDocument doc;
@@ -540,9 +552,7 @@ int run_plan_fleet(const std::string& text, const std::string& format, int preci
         return Error{ErrorCode::kInternal, "/fleet/paths/" + std::to_string(i),
                      "the path's CSV columns differ from path 0's"};
       }
-      const std::string id = fleet.ids[i].find_first_of(",\"\n") == std::string::npos
-                                 ? fleet.ids[i]
-                                 : str(fleet.ids[i]);
+      const std::string id = csv_field(fleet.ids[i]);
       std::size_t at = eol == std::string::npos ? body.size() : eol + 1;
       while (at < body.size()) {
         std::size_t end = body.find('\n', at);

@@ -19,6 +19,7 @@
 #include <iterator>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "check_command.hpp"
 #include "flightpath/build/arc_length_build.hpp"
@@ -183,6 +184,13 @@ Result<Document> read_checked(const std::string& text, const std::string& input,
     return Error{ErrorCode::kInvalidInput, "/fleet",
                  "a fleet document: this command takes one path (fleets are read by plan, "
                  "validate and check)"};
+  // plan, validate and closest read assets before this; any other command says what it takes.
+  if (is_trajectory_asset(Span<const unsigned char>(
+          reinterpret_cast<const unsigned char*>(text.data()), text.size())) ||
+      is_baked_document(text))
+    return Error{ErrorCode::kInvalidInput, source_name(input),
+                 "a trajectory asset (fpb or baked): this command takes a document, not an asset "
+                 "(plan, validate and closest read assets)"};
   Result<Document> doc = read_document(text, source_name(input), limits);
   if (!doc) return doc;
   // Magnitudes the reader does not check: every accepted number keeps the output finite.
@@ -308,6 +316,18 @@ Error with_work_hint(Error e) {
   return e;
 }
 
+// An error at a sampling option the command line set names the flag, not the document's place.
+Error named_by_flag(Error e, const Common& c) {
+  if (e.location.kind != Location::Kind::kOption || !e.where.empty()) return e;
+  for (const auto& [option, flag, given] :
+       {std::tuple{"sampling.spacing", "--spacing", c.spacing.has_value()},
+        std::tuple{"sampling.count", "--samples", c.samples.has_value()},
+        std::tuple{"sampling.fps", "--fps", c.fps.has_value()},
+        std::tuple{"sampling.per_segment", "--per-segment", c.per_segment.has_value()}})
+    if (given && e.location.name == option) e.where = flag;
+  return e;
+}
+
 // What plan and validate both check before building: the cost of the segments and of the
 // samples whose count the document fixes.
 Result<bool> check_before_building(const Document& doc, const Common& c) {
@@ -323,7 +343,7 @@ Result<bool> check_request(const Plan& plan, const Document& doc, const Common& 
     return Error::at(ErrorCode::kInvalidInput, Location::option("sampling.mode"),
                      "\"time\" sampling needs a timed path (\"timing\" or keyframe times)");
   Result<bool> work = check_plan_work(plan, doc.sampling, work_limits(c));
-  if (!work) return with_work_hint(work.error());
+  if (!work) return with_work_hint(named_by_flag(work.error(), c));
   return true;
 }
 
@@ -599,6 +619,12 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (!samples) return fail(samples.error());
   // Everything is checked before the first byte: a failure leaves standard output empty.
   if (Result<bool> finite = check_finite(samples.value()); !finite) return fail(finite.error());
+  if (c.format == "gltf" || c.format == "glb")
+    if (Result<bool> t = check_gltf_times(samples.value()); !t) {
+      Error e = t.error();
+      e.where = "--format " + c.format;
+      return fail(e);
+    }
   writing("writing " + std::to_string(samples.value().size()) + " samples",
           large_path || samples.value().size() >= kLargeSamples);
   Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
@@ -1020,6 +1046,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                                     "--samples, --spacing, --fps");
       first = flag;
     }
+    // --split writes CSVs only: another format given with it would be dropped.
+    if (!plan_opts.split.empty() && plan->count("--format") > 0 && plan_opts.format != "csv")
+      return usage_error(err, "--split writes one CSV per path; --format " + plan_opts.format +
+                                  " asks for another format (give one of them)");
   }
   if (plan->parsed()) return run_plan(plan_opts, in, out, err);
   if (surface->parsed()) return run_surface(surface_opts, in, out, err);

@@ -40,7 +40,18 @@ struct WorkLimits {
   long long max_work = kDefaultMaxWork;  ///< Largest total work (units above).
 };
 
-/// Checks every number of `document` against the ranges above. Errors: kInvalidInput with the
+/// Checks that consecutive key times (when given) are at least kMinPositive seconds apart: a
+/// shorter interval asks for derivatives distance/dt^k beyond the double range. Errors:
+/// kInvalidInput at the later key's time.
+Result<bool> check_key_intervals(const std::vector<Keyframe>& keys);
+
+/// On a closed path whose last key repeats the first, the last key is the first again: its
+/// tangent, tangent_in, tangent_out, tension, continuity, bias and roll would be dropped, so
+/// each must be absent or equal to key 0's. Errors: kInvalidInput at the last key's field.
+Result<bool> check_closing_key(const std::vector<Keyframe>& keys, bool closed);
+
+/// Checks every number of `document` against the ranges above, its key intervals and its
+/// closing key (above). Errors: kInvalidInput with the
 /// location of the first number out of range (key i's position, option timing.duration, ...).
 Result<bool> check_extents(const Document& document);
 

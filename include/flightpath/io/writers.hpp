@@ -80,7 +80,13 @@ void write_plan_oogl(const Plan& plan, const Samples& samples, std::ostream& out
 /// glTF is +Y up and our documents +Z up: every position and rotation is turned by -90° about
 /// X ((x, y, z) → (x, z, -y)). `binary` writes GLB. Samples need orientations; untimed samples
 /// are timed at one world unit per second. Samples at repeated times are written once.
+/// Call check_gltf_times() first: the writer assumes it holds.
 void write_plan_gltf(const Plan& plan, const Samples& samples, bool binary, std::ostream& out);
+
+/// glTF's time accessor is float32: checks that samples at distinct times (in double) map to
+/// distinct increasing float32 values, so no sample is lost. Late clocks fail it (times from
+/// 1e9 s resolve only to 64 s). Errors: kInvalidInput at "--format gltf" naming the two times.
+Result<bool> check_gltf_times(const Samples& samples);
 
 /// A self-contained SVG preview: top, front and side projections with keyframes, handles and
 /// samples, and plots of speed (when timed) and curvature along s, axes labelled.

@@ -51,13 +51,22 @@ struct TrajectoryTables {
 /// The tables of an asset (for writers).
 TrajectoryTables tables_of(const TrajectoryAsset& asset);
 
-/// Checks the tables' invariants and assembles the asset: finite numbers within the documented
-/// extents; segments sharing end points (a closed path ending where it starts); intervals in
-/// order covering [0, L], each inside its segment with t running from 0 to 1 over it; timeline
-/// pieces contiguous; frame nodes sorted in [0, L] with unit vectors; keys sorted in s; a valid
-/// sampling; a camera's grid sorted with unit vectors, holds sorted, channels strictly
-/// increasing, its aim source present. Errors: kInvalidInput with `where` naming the table
-/// ("path", "map", "timeline", "frames", "keys", "meta", "camera") and the message the entry.
+/// The largest |coordinate| of a loaded control point, frame node position or camera point.
+/// Above the documents' 10^15 because tangent handles (up to 1000 times a chord, `tangents.scale`)
+/// and the curve's overshoot reach beyond the keys; far below overflow (squares stay near 1e40).
+inline constexpr double kMaxAssetCoordinate = 1e20;
+/// The largest |value| of a loaded length, distance, time or timeline coefficient: a plan's
+/// duration is its length over a speed down to 1e-9, beyond the key times' 10^15.
+inline constexpr double kMaxAssetMagnitude = 1e40;
+
+/// Checks the tables' invariants and assembles the asset: finite numbers within the extents
+/// above (a timeline piece's derivatives c_k·k!/dt^k within 1e60); segments sharing end points
+/// (a closed path ending where it starts); intervals in order covering [0, L], each inside its
+/// segment with t running from 0 to 1 over it; timeline pieces contiguous; frame nodes sorted in
+/// [0, L] with unit vectors; keys sorted in s; a valid sampling; a camera's grid sorted with unit
+/// vectors, holds sorted, channels strictly increasing, its aim source present. Errors:
+/// kInvalidInput with `where` naming the table ("path", "map", "timeline", "frames", "keys",
+/// "meta", "camera") and the message the entry.
 Result<TrajectoryAsset> assemble_trajectory_asset(TrajectoryTables tables);
 
 /// True when `bytes` start with the asset's magic number ("FLIGHTPB").
