@@ -766,6 +766,58 @@ TEST(Cli, FleetCsvIdsAreQuotedAsRfc4180Says) {
   EXPECT_EQ(ids["a,\"b\""], ids["c\nd"]);
 }
 
+// Red team finding 8: focal_length 1e-300 gave a fov of 180 (glTF's yfov rounded to π).
+TEST(Cli, AFocalLengthWhoseFieldOfViewReachesAHalfTurnIsRefused) {
+  const CliRun tiny = run({"validate", "-"}, R"({"keyframes": [[4, 0, 0], [0, 4, 1]],
+      "camera": {"look_at": [0, 0, 0], "focal_length": 1e-300}})");
+  EXPECT_EQ(tiny.code, 3);
+  EXPECT_EQ(tiny.err.rfind("flightpath: error: /camera/focal_length: expected a focal length "
+                           "whose field of view with the 24 mm sensor is below 180 degrees",
+                           0),
+            0u)
+      << tiny.err;
+  const CliRun key = run({"validate", "-"}, R"({"keyframes": [{"position": [4, 0, 0],
+      "look_at": [0, 0, 0], "fov": 179.99999999}, {"position": [0, 4, 1], "look_at": [0, 0, 0]}]})");
+  EXPECT_EQ(key.code, 3);
+  EXPECT_NE(key.err.find("/keyframes/0/fov: expected a field of view whose float32 radians"),
+            std::string::npos)
+      << key.err;
+  // 1 mm on 24 mm is 175.2°: a glTF camera holds it.
+  EXPECT_EQ(run({"validate", "-"}, R"({"keyframes": [[4, 0, 0], [0, 4, 1]],
+      "camera": {"look_at": [0, 0, 0], "focal_length": 1}})")
+                .code,
+            0);
+}
+
+// Red team finding 11: messages that named the wrong thing.
+TEST(Cli, MessagesNameWhatIsWrong) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "flightpath_messages";
+  std::filesystem::create_directories(dir);
+  const std::string asset = (dir / "seed.fpb").string();
+  ASSERT_EQ(run({"plan", example("seed_piecewise_3.json"), "--format", "fpb", "-o", asset}).code,
+            0);
+  for (const char* command : {"compare", "surface"}) {
+    const CliRun r = run({command, asset});
+    EXPECT_EQ(r.code, 3) << command;
+    EXPECT_NE(r.err.find("this command takes a document, not an asset"), std::string::npos)
+        << command << ": " << r.err;
+  }
+  // A sample limit hit through a flag names the flag.
+  const CliRun spacing = run({"plan", "-", "--spacing", "1e-300"}, "[[0,0,0],[1,0,0]]");
+  EXPECT_EQ(spacing.code, 3);
+  EXPECT_EQ(spacing.err.rfind("flightpath: error: --spacing: the request for", 0), 0u)
+      << spacing.err;
+  // A zero-length path's single sample is not a LINE_STRIP of one vertex.
+  const CliRun point =
+      run({"plan", "-", "--spacing", "0.1", "--format", "gltf"}, "[[0,0,0],[0,0,0]]");
+  ASSERT_EQ(point.code, 0) << point.err;
+  const auto gltf = nlohmann::json::parse(point.out);
+  const auto& line = gltf["meshes"][0]["primitives"][0];
+  EXPECT_EQ(gltf["accessors"][line["attributes"]["POSITION"].get<int>()]["count"], 1);
+  EXPECT_EQ(line["mode"], 0);
+}
+
 TEST(Cli, ValidateChecksOnly) {
   const CliRun ok = run({"validate", example("seed_piecewise_3.json")});
   EXPECT_EQ(ok.code, 0);
