@@ -401,6 +401,10 @@ Result<std::shared_ptr<const CameraTrack>> build_camera_track(const Document& do
     } else {
       p.holds.push_back(h);
     }
+    // A run reaching the clock's end is done: going on from its last (near) node would open a
+    // hold there from the fallback direction and merge it in, turning the end away from the
+    // direction the camera arrives with.
+    if (b + 1 >= n) break;
     j = b > j ? b : j + 1;
   }
 

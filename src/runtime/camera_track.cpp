@@ -173,8 +173,14 @@ Vec3 CameraTrack::direction(double x, const Vec3& position, const Vec3& aim,
                                      [](double v, const Hold& h) { return v < h.x0; });
     if (it != p_.holds.begin()) {
       const Hold& h = *(it - 1);
-      if (x <= h.x1)
-        return great_circle(h.d0, h.d1, h.x1 > h.x0 ? (x - h.x0) / (h.x1 - h.x0) : 0.0);
+      if (x <= h.x1) {
+        double f = h.x1 > h.x0 ? (x - h.x0) / (h.x1 - h.x0) : 0.0;
+        // Directions more than 90° apart (the aim point passing through the camera): the
+        // meeting point, near the middle, keeps the direction the camera entered with (the
+        // limit of the view before it), and the turn takes the second half.
+        if (h.d0.dot(h.d1) < 0.0) f = std::max(0.0, 2.0 * f - 1.0);
+        return great_circle(h.d0, h.d1, f);
+      }
     }
   }
   const Vec3 v = aim - position;

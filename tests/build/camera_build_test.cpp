@@ -186,6 +186,36 @@ TEST(CameraBuild, ATargetPassingThroughTheCameraStaysFiniteAndContinuous) {
   EXPECT_GT(coarse / fine, 7.0) << coarse << " " << fine;
 }
 
+// Red team finding 10: where the aim point meets the camera the view is its limit from before:
+// the look-ahead's clamped end looks along the direction of travel (the step into the last
+// sample shrinks with the sampling interval; it was 0.56 rad at every rate, the end turned to
+// the first node's direction), and a camera flying through a fixed look-at point still looks
+// where it came from at the point itself (it showed the middle of the 180° turn, a 90° step).
+TEST(CameraBuild, WhereTheAimPointMeetsTheCameraTheViewIsTheLimitFromBefore) {
+  const Plan ahead = plan_of(R"({"keyframes": [{"position": [0, 0, 0], "time": 0},
+    {"position": [5, 1, 0], "time": 1}, {"position": [10, 0, 0], "time": 2}],
+    "camera": {"look_ahead": 0.5}})");
+  const Trajectory& tr = ahead.trajectory();
+  const TrajectoryState end = tr.state_at_time(2.0);
+  EXPECT_LT((view_axis(end.orientation) - end.tangent).norm(), 1e-5);
+  const auto step_into_end = [&](double dt) {
+    return tr.state_at_time(2.0 - dt).orientation.angularDistance(end.orientation);
+  };
+  const double coarse = step_into_end(1e-3), fine = step_into_end(1e-5);
+  EXPECT_LT(coarse, 0.01);
+  EXPECT_GT(coarse / fine, 20.0) << coarse << " " << fine;
+
+  const Plan through = plan_of(R"({"keyframes": [{"position": [1, 0, 0], "time": 0},
+    {"position": [0, 0, 0], "time": 1}, {"position": [-1, 0, 0], "time": 2}],
+    "camera": {"look_at": [0, 0, 0]}})");
+  const Trajectory& fly = through.trajectory();
+  const Eigen::Quaterniond at = fly.state_at_time(1.0).orientation;
+  EXPECT_LT((view_axis(at) + Vec3::UnitX()).norm(), 0.01);
+  EXPECT_LT(fly.state_at_time(1.0 - 1e-4).orientation.angularDistance(at), 0.01);
+  // Leaving, it looks back at the point: the 180° turn is inherent to looking at it.
+  EXPECT_LT((view_axis(fly.state_at_time(1.0 + 1e-4).orientation) - Vec3::UnitX()).norm(), 1e-9);
+}
+
 TEST(CameraBuild, FocalLengthsBecomeFieldsOfViewAndKeyLensValuesAreMonotone) {
   EXPECT_NEAR(CameraTrack::fov_of_focal_length(50, 24), 2 * std::atan(12.0 / 50) * 180 / M_PI,
               1e-12);
