@@ -52,11 +52,10 @@ TEST(Document, ReadsEveryOptionOfEverySection) {
                   {"position": [1, 0, 0], "time": 2}],
     "closed": true,
     "tangents": {"strategy": "natural", "alpha": 0.25},
-    "timing": {"ease": "in-out", "ease_time": 0.75, "ease_fraction": 0.125, "max_speed": 3,
-               "max_accel": 4.5},
+    "timing": {"ease": "in-out", "ease_time": 0.75, "max_speed": 3, "max_accel": 4.5},
     "frames": {"mode": "bank", "up": [0, 1, 0], "max_bank": 30, "gravity": 1.625,
                "max_roll_rate": 12.5},
-    "sampling": {"mode": "arclength", "count": 7, "fps": 24}})",
+    "sampling": {"mode": "arclength", "count": 7}})",
                                      "x");
   ASSERT_TRUE(r.ok()) << r.error().to_string();
   const Document& d = r.value();
@@ -72,7 +71,6 @@ TEST(Document, ReadsEveryOptionOfEverySection) {
   EXPECT_TRUE(d.timed);
   EXPECT_EQ(d.timing.ease, TimingOptions::Ease::kInOut);
   EXPECT_EQ(*d.timing.ease_time, 0.75);
-  EXPECT_EQ(d.timing.ease_fraction, 0.125);
   EXPECT_EQ(*d.timing.max_speed, 3.0);
   EXPECT_EQ(*d.timing.max_accel, 4.5);
   EXPECT_FALSE(d.timing.speed || d.timing.duration);
@@ -83,17 +81,24 @@ TEST(Document, ReadsEveryOptionOfEverySection) {
   EXPECT_EQ(d.frames.max_roll_rate_degrees, 12.5);
   EXPECT_EQ(d.sampling.mode, SamplingOptions::Mode::kArcLength);
   EXPECT_EQ(*d.sampling.count, 7);
-  EXPECT_EQ(*d.sampling.fps, 24.0);
   EXPECT_FALSE(d.sampling.spacing.has_value());
+  EXPECT_FALSE(d.sampling.fps.has_value());
 
   Result<Document> t = read_document(
-      R"({"keyframes": [[0,0,0],[1,0,0]], "timing": {"duration": 4},
-          "sampling": {"mode": "time", "spacing": 0.5}, "frames": {"mode": "up"}})",
+      R"({"keyframes": [[0,0,0],[1,0,0]], "timing": {"duration": 4, "ease_fraction": 0.125},
+          "sampling": {"mode": "time", "fps": 24}, "frames": {"mode": "up"}})",
       "x");
   ASSERT_TRUE(t.ok()) << t.error().to_string();
   EXPECT_EQ(*t.value().timing.duration, 4.0);
-  EXPECT_EQ(*t.value().sampling.spacing, 0.5);
+  EXPECT_EQ(t.value().timing.ease_fraction, 0.125);
+  EXPECT_EQ(*t.value().sampling.fps, 24.0);
   EXPECT_EQ(t.value().sampling.mode, SamplingOptions::Mode::kTime);
+  EXPECT_EQ(*read_document(R"({"keyframes": [[0,0,0]], "sampling": {"mode": "arclength",
+                              "spacing": 0.5}})",
+                           "x")
+                 .value()
+                 .sampling.spacing,
+            0.5);
   EXPECT_EQ(t.value().frames.mode, FrameOptions::Mode::kUp);
   EXPECT_EQ(t.value().frames.max_roll_rate_degrees, 60.0);  // The documented default.
   EXPECT_FALSE(read_document(R"({"keyframes": [[0,0,0]]})", "x").value().timed);
@@ -196,18 +201,25 @@ TEST(Document, ContentErrorsNameTheJsonPointer) {
 // Key intervals below 1e-9 s asked for derivatives beyond the double range: the plan failed
 // while writing (exit 1) and validate accepted them (red team finding 3).
 TEST(Document, KeyIntervalsShorterThanTheResolutionAreRefused) {
-  const Error e = error_of(
+  // The reader reads them; the extent checks (validate, plan, build_plan) refuse them.
+  const auto checked = [](const char* text) {
+    Result<Document> doc = read_document(text, "in.json");
+    EXPECT_TRUE(doc.ok()) << text;
+    Result<bool> r = check_extents(doc.value());
+    return r ? Error{} : locate(r.error(), doc.value());
+  };
+  const Error e = checked(
       R"({"keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 1e-200}]})");
   EXPECT_EQ(e.code, ErrorCode::kInvalidInput);
   EXPECT_EQ(e.where, "/keyframes/1/time");
   EXPECT_EQ(e.message, "expected a time at least " + format_number(kMinPositive) +
                            " s after the previous key's 0 (the shortest key interval), got 1e-200");
-  // At the resolution itself, and far from 0 where it is a relative step of 1e-24, accepted.
+  // At the resolution itself, and at 1e15 s two rounding units (0.25 s) apart: accepted.
   for (
       const char* text :
       {R"({"keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 1e-9}]})",
        R"({"keyframes": [{"position": [0,0,0], "time": 1e15}, {"position": [1,0,0], "time": 1.0000000000000002e15}]})"})
-    EXPECT_TRUE(read_document(text, "in.json").ok()) << text;
+    EXPECT_EQ(checked(text).where, "") << text;
 }
 
 // Settings the build would drop are errors naming both sides (red team finding 7).
@@ -525,8 +537,8 @@ TEST(Document, TheTablesDefaultsAreTheOptionStructsDefaults) {
 TEST(Document, ReadingWorkIsLinearInTheNumberOfKeyframes) {
   // Twice the keyframe objects, twice the work, to the value: parsing visits each JSON value
   // once and the reader each value a bounded number of times (once more for the conflict
-  // search over the key times, and each key once for its fov/focal_length conflict). Counted,
-  // not timed.
+  // search over the key times, and each key once for each of its three conflicts: fov with
+  // focal_length, tangent with tangent_in and tangent_out). Counted, not timed.
   const auto work = [](int n) {
     std::string text = "{\"keyframes\": [";
     for (int i = 0; i < n; ++i)
@@ -542,7 +554,7 @@ TEST(Document, ReadingWorkIsLinearInTheNumberOfKeyframes) {
   EXPECT_EQ(large.parsed, 5u * 400000u + 4u);
   const double per_key_small = static_cast<double>(small.checked) / 200000.0;
   const double per_key_large = static_cast<double>(large.checked) / 400000.0;
-  EXPECT_LE(per_key_small, 7.0);
+  EXPECT_LE(per_key_small, 9.0);
   EXPECT_NEAR(per_key_large, per_key_small, 1e-4);
 }
 

@@ -187,7 +187,7 @@ TEST(Cli, SampleLimitIsInvalidInput) {
   EXPECT_NE(r.err.find("--max-samples"), std::string::npos);
   const CliRun s = run({"plan", example("seed_piecewise_4.json"), "--spacing", "1e-12"});
   EXPECT_EQ(s.code, 3);
-  EXPECT_EQ(s.err.rfind("flightpath: error: /sampling/spacing: ", 0), 0u) << s.err;
+  EXPECT_EQ(s.err.rfind("flightpath: error: --spacing: ", 0), 0u) << s.err;
 }
 
 TEST(Cli, ClosestPrintsTheGlobalNearestPoint) {
