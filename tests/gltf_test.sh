@@ -16,7 +16,9 @@ done
 # A point path and a two-key line too.
 echo '[[1, 2, 3]]' | "$tool" plan - --format gltf -o "$tmp/point.gltf"
 echo '[[0, 0, 0], [1, 0, 0]]' | "$tool" plan - --format glb --samples 5 -o "$tmp/line.glb"
-files+=("$tmp/point.gltf" "$tmp/line.glb")
+# A zero-length path at a spacing has one sample: drawn as a point, not a one-vertex line strip.
+echo '[[0, 0, 0], [0, 0, 0]]' | "$tool" plan - --format gltf --spacing 0.1 -o "$tmp/one_sample.gltf"
+files+=("$tmp/point.gltf" "$tmp/line.glb" "$tmp/one_sample.gltf")
 # The validator is an npm package (tests/node, installed by `npm ci` there); without it the test
 # is reported as skipped (ctest SKIP_RETURN_CODE 77), the files above having been written.
 if [ ! -d "$src/tests/node/node_modules/gltf-validator" ]; then
