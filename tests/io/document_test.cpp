@@ -214,11 +214,11 @@ TEST(Document, KeyIntervalsShorterThanTheResolutionAreRefused) {
   EXPECT_EQ(e.where, "/keyframes/1/time");
   EXPECT_EQ(e.message, "expected a time at least " + format_number(kMinPositive) +
                            " s after the previous key's 0 (the shortest key interval), got 1e-200");
-  // At the resolution itself, and at 1e15 s two rounding units (0.25 s) apart: accepted.
+  // At the resolution itself, and at 1e14 s one rounding unit (1/64 s) apart: accepted.
   for (
       const char* text :
       {R"({"keyframes": [{"position": [0,0,0], "time": 0}, {"position": [1,0,0], "time": 1e-9}]})",
-       R"({"keyframes": [{"position": [0,0,0], "time": 1e15}, {"position": [1,0,0], "time": 1.0000000000000002e15}]})"})
+       R"({"keyframes": [{"position": [0,0,0], "time": 1e14}, {"position": [1,0,0], "time": 100000000000000.02}]})"})
     EXPECT_EQ(checked(text).where, "") << text;
 }
 

@@ -681,6 +681,7 @@ TEST(Cli, GltfRefusesSampleTimesFloat32CannotTellApart) {
 TEST(Cli, SplitWithAnotherFormatIsAUsageError) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / "flightpath_split_format";
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const CliRun r =
       run({"plan", example("show/show.json"), "--split", dir.string(), "--format", "gltf"});
