@@ -665,6 +665,14 @@ TEST(Cli, GltfRefusesSampleTimesFloat32CannotTellApart) {
       EXPECT_NE(r.err.find("round to the same float32 value"), std::string::npos) << r.err;
     }
   }
+  // A fleet's glTF has one float32 clock too.
+  const CliRun fleet = run({"plan", "-", "--format", "gltf"},
+                           R"({"fleet": {"sampling": {"mode": "time", "fps": 1}, "paths": [{"id":
+                              "a", "keyframes": [{"position": [0, 0, 5], "time": 1e9},
+                              {"position": [0, 10, 5], "time": 1000000010}]}]}})");
+  EXPECT_EQ(fleet.code, 3);
+  EXPECT_EQ(fleet.out, "");
+  EXPECT_NE(fleet.err.find("round to the same float32 value"), std::string::npos) << fleet.err;
   // Where float32 resolves the samples, every sample is a key of the animation, at its time.
   const CliRun ok = run({"plan", "-", "--format", "gltf"},
                         R"({"keyframes":[{"position":[0,0,0],"time":1e6},{"position":[10,0,0],
