@@ -74,6 +74,12 @@ endif()
 add_library(flightpath_build ${_fp_build_sources})
 flightpath_layer(flightpath_build build)
 target_link_libraries(flightpath_build PUBLIC flightpath_runtime PRIVATE Ceres::ceres Threads::Threads)
+# The quality measures' batches of curvature evaluations: std::sqrt as one instruction, without
+# a branch to the library for errno (the values are the same).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/build/quality.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-math-errno)
+endif()
 
 # flightpath::io: documents and their schema, writers, baked assets (nlohmann_json private).
 add_library(flightpath_io ${_fp_io_sources})

@@ -27,11 +27,15 @@ struct PathQuality {
   /// Segments that turn against the keyframe polygon's turn (S-curves), judged on the segment's
   /// own polynomial from its start key to its end key.
   int inflections = 0;
+  /// The work done: curvature evaluations (the integrand of the bending energy, the grid and the
+  /// peak refinements), for the cost model of `flightpath compare`.
+  long long evaluations = 0;
 };
 
 /// Measures `path` (segment i joining keys[i] and keys[i+1], wrapping when closed) on a dense
-/// sampling of `samples_per_segment` points per segment (≥ 8), with the integrals by adaptive
-/// Gauss–Legendre. Allocates.
+/// sampling of `samples_per_segment` points per segment (≥ 8), the length by the arc-length
+/// quadrature (segment_arc_length) and the bending energy by adaptive Gauss–Kronrod. Runs on
+/// every core, with the same result on any number. Allocates.
 PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
                             int samples_per_segment = 256);
 
