@@ -161,14 +161,25 @@ const char* count_option(const SamplingOptions& sampling) {
   return "sampling";
 }
 
-// The limit error for `count` samples (and `build` units of building) at highest degree `d`.
+// The limit error for `count` samples (and `build` units of building) at highest degree `d`;
+// `cubic` of the build units are the cubic segments' (`cubic_segments` of them), named at
+// `cubic_where` when they are the most of the cost.
 Result<bool> check_counts(long long count, long long build, int highest, int highest_segment,
-                          const SamplingOptions& sampling, const WorkLimits& limits) {
+                          const SamplingOptions& sampling, const WorkLimits& limits,
+                          long long cubic_segments = 0, const char* cubic_where = "keyframes") {
   if (count > limits.max_samples)
     return Error::at(ErrorCode::kLimitExceeded, Location::option(count_option(sampling)),
                      "the request for " + amount(count) + " samples is above the limit of " +
                          std::to_string(limits.max_samples));
-  if (highest <= 3) return true;
+  const long long cubic = times(kBuildWorkPerCubic, cubic_segments);
+  if (highest <= 3) {
+    if (cubic <= limits.max_work) return true;
+    return Error::at(ErrorCode::kLimitExceeded, Location::option(cubic_where),
+                     "building " + amount(cubic_segments) + " cubic segments costs " +
+                         amount(cubic) + " units of work, above the limit of " +
+                         amount(limits.max_work));
+  }
+  build = plus(build, cubic);
   const long long sample_work = times(count, times(kSampleWork, highest + 1));
   const long long work = plus(build, sample_work);
   if (work <= limits.max_work) return true;
@@ -221,7 +232,26 @@ Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) 
     count = plus(times(segments, std::max(1, s.per_segment)), 1);
   else if (s.mode == SamplingOptions::Mode::kArcLength && !s.spacing)
     count = std::max(1LL, s.count.value_or(100));
-  return check_counts(count, build, highest, highest_segment, s, limits);
+  long long cubic_segments = segments;
+  if (doc.kind == DocumentKind::kSegments) {
+    cubic_segments = 0;
+    for (const auto& segment : doc.segments) cubic_segments += segment.size() <= 4 ? 1 : 0;
+  }
+  return check_counts(count, build, highest, highest_segment, s, limits, cubic_segments,
+                      doc.kind == DocumentKind::kSegments ? "segments" : "keyframes");
+}
+
+Result<bool> check_compare_work(long long segments, int strategies, int samples_per_segment,
+                                const WorkLimits& limits) {
+  const long long m = std::max(samples_per_segment, 1);
+  const long long per_segment =
+      plus(kCompareWorkPerSegment, times(kCompareWorkPerPair, m * (m - 1) / 2));
+  const long long work = times(times(segments, strategies), per_segment);
+  if (work <= limits.max_work) return true;
+  return Error::at(ErrorCode::kLimitExceeded, Location::option("keyframes"),
+                   "comparing " + std::to_string(strategies) + " tangent strategies on " +
+                       amount(segments) + " segments costs " + amount(work) +
+                       " units of work, above the limit of " + amount(limits.max_work));
 }
 
 Result<bool> check_plan_work(const Plan& plan, const SamplingOptions& sampling,

@@ -749,6 +749,13 @@ int run_compare(const Common& c, std::istream& in, std::ostream& out, std::ostre
   // Dense enough to see a loop, bounded so that long key lists stay quick.
   const int per_segment =
       static_cast<int>(std::clamp<size_t>(200000 / std::max<size_t>(keys.size(), 1), 16, 256));
+  // Every strategy's path is measured: refused up front when that costs more than --max-work.
+  const long long segments =
+      keys.size() < 2 ? 1 : static_cast<long long>(keys.size()) - (d.closed ? 0 : 1);
+  if (Result<bool> w = check_compare_work(segments, static_cast<int>(all_strategies().size()),
+                                          per_segment, work_limits(c));
+      !w)
+    return report(err, with_work_hint(w.error()), doc.value());
   struct Row {
     TangentStrategy strategy;
     PathQuality q;

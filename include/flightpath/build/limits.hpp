@@ -31,9 +31,19 @@ inline constexpr long long kDefaultMaxWork = 2'000'000'000LL;
 ///   kBuildWorkPerDegree2·(d+1)²;
 /// - a sample on a path whose highest degree is d > 3 costs kSampleWork·(d+1);
 /// - tessellating an R×C control grid at RI×RJ vertices costs RJ·(2·R·C + 3·R·RI).
-/// Cubic paths (d ≤ 3) are bounded by their sample limit alone.
+/// - building a segment of degree d ≤ 3 (every keyframe path's) costs kBuildWorkPerCubic: its
+///   arc-length map on a random walk, the hard case (about 16 µs of one core; a smooth path's
+///   takes about a third of that);
+/// - `flightpath compare` measures every tangent strategy's path: each segment of each costs
+///   kCompareWorkPerSegment (its length, bending energy, curvature grid and peaks: about 200
+///   curvature evaluations on a random walk) and kCompareWorkPerPair for each pair of sample
+///   chords its loop search may test (m(m−1)/2 at m samples a segment).
+/// Samples on a cubic path are bounded by their sample limit.
 inline constexpr long long kBuildWorkPerDegree2 = 8192;
 inline constexpr long long kSampleWork = 8;
+inline constexpr long long kBuildWorkPerCubic = 8192;
+inline constexpr long long kCompareWorkPerSegment = 3072;
+inline constexpr long long kCompareWorkPerPair = 4;
 
 struct WorkLimits {
   long long max_samples = 10'000'000;    ///< Largest sample count.
@@ -53,11 +63,19 @@ long long sample_count(const Plan& plan, const SamplingOptions& sampling) noexce
 /// check_document_work bounds for one document and a fleet bounds over all its paths.
 long long document_build_work(const Document& document, int* highest_segment = nullptr) noexcept;
 
-/// Before building: checks the work of building `document`'s segments and of the samples whose
-/// count is known without the path's length (parameter sampling, arc-length sampling by count)
-/// against limits. Errors: kLimitExceeded at the sampling option that sets the count
-/// (sampling.count, sampling.per_segment) or at the segment of highest degree.
+/// Before building: checks the work of building `document`'s segments (cubic ones included) and
+/// of the samples whose count is known without the path's length (parameter sampling,
+/// arc-length sampling by count) against limits. Errors: kLimitExceeded at the sampling option
+/// that sets the count (sampling.count, sampling.per_segment), at the segment of highest degree,
+/// or, for a path of cubic segments whose building costs too much, at option keyframes (or
+/// segments).
 Result<bool> check_document_work(const Document& document, const WorkLimits& limits);
+
+/// Before `flightpath compare` measures `strategies` tangent strategies on `segments` cubic
+/// segments at `samples_per_segment` samples each: checks their work (units above) against
+/// limits.max_work. Errors: kLimitExceeded at option keyframes.
+Result<bool> check_compare_work(long long segments, int strategies, int samples_per_segment,
+                                const WorkLimits& limits);
 
 /// After building: checks the sample count `sampling` gives on `plan` against limits.max_samples
 /// and the samples' work against limits.max_work. Errors: kLimitExceeded at the sampling option
