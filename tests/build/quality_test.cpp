@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "flightpath/build/tangents.hpp"
 #include "flightpath/io/document.hpp"
@@ -171,6 +172,89 @@ TEST(Quality, FaqExamplesAgreeWithAnIndependentDenseEvaluation) {
             all["faq_short_hop"]["catmull-rom"].bending_energy);
   EXPECT_LT(all["faq_unequal_wide"]["catmull-rom"].bending_energy,
             all["faq_unequal_wide"]["natural"].bending_energy);
+}
+
+// A random walk (uniform steps in [−1, 1]³, centripetal Catmull–Rom): the large-document
+// benchmark's hard case, sharp turns and near-stops at many keys.
+Path random_walk_path(int keys, std::vector<Vec3>* positions,
+                      TangentStrategy strategy = TangentStrategy::kCatmullRom) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  std::vector<Keyframe> frames(static_cast<size_t>(keys));
+  Vec3 p = Vec3::Zero();
+  for (Keyframe& k : frames) {
+    p += Vec3(step(rng), step(rng), step(rng));
+    k.position = p;
+    positions->push_back(p);
+  }
+  TangentOptions o;
+  o.strategy = strategy;
+  o.alpha = 0.5;
+  return build_path(frames, false, o).value();
+}
+
+// The work of compare is linear: the evaluations a segment do not grow with the path (two walks
+// of 4000 and 16 000 keys at compare's 16 samples a segment), and stay below the 250 a segment
+// that the cost model's kCompareWorkPerSegment assumes; the previous rule (Gauss–Legendre
+// halves agreeing to 1e-15, golden-section peaks of 60 steps) took about 400 a segment here
+// (265 for the energy, 17 on the grid, 2 peaks of 62).
+TEST(Quality, EvaluationsPerSegmentDoNotGrowWithThePath) {
+  double per_segment[2];
+  for (int k = 0; k < 2; ++k) {
+    std::vector<Vec3> keys;
+    const Path path = random_walk_path(k == 0 ? 4000 : 16000, &keys);
+    const PathQuality q = measure_quality(path, keys, 16);
+    per_segment[k] = static_cast<double>(q.evaluations) / path.segment_count();
+  }
+  EXPECT_LT(per_segment[0], 250.0);
+  EXPECT_LT(per_segment[1], 250.0);
+  EXPECT_NEAR(per_segment[1], per_segment[0], 0.05 * per_segment[0]);
+}
+
+// ∫ κ² |B'| dt by adaptive Simpson with Richardson's correction, summed in long double, on the
+// explicit Bernstein derivatives (shares nothing with quality.cpp): pieces are split until
+// their two estimates agree to 1e-15 of the segment's mean value per unit width, or are
+// narrower than 1e-7 (where the remaining error, of order width⁵, is far below that).
+long double simpson_bending(const std::vector<Vec3>& p, long double a, long double b,
+                            long double fa, long double fm, long double fb, long double whole,
+                            long double tolerance) {
+  const auto f = [&](long double t) {
+    const double k = test::reference_curvature(p, static_cast<double>(t));
+    return static_cast<long double>(k) * k * test::reference_speed(p, static_cast<double>(t));
+  };
+  const long double m = 0.5L * (a + b), lm = 0.5L * (a + m), rm = 0.5L * (m + b);
+  const long double flm = f(lm), frm = f(rm);
+  const long double left = (m - a) / 6 * (fa + 4 * flm + fm),
+                    right = (b - m) / 6 * (fm + 4 * frm + fb);
+  if (b - a < 1e-7L || std::abs(left + right - whole) <= 15 * tolerance * (b - a))
+    return left + right + (left + right - whole) / 15;
+  return simpson_bending(p, a, m, fa, flm, fm, left, tolerance) +
+         simpson_bending(p, m, b, fm, frm, fb, right, tolerance);
+}
+
+// The bending energy of every strategy's path on a 40-key random walk against the Simpson
+// reference: within 1e-13 of the total (the rule's own agreement test is 1e-8 of each segment,
+// and the Kronrod value is far more exact than that).
+TEST(Quality, BendingEnergyOfARandomWalkAgreesWithALongDoubleReference) {
+  for (TangentStrategy s : all_strategies()) {
+    std::vector<Vec3> keys;
+    const Path path = random_walk_path(40, &keys, s);
+    const PathQuality q = measure_quality(path, keys, 16);
+    long double energy = 0.0L;
+    for (int i = 0; i < path.segment_count(); ++i) {
+      const std::vector<Vec3>& p = path.segment(i).control_points();
+      const auto f = [&](double t) {
+        const double k = test::reference_curvature(p, t);
+        return static_cast<long double>(k) * k * test::reference_speed(p, t);
+      };
+      const long double fa = f(0.0), fm = f(0.5), fb = f(1.0), whole = (fa + 4 * fm + fb) / 6;
+      long double mean = 0.0L;  // A first estimate of the segment's mean value.
+      for (int j = 0; j <= 64; ++j) mean += f(j / 64.0) / 65;
+      energy += simpson_bending(p, 0.0L, 1.0L, fa, fm, fb, whole, 1e-15L * mean);
+    }
+    SCOPED_TRACE(std::string(strategy_name(s)));
+    EXPECT_NEAR(q.bending_energy, static_cast<double>(energy), 1e-13 * static_cast<double>(energy));
+  }
 }
 
 }  // namespace

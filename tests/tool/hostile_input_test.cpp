@@ -325,6 +325,44 @@ TEST(BoundedWork, HighDegreeRequestsBeyondTheCostModelNameTheFieldAndTheFlag) {
   }
 }
 
+// A random walk of `keys` keys, uniform steps in [−1, 1]³ (the large-document benchmark's).
+std::string random_walk(int keys, const char* rest = "") {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  std::string doc = "{\"keyframes\": [";
+  double x = 0, y = 0, z = 0;
+  char key[96];
+  for (int i = 0; i < keys; ++i) {
+    x += step(rng), y += step(rng), z += step(rng);
+    std::snprintf(key, sizeof key, "%s[%.4f,%.4f,%.4f]", i ? "," : "", x, y, z);
+    doc += key;
+  }
+  return doc + "]" + rest + "}";
+}
+
+// Issue 15: a long keyframe list used to be bounded by its sample count alone, so a 10 MB
+// document of 300 000 keys built its map for 20 s, and compare measured 100 000 keys for a
+// minute; both are refused before any work by the cost model, naming the keyframes and the flag.
+TEST(BoundedWork, LongKeyframeListsBeyondTheCostModelAreRefusedUpFront) {
+  const std::string walk = random_walk(300000, R"(, "sampling": {"per_segment": 1})");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"plan", "-"},
+                                               {"validate", "-"},
+                                               {"closest", "-", "--point", "0,0,0"}}) {
+    const CliRun r = run(args, walk);
+    expect_one_line_error(r, 3, "/keyframes: building 299999 cubic segments costs ");
+    EXPECT_NE(r.err.find("(raise the limit with --max-work)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  const CliRun compare = run({"compare", "-"}, random_walk(100000));
+  expect_one_line_error(compare, 3, "/keyframes: comparing 7 tangent strategies on 99999 segments");
+  EXPECT_NE(compare.err.find("(raise the limit with --max-work)"), std::string::npos);
+  // Within the model: 2000 keys are compared (7 × 1999 segments at 100 samples, about 3.2e8
+  // units), and a smaller budget refuses them.
+  const std::string small = random_walk(2000);
+  EXPECT_EQ(run({"compare", "-"}, small).code, 0);
+  expect_one_line_error(run({"compare", "-", "--max-work", "300000000"}, small), 3, "/keyframes: ");
+}
+
 TEST(BoundedWork, TheLinearTimeBernsteinSumsAgreeWithDeCasteljau) {
   // Position and derivatives at degree 255 against de Casteljau's subdivision (split: its
   // left half ends at B(u)), which the O(n) sums replaced.
