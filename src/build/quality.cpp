@@ -8,6 +8,7 @@
 
 #include "detail/parallel.hpp"
 #include "flightpath/runtime/arc_length.hpp"
+#include "runtime/quadrature.hpp"
 
 namespace flightpath {
 namespace {
@@ -81,74 +82,54 @@ struct SegmentEval {
   }
 };
 
-// Gauss–Kronrod G7–K15 on [-1, 1] (Kronrod 1965; QUADPACK's qk15), positive half: the Kronrod
-// rule is exact to degree 22, the embedded Gauss rule (odd indices) to 13.
-constexpr double kKronrodNodes[8] = {
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245, 0.0};
-constexpr double kKronrodWeights[8] = {
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr double kGauss7Weights[4] = {
-    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
-
-// K15 on [a, b] and in *error the difference from G7: 15 evaluations, made in one batch
-// call f(t, values, 15) so that they run side by side rather than one after another.
+// The 16-point Gauss–Legendre rule on [a, b] (runtime/quadrature.hpp's nodes and order of
+// summation), its 16 evaluations made in one batch call f(t, values, 16) so that they run side
+// by side rather than one after another.
 template <class F>
-double kronrod15(const F& f, double a, double b, double* error) noexcept {
+double gauss16_batch(const F& f, double a, double b) noexcept {
+  constexpr int kHalf = static_cast<int>(detail::kGaussNodes.size());
   const double h = 0.5 * (b - a), m = 0.5 * (a + b);
-  double t[15], y[15];
-  for (int j = 0; j < 7; ++j) t[j] = m - h * kKronrodNodes[j], t[14 - j] = m + h * kKronrodNodes[j];
-  t[7] = m;
-  f(t, y, 15);
-  double k = kKronrodWeights[7] * y[7], g = kGauss7Weights[3] * y[7];
-  for (int j = 0; j < 7; ++j) {
-    const double pair = y[j] + y[14 - j];
-    k += kKronrodWeights[j] * pair;
-    if (j % 2 == 1) g += kGauss7Weights[j / 2] * pair;
-  }
-  *error = std::abs((k - g) * h);
-  return k * h;
+  double t[2 * kHalf], y[2 * kHalf];
+  for (int k = 0; k < kHalf; ++k)
+    t[2 * k] = m - h * detail::kGaussNodes[k], t[2 * k + 1] = m + h * detail::kGaussNodes[k];
+  f(t, y, 2 * kHalf);
+  double sum = 0.0;
+  for (int k = 0; k < kHalf; ++k) sum += detail::kGaussWeights[k] * (y[2 * k] + y[2 * k + 1]);
+  return sum * h;
 }
 
-// ∫_0^1 f adaptively by G7–K15 on an explicit stack: a piece is accepted when its two rules
-// agree to kRelativeAgreement of the whole estimate (or `abs_tolerance`), per unit of width.
-// The Kronrod value is then far more exact than that agreement: on the random walks and the
-// examples the result matched a long-double reference to 1e-15 of each path's total (about
-// 3e-13 of the worst single segment) at 0.6 of the evaluations of a Gauss–Legendre rule whose
-// halves agree to 1e-15 (see README, "Measured").
-constexpr double kRelativeAgreement = 1e-8;
+// ∫_0^1 f by adaptive Gauss–Legendre on an explicit stack, as detail::adaptive_integral, with a
+// piece accepted when its halves agree with it to kHalvesAgreement of the whole (or its share
+// of `abs_tolerance`). The halves are then far more exact than that agreement (the rule gains
+// about 2^-32 a halving where the integrand is smooth): on a 1000-segment random walk, every
+// strategy's total was within 1.2e-15 of a long-double reference, as with halves agreeing to
+// 1e-15, at 0.7 of the evaluations (README, "Tangent strategies").
+constexpr double kHalvesAgreement = 1e-11;
 template <class F>
-double adaptive_kronrod(const F& f, double abs_tolerance) noexcept {
+double adaptive_gauss(const F& f, double abs_tolerance) noexcept {
   struct Piece {
-    double a, b, value, error;
+    double a, b, whole;
     int depth;
   };
   std::array<Piece, 64> stack;
-  double error = 0.0;
-  const double first = kronrod15(f, 0.0, 1.0, &error);
+  const double first = gauss16_batch(f, 0.0, 1.0);
   if (!std::isfinite(first)) return first;
-  const double tolerance = std::max(kRelativeAgreement * std::abs(first), abs_tolerance);
+  const double scale = std::abs(first);
   int top = 0;
-  stack[top++] = {0.0, 1.0, first, error, 0};
+  stack[top++] = {0.0, 1.0, first, 0};
   double total = 0.0;
   while (top > 0) {
     const Piece p = stack[--top];
-    if (!(p.error > tolerance * (p.b - p.a)) || p.depth >= 30 ||
-        top + 2 > static_cast<int>(stack.size())) {
-      total += p.value;
+    const double m = 0.5 * (p.a + p.b);
+    const double left = gauss16_batch(f, p.a, m), right = gauss16_batch(f, m, p.b);
+    const double error = std::abs(left + right - p.whole);
+    if (!(error > std::max(kHalvesAgreement * scale, abs_tolerance * (p.b - p.a))) ||
+        p.depth >= 20 || top + 2 > static_cast<int>(stack.size())) {
+      total += left + right;
       continue;
     }
-    const double m = 0.5 * (p.a + p.b);
-    double el = 0.0, er = 0.0;
-    const double left = kronrod15(f, p.a, m, &el), right = kronrod15(f, m, p.b, &er);
-    stack[top++] = {m, p.b, right, er, p.depth + 1};
-    stack[top++] = {p.a, m, left, el, p.depth + 1};
+    stack[top++] = {m, p.b, right, p.depth + 1};
+    stack[top++] = {p.a, m, left, p.depth + 1};
   }
   return total;
 }
@@ -263,9 +244,9 @@ SegmentQuality measure_segment(const Path& path, int i, const std::vector<Vec3>&
                    : c2 / (s2 * s2 * std::sqrt(s2));
       }
     };
-    q.bending_energy = adaptive_kronrod(cubic_kappa2_speed, 1e-15 / seg_len);
+    q.bending_energy = adaptive_gauss(cubic_kappa2_speed, 1e-15 / seg_len);
   } else if (seg_len > 0.0) {
-    q.bending_energy = adaptive_kronrod(kappa2_speed, 1e-15 / seg_len);
+    q.bending_energy = adaptive_gauss(kappa2_speed, 1e-15 / seg_len);
   }
   // Curvature on the grid t_k = k/m, both ends included. Each sample at least as large as its
   // neighbours is then refined to its local maximum between them (an end sample within its

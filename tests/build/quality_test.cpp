@@ -233,8 +233,8 @@ long double simpson_bending(const std::vector<Vec3>& p, long double a, long doub
 }
 
 // The bending energy of every strategy's path on a 40-key random walk against the Simpson
-// reference: within 1e-13 of the total (the rule's own agreement test is 1e-8 of each segment,
-// and the Kronrod value is far more exact than that).
+// reference: within 1e-13 of the total (the rule's halves agree to 1e-11 of each segment's
+// whole, and are far more exact than that).
 TEST(Quality, BendingEnergyOfARandomWalkAgreesWithALongDoubleReference) {
   for (TangentStrategy s : all_strategies()) {
     std::vector<Vec3> keys;

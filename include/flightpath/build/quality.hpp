@@ -34,7 +34,7 @@ struct PathQuality {
 
 /// Measures `path` (segment i joining keys[i] and keys[i+1], wrapping when closed) on a dense
 /// sampling of `samples_per_segment` points per segment (≥ 8), the length by the arc-length
-/// quadrature (segment_arc_length) and the bending energy by adaptive Gauss–Kronrod. Runs on
+/// quadrature (segment_arc_length) and the bending energy by adaptive Gauss–Legendre. Runs on
 /// every core, with the same result on any number. Allocates.
 PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
                             int samples_per_segment = 256);
