@@ -166,18 +166,20 @@ const char* count_option(const SamplingOptions& sampling) {
 // `cubic_where` when they are the most of the cost.
 Result<bool> check_counts(long long count, long long build, int highest, int highest_segment,
                           const SamplingOptions& sampling, const WorkLimits& limits,
-                          long long cubic_segments = 0, const char* cubic_where = "keyframes") {
+                          long long cubic_segments = 0, const char* cubic_where = "keyframes",
+                          bool framed = false) {
   if (count > limits.max_samples)
     return Error::at(ErrorCode::kLimitExceeded, Location::option(count_option(sampling)),
                      "the request for " + amount(count) + " samples is above the limit of " +
                          std::to_string(limits.max_samples));
-  const long long cubic = times(kBuildWorkPerCubic, cubic_segments);
+  const long long cubic =
+      times(kBuildWorkPerCubic + (framed ? kFrameWorkPerCubic : 0), cubic_segments);
   if (highest <= 3) {
     if (cubic <= limits.max_work) return true;
     return Error::at(ErrorCode::kLimitExceeded, Location::option(cubic_where),
-                     "building " + amount(cubic_segments) + " cubic segments costs " +
-                         amount(cubic) + " units of work, above the limit of " +
-                         amount(limits.max_work));
+                     "building " + amount(cubic_segments) + " cubic segments" +
+                         (framed ? " and their frames" : "") + " costs " + amount(cubic) +
+                         " units of work, above the limit of " + amount(limits.max_work));
   }
   build = plus(build, cubic);
   const long long sample_work = times(count, times(kSampleWork, highest + 1));
@@ -238,7 +240,8 @@ Result<bool> check_document_work(const Document& doc, const WorkLimits& limits) 
     for (const auto& segment : doc.segments) cubic_segments += segment.size() <= 4 ? 1 : 0;
   }
   return check_counts(count, build, highest, highest_segment, s, limits, cubic_segments,
-                      doc.kind == DocumentKind::kSegments ? "segments" : "keyframes");
+                      doc.kind == DocumentKind::kSegments ? "segments" : "keyframes",
+                      doc.frames.mode != FrameOptions::Mode::kNone);
 }
 
 Result<bool> check_compare_work(long long segments, int strategies, int samples_per_segment,

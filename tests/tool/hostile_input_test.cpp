@@ -356,6 +356,14 @@ TEST(BoundedWork, LongKeyframeListsBeyondTheCostModelAreRefusedUpFront) {
   const CliRun compare = run({"compare", "-"}, random_walk(100000));
   expect_one_line_error(compare, 3, "/keyframes: comparing 7 tangent strategies on 99999 segments");
   EXPECT_NE(compare.err.find("(raise the limit with --max-work)"), std::string::npos);
+  // glTF builds the frame track (its default "up" frames), refined over the whole path: on
+  // 20 000 keys about 300 µs a segment, beyond the model where the same keys as JSON are not.
+  const std::string framed = random_walk(20000, R"(, "sampling": {"per_segment": 1})");
+  const CliRun gltf = run({"plan", "-", "--format", "gltf"}, framed);
+  expect_one_line_error(gltf, 3,
+                        "/keyframes: building 19999 cubic segments and their frames costs ");
+  EXPECT_NE(gltf.err.find("(raise the limit with --max-work)"), std::string::npos);
+  EXPECT_EQ(run({"validate", "-"}, framed).code, 0);
   // Within the model: 2000 keys are compared (7 × 1999 segments at 100 samples, about 3.2e8
   // units), and a smaller budget refuses them.
   const std::string small = random_walk(2000);

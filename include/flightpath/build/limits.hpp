@@ -33,7 +33,9 @@ inline constexpr long long kDefaultMaxWork = 2'000'000'000LL;
 /// - tessellating an R×C control grid at RI×RJ vertices costs RJ·(2·R·C + 3·R·RI).
 /// - building a segment of degree d ≤ 3 (every keyframe path's) costs kBuildWorkPerCubic: its
 ///   arc-length map on a random walk, the hard case (about 16 µs of one core; a smooth path's
-///   takes about a third of that);
+///   takes about a third of that), and kFrameWorkPerCubic more when frames are built (the
+///   frame track's grid, refined in up to 12 rounds over the whole path where the frame turns
+///   fast: about 300 µs a segment of a random walk, glTF's default "up" frames);
 /// - `flightpath compare` measures every tangent strategy's path: each segment of each costs
 ///   kCompareWorkPerSegment (its length, bending energy, curvature grid and peaks: about 200
 ///   curvature evaluations on a random walk) and kCompareWorkPerPair for each pair of sample
@@ -42,6 +44,7 @@ inline constexpr long long kDefaultMaxWork = 2'000'000'000LL;
 inline constexpr long long kBuildWorkPerDegree2 = 8192;
 inline constexpr long long kSampleWork = 8;
 inline constexpr long long kBuildWorkPerCubic = 8192;
+inline constexpr long long kFrameWorkPerCubic = 131072;
 inline constexpr long long kCompareWorkPerSegment = 3072;
 inline constexpr long long kCompareWorkPerPair = 4;
 
