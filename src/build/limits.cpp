@@ -198,7 +198,7 @@ Result<bool> check_counts(long long count, long long build, int highest, int hig
 }  // namespace
 
 long long document_build_work(const Document& doc, int* highest_segment) noexcept {
-  // Keyframes make cubic segments, which the sample limit alone bounds.
+  // Only segments of degree above 3: cubic ones are counted by check_document_work.
   long long build = 0;
   int highest = -1, at = 0;
   if (doc.kind == DocumentKind::kSegments)
