@@ -1074,9 +1074,11 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     if (missed_window(result.value()) < 0) best = result.value();
     if (!best) consider(result.value());
     // The solves' work together, in node³ per iteration (one to three seconds of CPU here): past it
-    // the rounds stop with the best motion they found.
+    // the rounds go on with the waiting start alone (Ceres is not called), which moves with the
+    // shifted windows; stopping there left a window missed that the next rounds met (the first
+    // solve on a few hundred nodes can spend the whole budget).
     double solve_work = 1.5e10;
-    for (int round = 0; round < kMoreRounds && !best && solve_work > 0.0; ++round) {
+    for (int round = 0; round < kMoreRounds && !best; ++round) {
       const Clock::time_point solve_start = Clock::now();
       Result<std::vector<double>> solved =
           fastest_node_speeds(gs, S, shifted, solve_options, warm, report, &solve_work);

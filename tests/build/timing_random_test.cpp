@@ -250,7 +250,11 @@ TEST(TimingRandom, DocumentsWithoutWindowsKeepEveryLimit) {
 // mode without a lateral limit (two documents; the windows were checked on the grid's eroded
 // motion, slower than the profile the document gets without them), and in mode fastest under a
 // lateral limit (the windows came from the plan under a lower max_accel and max_speed, which a
-// jerk limit makes faster: its averaging window, 2·A/J, erodes the caps less).
+// jerk limit makes faster: its averaging window, 2·A/J, erodes the caps less). The last eight,
+// from a sweep of 2000 seeds (248, 442, 584, 648, 988, 993, 1276, 1589), are of that kind too:
+// two windows under a jerk and a lateral limit, missed by 0.04 to 1.7 s because the first
+// round's solve spent the whole solve budget and the rounds that correct the jerk averaging's
+// delay stopped; they now go on with the waiting start.
 TEST(TimingRandom, WindowSetsOnceRefusedAreMet) {
   const std::vector<std::string> documents = {
       R"json({"keyframes": [{"position": [-14.556471620510532, 17.758327007976426, 12.13166208062)json"
@@ -272,7 +276,76 @@ TEST(TimingRandom, WindowSetsOnceRefusedAreMet) {
       R"json(71492]}, {"position": [6.1660184253386099, -18.090854383879627, -4.6637403117681959])json"
       R"json(, "time_min": 4.3018575948683386, "time_max": 4.3019036302575868}, {"position": [7.0)json"
       R"json(121779916535871, 10.741498591098075, 17.142295072140755]}], "timing": {"max_speed": )json"
-      R"json(15.99120380427782, "max_accel": 3.6719177677201036, "max_jerk": 3.6840373639304995}})json"};
+      R"json(15.99120380427782, "max_accel": 3.6719177677201036, "max_jerk": 3.6840373639304995}})json",
+      R"json({"keyframes": [{"position": [-1.8735668373653276, -9.270435002959994, 17.4634101317318)json"
+      R"json(13]}, {"position": [-8.0106581341293914, -12.261937631343493, 6.4682345931160086]}, {")json"
+      R"json(position": [15.102321697506213, -4.5240325902537286, -3.6617532181442307], "time_min":)json"
+      R"json( 17.562244207005584}, {"position": [4.1606323672012451, -14.933804581291284, -1.825108)json"
+      R"json(5821256083]}, {"position": [-17.039852636181649, 6.4082233789875254, 6.104805354875409)json"
+      R"json(8], "time_min": 33.303970917419619, "time_max": 33.307333622847665}, {"position": [3.3)json"
+      R"json(723338131717284, -4.1661239680670565, -17.459674391936392]}], "timing": {"max_speed": )json"
+      R"json(16.184054590501781, "max_accel": 0.64114436458006685, "max_jerk": 13.547787430567585, )json"
+      R"json("max_lateral_accel": 5.4647698899847983, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-14.971515303883795, -9.1324810228386468, -2.844936423101)json"
+      R"json(6041]}, {"position": [16.074231409064936, 13.287794532252434, -16.010865732579727], "t)json"
+      R"json(ime_min": 18.027231973542154, "time_max": 18.030837780517562}, {"position": [-4.310758)json"
+      R"json(3980723021, -8.8190524530730272, 13.123025619710901]}, {"position": [18.37447472171513)json"
+      R"json(1, -12.340150640704405, -4.8335007990933647], "time_min": 51.084090424908794, "time_ma)json"
+      R"json(x": 51.094308264777766}], "timing": {"max_speed": 12.370377802651394, "max_accel": 5.6)json"
+      R"json(324853285186043, "max_jerk": 5.2754559316076897, "max_lateral_accel": 0.97924033168134)json"
+      R"json(583, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-3.3028083552343865, 15.758737402982476, -1.5906258366890)json"
+      R"json(782]}, {"position": [8.8542571779099646, 17.015550526022217, -8.7810972171173578]}, {")json"
+      R"json(position": [-10.697844672600539, 7.1832195199472437, 6.3428514390837911]}, {"position")json"
+      R"json(: [-2.9787581100457068, -19.66023592300521, -17.210868928837602], "time_min": 46.38991)json"
+      R"json(7631189185, "time_max": 46.389917868389034}, {"position": [7.9106124078065285, 10.4112)json"
+      R"json(26499112921, 14.016975729386054], "time_min": 69.793786032939764, "time_max": 69.80102)json"
+      R"json(4829921644}], "timing": {"max_speed": 4.3603068547374235, "max_jerk": 7.34091963667537)json"
+      R"json(68, "max_lateral_accel": 1.0040356175416096, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-1.0286066287559343, 11.950625720943773, -6.4001398848363)json"
+      R"json(92]}, {"position": [-14.599219486471384, 4.2530461913982656, 14.489097492313853]}, {"p)json"
+      R"json(osition": [-3.8287696269599607, 10.998275561735177, 3.1423126749584185], "max_speed": )json"
+      R"json(1.47423499750884, "time_min": 25.197869021625817, "time_max": 25.200388895656562}, {"p)json"
+      R"json(osition": [-3.4103593963161067, 10.963280346186739, 12.1416525095824], "time_min": 32.)json"
+      R"json(620752043743956, "time_max": 32.627276846632988}], "timing": {"max_speed": 6.729937148)json"
+      R"json(2732644, "max_accel": 8.3580036538228182, "max_jerk": 174.4897272204318, "max_lateral_)json"
+      R"json(accel": 0.22109564813822782, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [18.597168315006634, 1.4547739171730178, -12.9575439266168)json"
+      R"json(16]}, {"position": [2.5120734698075644, 3.3367242910061634, -13.536478872594989], "tim)json"
+      R"json(e_min": 5.3159274739023301, "time_max": 5.3169907657262927}, {"position": [-17.2611192)json"
+      R"json(09154465, -18.554084443273393, 19.010836346323494]}, {"position": [3.7671956769295569,)json"
+      R"json( -1.8419590682744342, 3.8404797648604756]}, {"position": [-16.381005816602922, -15.352)json"
+      R"json(641987037682, -5.8518529194232158], "time_min": 33.208964840681169, "time_max": 33.208)json"
+      R"json(967654437778}], "timing": {"max_speed": 19.515598628585657, "max_accel": 3.51970276825)json"
+      R"json(5236, "max_jerk": 18.508952661454458, "max_lateral_accel": 1.9512478902858275, "mode":)json"
+      R"json( "fastest"}})json",
+      R"json({"keyframes": [{"position": [0.40532536887882031, 16.61039468801571, -14.3843940869212)json"
+      R"json(6]}, {"position": [8.6511012631108422, 10.365182143668964, 19.688287715710779]}, {"pos)json"
+      R"json(ition": [-19.777009608670408, 16.907793009909668, 1.5504915541401587]}, {"position": [)json"
+      R"json(2.0306433202662468, 13.951182949427924, 4.938921819386529], "time_min": 60.85811894845)json"
+      R"json(358, "time_max": 60.881409688442709}, {"position": [-6.2268179753962158, 15.5341699689)json"
+      R"json(55688, 8.7624257872549123], "time_min": 67.71809694494695, "time_max": 67.724868766150)json"
+      R"json(024}, {"position": [16.137815911806072, -3.5265487419787505, 10.238187404558914]}], "t)json"
+      R"json(iming": {"max_speed": 4.0975838915070373, "max_accel": 0.24697195852312903, "max_jerk")json"
+      R"json(: 73.266185715998972, "max_lateral_accel": 5.1572991325070019, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-16.532648744503366, 16.968853471203055, 19.4717960854697)json"
+      R"json(2]}, {"position": [6.4037126642038658, -5.6245840388208794, 3.7366369327813551]}, {"po)json"
+      R"json(sition": [-5.216646558054876, 10.272643210394858, 19.432122310914977], "time_min": 37.)json"
+      R"json(673967718691507, "time_max": 37.677735355538459}, {"position": [19.898819982409663, 9.)json"
+      R"json(9830888343361224, 15.659549449258613]}, {"position": [9.6294080614723541, -15.94992885)json"
+      R"json(5810626, 11.655474601286159], "time_min": 72.586876669138434, "time_max": 72.594136097)json"
+      R"json(939099}], "timing": {"max_speed": 3.399112242770463, "max_accel": 0.93081450594729465,)json"
+      R"json( "max_jerk": 79.524309901170312, "max_lateral_accel": 0.23369071339875053, "mode": "fa)json"
+      R"json(stest"}})json",
+      R"json({"keyframes": [{"position": [0.72009501923707475, 15.40703173844954, 19.26747391849362)json"
+      R"json(1]}, {"position": [5.1688368748687772, 10.340006712794295, -16.082978578152741], "time)json"
+      R"json(_min": 10.398103668987755, "time_max": 11.252146999172785}, {"position": [19.933164142)json"
+      R"json(526124, 10.297726621759054, 5.2899345841621646]}, {"position": [5.0541263435299584, -1)json"
+      R"json(8.885486881399505, 6.1939549902996376], "time_min": 26.598631819873038, "time_max": 26)json"
+      R"json(.659069559206831}, {"position": [4.7971606459298322, -3.3817370185955831, 2.6360107529)json"
+      R"json(375227]}], "timing": {"max_speed": 17.103161377638877, "max_accel": 6.4497193627561202)json"
+      R"json(, "max_jerk": 8.4540682461623025, "max_lateral_accel": 5.4419743067385253, "mode": "fa)json"
+      R"json(stest"}})json"};
   for (const std::string& json : documents) {
     const Result<Document> doc = read_document(json, "refused.json");
     ASSERT_TRUE(doc.ok()) << doc.error().message;
