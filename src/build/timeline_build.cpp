@@ -803,10 +803,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           // it (with_dwells), not by slowing the distance a faster motion covers in a window.
           const bool own = current == &base;
           timing_detail::SpeedGrid safe =
-              own ? timing_detail::eroded(
-                        split ? std::move(fine_copy) : timing_detail::caps_of(base), D, false)
+              own     ? timing_detail::eroded(split ? fine_copy : base, D, false)
               : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D, false)
-                      : timing_detail::eroded(timing_detail::caps_of(base), D, false);
+                      : timing_detail::eroded(base, D, false);
           for (std::size_t i = 0; !own && i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
           for (std::size_t i = 0; !own && i < safe.cell_cap.size(); ++i)

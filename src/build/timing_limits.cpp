@@ -2,10 +2,12 @@
 // averaging that makes it jerk-limited (see timing_limits.hpp).
 #include "build/timing_limits.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "detail/parallel.hpp"
 
@@ -23,15 +25,59 @@ constexpr int kCellsPerSegment = 8;
 constexpr double kSpread = 0.1;
 constexpr int kMaxDepth = 10;
 
-// One-sided curvature |B' × B''| / |B'|³ of segment i at t ∈ [0, 1]; infinite where the speed
-// vanishes (a clamped end, a cusp) and the direction turns.
-double curvature_on(const Path& path, int i, double t) {
-  const Vec3 d1 = path.derivative_on(i, t, 1), d2 = path.derivative_on(i, t, 2);
-  const double speed = d1.norm();
-  const double cross = d1.cross(d2).norm();
-  if (!(speed > 0.0)) return cross > 0.0 || d2.norm() > 0.0 ? kInf : 0.0;
-  return cross / (speed * speed * speed);
-}
+// One-sided curvature |B' × B''| / |B'|³ of one segment at t ∈ [0, 1]; infinite where the speed
+// vanishes (a clamped end, a cusp) and the direction turns. A cubic's derivatives come from its
+// power-basis coefficients held here (the same operations as Path::derivative_on, so the same
+// bits), evaluated inline rather than through the path's dispatch at every sample.
+class SegmentCurvature {
+ public:
+  SegmentCurvature() = default;  // No path: never evaluated.
+  SegmentCurvature(const Path& path, int segment)
+      : path_(&path), segment_(segment), cubic_(path.is_cubic(segment)) {
+    if (!cubic_) return;
+    const CubicSegment& c = path.cubic(segment);
+    a3_ = 3.0 * c.a();
+    a6_ = 6.0 * c.a();
+    b2_ = 2.0 * c.b();
+    c_ = c.c();
+  }
+  /// The curvature at M parameters at once (for a cubic: each component an array, each square
+  /// root and the division on all of them; the sums in the order Eigen's norm takes them).
+  template <int M>
+  Eigen::Array<double, M, 1> at(const Eigen::Array<double, M, 1>& t) const {
+    using A = Eigen::Array<double, M, 1>;
+    A out;
+    if (!cubic_) {
+      for (int m = 0; m < M; ++m) out[m] = (*this)(t[m]);
+      return out;
+    }
+    const A x1 = (a3_.x() * t + b2_.x()) * t + c_.x(), y1 = (a3_.y() * t + b2_.y()) * t + c_.y(),
+            z1 = (a3_.z() * t + b2_.z()) * t + c_.z();
+    const A x2 = a6_.x() * t + b2_.x(), y2 = a6_.y() * t + b2_.y(), z2 = a6_.z() * t + b2_.z();
+    const A cx = y1 * z2 - z1 * y2, cy = z1 * x2 - x1 * z2, cz = x1 * y2 - y1 * x2;
+    const A speed = ((x1 * x1 + y1 * y1) + z1 * z1).sqrt();
+    const A cross = ((cx * cx + cy * cy) + cz * cz).sqrt();
+    out = cross / (speed * speed * speed);
+    for (int m = 0; m < M; ++m)
+      if (!(speed[m] > 0.0))
+        out[m] = cross[m] > 0.0 || Vec3(x2[m], y2[m], z2[m]).norm() > 0.0 ? kInf : 0.0;
+    return out;
+  }
+  double operator()(double t) const {
+    const Vec3 d1 = cubic_ ? Vec3((a3_ * t + b2_) * t + c_) : path_->derivative_on(segment_, t, 1);
+    const Vec3 d2 = cubic_ ? Vec3(a6_ * t + b2_) : path_->derivative_on(segment_, t, 2);
+    const double speed = d1.norm();
+    const double cross = d1.cross(d2).norm();
+    if (!(speed > 0.0)) return cross > 0.0 || d2.norm() > 0.0 ? kInf : 0.0;
+    return cross / (speed * speed * speed);
+  }
+
+ private:
+  const Path* path_ = nullptr;
+  int segment_ = 0;
+  bool cubic_ = false;
+  Vec3 a3_ = Vec3::Zero(), a6_ = Vec3::Zero(), b2_ = Vec3::Zero(), c_ = Vec3::Zero();
+};
 
 struct CellBound {
   double kappa = 0.0;   // The bound taken for the cell: largest sample plus the samples' spread.
@@ -42,19 +88,31 @@ using Samples = std::array<double, kSamplesPerCell>;
 
 // Samples the curvature of segment `seg` over [s0, s1] (distances inside it) into `kappa`; with
 // `inherited`, the even samples are already there (a half of a refined cell shares them with
-// the cell: its ends and every other sample).
-CellBound cell_bound(const ArcLengthMap& map, int seg, double s0, double s1, std::size_t* hint,
-                     bool inherited, Samples* kappa) {
-  const Path& path = map.path();
+// the cell: its ends and every other sample). The curvature of a cell's new samples is taken
+// together (two lanes a vector instruction for the square roots and the division, the same
+// bits as one at a time).
+CellBound cell_bound(const ArcLengthMap& map, const SegmentCurvature& curvature, int seg, double s0,
+                     double s1, std::size_t* hint, bool inherited, Samples* kappa) {
+  if (inherited) {
+    Eigen::Array4d t;
+    for (int m = 0; m < 4; ++m) {
+      const double s = s0 + (s1 - s0) * (2 * m + 1) / (kSamplesPerCell - 1);
+      t[m] = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
+    }
+    const Eigen::Array4d x = curvature.at(t);
+    for (int m = 0; m < 4; ++m) (*kappa)[static_cast<std::size_t>(2 * m + 1)] = x[m];
+  } else {
+    Eigen::Array<double, kSamplesPerCell, 1> t;
+    for (int k = 0; k < kSamplesPerCell; ++k) {
+      const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
+      t[k] = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
+    }
+    const Eigen::Array<double, kSamplesPerCell, 1> x = curvature.at(t);
+    for (int k = 0; k < kSamplesPerCell; ++k) (*kappa)[static_cast<std::size_t>(k)] = x[k];
+  }
   double lo = kInf, hi = 0.0;
   bool singular = false;
-  for (int k = 0; k < kSamplesPerCell; ++k) {
-    double& x = (*kappa)[static_cast<std::size_t>(k)];
-    if (!inherited || k % 2 == 1) {
-      const double s = s0 + (s1 - s0) * k / (kSamplesPerCell - 1);
-      const double t = std::clamp(map.parameter_at(s, hint) - seg, 0.0, 1.0);
-      x = curvature_on(path, seg, t);
-    }
+  for (const double x : *kappa) {
     // Where the speed vanishes the curvature is unbounded at that point alone; the other samples
     // of the (refined) cell bound it around the point.
     if (!std::isfinite(x)) {
@@ -106,9 +164,22 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
   detail::for_each_range(intervals, workers, [&](unsigned worker, std::size_t lo, std::size_t hi) {
     Part& part = parts[worker];
     std::size_t hint = 0;
-    part.s.reserve((hi - lo) * kCellsPerSegment * 4);
+    // Room for 128 cells an interval (a winding path refines to about 100): growing arrays of
+    // 10⁶ values by doubling copied them, and reserved memory never used is never touched.
+    // The first part holds the first node, so that it can become the grid's arrays as it is.
+    part.s.reserve((hi - lo) * kCellsPerSegment * 16 + 1);
+    if (worker == 0) part.s.push_back(0.0);
     part.kappa.reserve(part.s.capacity());
     part.cap.reserve(part.s.capacity());
+    // Depth-first halving: a stack of (start, end, depth), left halves first (one for all the
+    // intervals).
+    struct Cell {
+      double s0, s1;
+      int depth;
+      bool inherited;
+      Samples kappa;
+    };
+    std::vector<Cell> stack;
     for (std::size_t c = lo; c < hi; ++c) {
       const double a = cuts[c], b = cuts[c + 1];
       if (!(b > a)) continue;
@@ -117,14 +188,9 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         const double u = map->parameter_at(0.5 * (a + b), &hint);
         seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
       }
-      // Depth-first halving: a stack of (start, end, depth), left halves first.
-      struct Cell {
-        double s0, s1;
-        int depth;
-        bool inherited;
-        Samples kappa;
-      };
-      std::vector<Cell> stack;
+      const SegmentCurvature curvature =
+          map ? SegmentCurvature(map->path(), seg) : SegmentCurvature();
+      stack.clear();
       for (int k = kCellsPerSegment; k-- > 0;)
         stack.push_back({a + (b - a) * k / kCellsPerSegment,
                          k + 1 == kCellsPerSegment ? b : a + (b - a) * (k + 1) / kCellsPerSegment,
@@ -136,7 +202,8 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         stack.pop_back();
         CellBound bound_here;
         if (map && max_lateral_accel)
-          bound_here = cell_bound(*map, seg, cell.s0, cell.s1, &hint, cell.inherited, &cell.kappa);
+          bound_here = cell_bound(*map, curvature, seg, cell.s0, cell.s1, &hint, cell.inherited,
+                                  &cell.kappa);
         // A cell whose bound leaves the lateral limit above the speed bound needs no
         // refinement: the limit does not bind anywhere in it.
         const bool binds = bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
@@ -162,13 +229,12 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
       }
     }
   });
-  std::size_t total = 1;
-  for (const Part& part : parts) total += part.s.size();
-  g.s.reserve(total);
-  g.cell_curvature.reserve(total - 1);
-  g.cell_cap.reserve(total - 1);
-  g.s.push_back(0.0);
-  for (Part& part : parts) {
+  // The first part's arrays become the grid's (no copy); the others are appended in order.
+  g.s = std::move(parts[0].s);
+  g.cell_curvature = std::move(parts[0].kappa);
+  g.cell_cap = std::move(parts[0].cap);
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    Part& part = parts[p];
     g.s.insert(g.s.end(), part.s.begin(), part.s.end());
     g.cell_curvature.insert(g.cell_curvature.end(), part.kappa.begin(), part.kappa.end());
     g.cell_cap.insert(g.cell_cap.end(), part.cap.begin(), part.cap.end());
@@ -219,7 +285,9 @@ namespace {
 // least of a suffix, a prefix and two overlapping powers of two of whole blocks between.
 class RangeMin {
  public:
-  explicit RangeMin(const std::vector<double>& x) : x_(x), prefix_(x.size()), suffix_(x.size()) {
+  // The prefix and suffix arrays are not zeroed first: every value is written below.
+  explicit RangeMin(const std::vector<double>& x)
+      : x_(x), prefix_(new double[x.size()]), suffix_(new double[x.size()]) {
     const std::size_t n = x.size(), blocks = (n + kBlock - 1) / kBlock;
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::size_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
@@ -258,32 +326,39 @@ class RangeMin {
  private:
   static constexpr std::size_t kBlock = 32;
   const std::vector<double>& x_;
-  std::vector<double> prefix_, suffix_;
+  std::unique_ptr<double[]> prefix_, suffix_;
   std::vector<std::vector<double>> table_;  // table_[k][b]: least of blocks b .. b + 2^k − 1.
 };
 
 }  // namespace
 
-SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D, bool point_caps) {
-  // In place: the range minima below read a copy of the cell caps (with their nodes'), and each
-  // node or cell reads only its own cap otherwise. (The cells' curvature is not carried: nothing
-  // planned on this grid reads it.)
-  const SpeedGrid& g = out;
-  out.cell_curvature = {};
+SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D, bool point_caps) {
+  // Written into a new grid, each cap once (not copied and then lowered): the range minima read
+  // the input's cell caps (with their nodes', when those count) and each node or cell its own.
+  // (The cells' curvature is not carried: nothing planned on this grid reads it.)
+  SpeedGrid out;
+  out.s = g.s;
   const std::size_t cells = g.cell_cap.size(), n = g.s.size();
-  if (cells == 0) return out;
+  if (cells == 0) {
+    out.node_cap = g.node_cap;
+    return out;
+  }
   // Each cell's cap, lowered by a node next to it whose own cap is lower than its cells' (a
   // key's max_speed; a node's cap is otherwise the least of its cells' and the bound, which is
   // no lower than theirs): the least over the cells meeting a window then covers its nodes
   // (a key's a little more conservatively, from either cell next to it).
-  std::vector<double> with_nodes = g.cell_cap;
-  for (std::size_t i = 0; point_caps && i < n; ++i) {
-    const double left = i > 0 ? g.cell_cap[i - 1] : kInf, right = i < cells ? g.cell_cap[i] : kInf;
-    if (!(g.node_cap[i] < std::min(left, right))) continue;
-    if (i > 0) with_nodes[i - 1] = std::min(with_nodes[i - 1], g.node_cap[i]);
-    if (i < cells) with_nodes[i] = std::min(with_nodes[i], g.node_cap[i]);
+  std::vector<double> with_nodes;
+  if (point_caps) {
+    with_nodes = g.cell_cap;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double left = i > 0 ? g.cell_cap[i - 1] : kInf,
+                   right = i < cells ? g.cell_cap[i] : kInf;
+      if (!(g.node_cap[i] < std::min(left, right))) continue;
+      if (i > 0) with_nodes[i - 1] = std::min(with_nodes[i - 1], g.node_cap[i]);
+      if (i < cells) with_nodes[i] = std::min(with_nodes[i], g.node_cap[i]);
+    }
   }
-  const RangeMin least(with_nodes);
+  const RangeMin least(point_caps ? with_nodes : g.cell_cap);
   // The first node at or after x (lower bound) and the first after x (upper bound), searched by
   // galloping from the last answer: the windows move along with the nodes, so each search is
   // short (O(log) of how far the answer moved).
@@ -331,23 +406,31 @@ SpeedGrid eroded(SpeedGrid out, const std::vector<double>& D, bool point_caps) {
     return std::pair{first, std::max(first, last)};
   };
   std::size_t up0 = 0, low1 = 0;
+  out.node_cap.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!(D[i] > 0.0)) continue;
+    if (!(D[i] > 0.0)) {
+      out.node_cap.push_back(g.node_cap[i]);
+      continue;
+    }
     // The cells meeting (s_i − D, s_i + D), and so its nodes: the window closed by one node.
     up0 = upper(up0, g.s[i] - D[i]);
     low1 = lower(low1, g.s[i] + D[i]);
     const auto [first, last] = cells_meeting(up0, low1);
-    out.node_cap[i] = std::min(g.node_cap[i], least(first, last));
+    out.node_cap.push_back(std::min(g.node_cap[i], least(first, last)));
   }
   // Inside a cell too: the least cap within the larger D of its two nodes of any of its points.
   up0 = low1 = 0;
+  out.cell_cap.reserve(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     const double d = std::max(D[c], D[c + 1]);
-    if (!(d > 0.0)) continue;
+    if (!(d > 0.0)) {
+      out.cell_cap.push_back(g.cell_cap[c]);
+      continue;
+    }
     up0 = upper(up0, g.s[c] - d);
     low1 = lower(low1, g.s[c + 1] + d);
     const auto [first, last] = cells_meeting(up0, low1);
-    out.cell_cap[c] = std::min(g.cell_cap[c], least(first, last));
+    out.cell_cap.push_back(std::min(g.cell_cap[c], least(first, last)));
   }
   return out;
 }
@@ -377,6 +460,9 @@ SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<double>& key_s,
   SpeedGrid out;
   const bool curved = !g.cell_curvature.empty();
   out.s.reserve(g.s.size() + ends.size());
+  out.node_cap.reserve(out.s.capacity());
+  out.cell_cap.reserve(out.s.capacity());
+  if (curved) out.cell_curvature.reserve(out.s.capacity());
   out.s.push_back(g.s[0]);
   out.node_cap.push_back(g.node_cap[0]);
   std::size_t e = 0;
@@ -405,14 +491,6 @@ SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<double>& key_s,
   return out;
 }
 
-SpeedGrid caps_of(const SpeedGrid& g) {
-  SpeedGrid out;
-  out.s = g.s;
-  out.node_cap = g.node_cap;
-  out.cell_cap = g.cell_cap;
-  return out;
-}
-
 bool has_cells_longer_than(const SpeedGrid& g, double length) {
   for (std::size_t c = 0; c + 1 < g.s.size(); ++c)
     if (g.s[c + 1] - g.s[c] > length) return true;
@@ -422,7 +500,10 @@ bool has_cells_longer_than(const SpeedGrid& g, double length) {
 SpeedGrid split_ends(const SpeedGrid& g, double D, bool as_motion) {
   if (!(D > 0.0) || g.cell_cap.empty()) return g;
   SpeedGrid out;
-  out.s.reserve(g.s.size());
+  out.s.reserve(g.s.size() + g.s.size() / 4);
+  out.node_cap.reserve(out.s.capacity());
+  out.cell_cap.reserve(out.s.capacity());
+  out.cell_curvature.reserve(out.s.capacity());
   out.s.push_back(g.s[0]);
   out.node_cap.push_back(g.node_cap[0]);
   const auto add = [&](double s, double node_cap, double cell_cap, double kappa) {
@@ -487,6 +568,7 @@ SpeedGrid motion_nodes(const SpeedGrid& g, const std::vector<double>& v, double 
   out.s.reserve(g.s.size() + g.s.size() / 4);
   out.node_cap.reserve(out.s.capacity());
   out.cell_cap.reserve(out.s.capacity());
+  out.cell_curvature.reserve(out.s.capacity());
   out.s.push_back(g.s[0]);
   out.node_cap.push_back(g.node_cap[0]);
   std::size_t e = 0;

@@ -43,7 +43,7 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// lie within D of the averaged place).
 /// With `point_caps` false a node whose cap is below both its cells' (a key's max_speed) keeps its
 /// own cap but lowers no other: such a cap is met by with_dwells() instead.
-SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D, bool point_caps = true);
+SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D, bool point_caps = true);
 /// The grid with the caps within r = c·w (a little more) of each key at distance key_s[k] lowered
 /// to its cap c = key_cap[k] (infinity: none), nodes added at s ± r. A motion under these caps
 /// takes at least w seconds from s − r to s and from s to s + r, so the averaged motion (a mean
@@ -52,8 +52,6 @@ SpeedGrid eroded(SpeedGrid grid, const std::vector<double>& D, bool point_caps =
 /// second, where eroding by the distance a faster motion travels in w seconds slows metres.
 SpeedGrid with_dwells(const SpeedGrid& grid, const std::vector<double>& key_s,
                       const std::vector<double>& key_cap, double w);
-/// A copy of the grid's nodes and caps without the cells' curvature (what eroded() keeps).
-SpeedGrid caps_of(const SpeedGrid& grid);
 
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.
