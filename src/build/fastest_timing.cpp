@@ -23,6 +23,8 @@ namespace flightpath {
 
 namespace {
 
+using timing_detail::Values;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxSolvedNodes = 1000;
 constexpr double kMaxWindowWork = 2e7;
@@ -54,7 +56,7 @@ struct CellAccel {
 // is infinite and never active). Parameter blocks: v_0..v_last.
 class WindowHinge : public ceres::CostFunction {
  public:
-  WindowHinge(const std::vector<double>* s, std::size_t last, double lo, double hi, double weight)
+  WindowHinge(const Values* s, std::size_t last, double lo, double hi, double weight)
       : s_(s), last_(last), lo_(lo), hi_(hi), weight_(weight) {
     set_num_residuals(2);
     for (std::size_t i = 0; i <= last; ++i) mutable_parameter_block_sizes()->push_back(1);
@@ -84,13 +86,12 @@ class WindowHinge : public ceres::CostFunction {
   }
 
  private:
-  const std::vector<double>* s_;
+  const Values* s_;
   std::size_t last_;
   double lo_, hi_, weight_;
 };
 
-double motion_time(const std::vector<double>& s, const std::vector<double>& v, std::size_t first,
-                   std::size_t last) {
+double motion_time(const Values& s, const Values& v, std::size_t first, std::size_t last) {
   double t = 0.0;
   for (std::size_t i = first; i < last; ++i) t += 2.0 * (s[i + 1] - s[i]) / (v[i] + v[i + 1]);
   return t;
@@ -98,17 +99,17 @@ double motion_time(const std::vector<double>& s, const std::vector<double>& v, s
 
 }  // namespace
 
-Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& g,
-                                                const std::vector<double>& key_s,
-                                                const std::vector<KeyTiming>& keys,
-                                                const TimingOptions& o,
-                                                const std::vector<double>& warm,
-                                                TimingReport* report, double* work_left) {
+Result<timing_detail::Values> fastest_node_speeds(const timing_detail::SpeedGrid& g,
+                                                  const std::vector<double>& key_s,
+                                                  const std::vector<KeyTiming>& keys,
+                                                  const TimingOptions& o,
+                                                  const timing_detail::Values& warm,
+                                                  TimingReport* report, double* work_left) {
   const std::size_t n = g.s.size();
   const bool rest = o.max_accel || o.max_jerk;
   const double A = o.max_accel.value_or(std::numeric_limits<double>::infinity());
   const double total = motion_time(g.s, warm, 0, n - 1);
-  std::vector<double> v = warm;
+  Values v = warm;
   // The nodes of windowed keys past the start, in order.
   struct Window {
     std::size_t node;
@@ -126,7 +127,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
             [](const Window& a, const Window& b) { return a.node < b.node; });
   // Without windows the forward–backward speeds are the fastest (pointwise the largest within
   // the caps and max_accel): nothing to solve.
-  const auto all_met = [&](const std::vector<double>& speeds) {
+  const auto all_met = [&](const Values& speeds) {
     bool met = true;
     for (const Window& w : windows) {
       const double t = motion_time(g.s, speeds, 0, w.node);
@@ -165,10 +166,10 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   // that delays it into its narrowed window; the forward–backward pass keeps max_accel and lets
   // the motion speed up again to the key. Later keys only arrive later.
   timing_detail::SpeedGrid waiting = g;
-  std::vector<double> start = warm;
+  Values start = warm;
   // The waiting motion's forward and backward passes alone (v², at rest where asked) and its
   // arrival at each node.
-  std::vector<double> F(n), B(n), before(n, 0.0), F_new(n), B_new(n);
+  Values F(n), B(n), before(n, 0.0), F_new(n), B_new(n);
   const auto passes = [&] {
     for (std::size_t i = 0; i < n; ++i) F[i] = B[i] = waiting.node_cap[i] * waiting.node_cap[i];
     if (rest) F[0] = B[0] = F[n - 1] = B[n - 1] = 0.0;
@@ -341,7 +342,7 @@ Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& 
   // waiting start is kept when the solve did not improve on it.
   timing_detail::SpeedGrid capped = g;
   for (std::size_t i = 0; i < n; ++i) capped.node_cap[i] = std::min(g.node_cap[i], v[i]);
-  std::vector<double> solved = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
+  Values solved = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
   if (all_met(start) &&
       (!all_met(solved) || motion_time(g.s, start, 0, n - 1) <= motion_time(g.s, solved, 0, n - 1)))
     return start;

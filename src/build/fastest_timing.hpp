@@ -21,11 +21,11 @@ namespace flightpath {
 /// shared by the caller's solves, in units of one node cubed per iteration: each solve spends
 /// from it and stops when it is spent. Errors: kSolverFailed; kLimitExceeded (at the first
 /// windowed key) when windows times cells exceed 2·10⁷.
-Result<std::vector<double>> fastest_node_speeds(const timing_detail::SpeedGrid& grid,
-                                                const std::vector<double>& key_s,
-                                                const std::vector<KeyTiming>& keys,
-                                                const TimingOptions& options,
-                                                const std::vector<double>& warm,
-                                                TimingReport* report, double* work_left);
+Result<timing_detail::Values> fastest_node_speeds(const timing_detail::SpeedGrid& grid,
+                                                  const std::vector<double>& key_s,
+                                                  const std::vector<KeyTiming>& keys,
+                                                  const TimingOptions& options,
+                                                  const timing_detail::Values& warm,
+                                                  TimingReport* report, double* work_left);
 
 }  // namespace flightpath

@@ -771,7 +771,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     double scale = 1.0, reach_used = 0.0;
     for (int attempt = 0; attempt < kAttempts && !held; ++attempt) {
       // (Under a jerk limit with A finite the pass below starts from the window 2·A/J alone.)
-      std::vector<double> v;
+      timing_detail::Values v;
       std::vector<Piece> pieces;
       if (!o.max_jerk || !std::isfinite(A)) {
         v = timing_detail::forward_backward(*current, A, rest, rest, scale);
@@ -795,7 +795,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
               split ? timing_detail::split_ends(*current, reach, as_motion)
                     : timing_detail::SpeedGrid{};
           const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
-          std::vector<double> D = timing_detail::forward_backward(fine, A, rest, rest, scale);
+          timing_detail::Values D = timing_detail::forward_backward(fine, A, rest, rest, scale);
           for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
           // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
           // planned on is the base itself, its split is `fine` already, and eroding only lowers.
@@ -974,8 +974,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     report->forward_backward_duration = result.value().duration();
   if (fastest && windows && result) {
     // Windows no motion meets are refused from the fastest motion within the caps and the full A.
-    const std::vector<double> fb_full = timing_detail::forward_backward(g, A_full, rest, rest, 1.0);
-    const std::vector<double> fb = timing_detail::forward_backward(g, A, rest, rest, 1.0);
+    const timing_detail::Values fb_full =
+        timing_detail::forward_backward(g, A_full, rest, rest, 1.0);
+    const timing_detail::Values fb = timing_detail::forward_backward(g, A, rest, rest, 1.0);
     if (report) {
       double t = 0.0;
       for (const Piece& p : timing_detail::grid_pieces(g, fb, A, 0.0)) t += p.dt;
@@ -1022,7 +1023,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       rise.push_back(S[k] + v_key * v_key / (2.0 * A));
     }
     const timing_detail::SpeedGrid gs = timing_detail::motion_nodes(g, fb, A, std::move(rise));
-    const std::vector<double> warm = timing_detail::forward_backward(gs, A, rest, rest, 1.0);
+    const timing_detail::Values warm = timing_detail::forward_backward(gs, A, rest, rest, 1.0);
     // The solve times each key on the grid's motion; the timeline built from it passes the key
     // a little later under a jerk limit (the averaging window delays it by about half its
     // width). The windows the solve is given are shifted by that delay, measured, until the
@@ -1079,13 +1080,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     double solve_work = 1.5e10;
     for (int round = 0; round < kMoreRounds && !best; ++round) {
       const Clock::time_point solve_start = Clock::now();
-      Result<std::vector<double>> solved =
+      Result<timing_detail::Values> solved =
           fastest_node_speeds(gs, S, shifted, solve_options, warm, report, &solve_work);
       if (report) report->solve_seconds += seconds_since(solve_start);
       if (!solved) return solved.error();
       // The solve times each cell at constant acceleration between its nodes; capped by them,
       // the cells keep that motion (no faster peak inside).
-      const std::vector<double>& vs = solved.value();
+      const timing_detail::Values& vs = solved.value();
       timing_detail::SpeedGrid capped = gs;
       for (std::size_t i = 0; i < gs.s.size(); ++i)
         capped.node_cap[i] = std::min(gs.node_cap[i], vs[i]);
@@ -1101,7 +1102,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       last_miss = miss;
       // First the delay itself; then its correction by what the last round still missed (each
       // key aimed at the middle quarter of its window, or a millionth of the motion inside).
-      std::vector<double> solve_time(gs.s.size(), 0.0);
+      timing_detail::Values solve_time(gs.s.size(), 0.0);
       for (std::size_t i = 0; i + 1 < gs.s.size(); ++i)
         solve_time[i + 1] = solve_time[i] + 2.0 * (gs.s[i + 1] - gs.s[i]) / (vs[i] + vs[i + 1]);
       for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k) {

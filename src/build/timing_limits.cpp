@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include "detail/parallel.hpp"
 
@@ -155,7 +154,7 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
   // The intervals between cuts are independent: split over the workers, each filling its own
   // cells in order, then joined in order (the same grid whatever the worker count).
   struct Part {
-    std::vector<double> s, kappa, cap;
+    Values s, kappa, cap;
   };
   const std::size_t intervals = cuts.size() - 1;
   const unsigned workers =
@@ -256,12 +255,12 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
   return g;
 }
 
-std::vector<double> forward_backward(const SpeedGrid& g, double A, bool rest_start, bool rest_end,
-                                     double scale) {
+Values forward_backward(const SpeedGrid& g, double A, bool rest_start, bool rest_end,
+                        double scale) {
   const std::size_t n = g.s.size();
   // In v² (in place, then its root): a cell of length Δs changes v² by at most 2·A·Δs
   // (constant acceleration A).
-  std::vector<double> w(n);
+  Values w(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double cap = scale * g.node_cap[i];
     w[i] = cap * cap;  // pow(x, 2) is correctly rounded: the same value.
@@ -285,9 +284,7 @@ namespace {
 // least of a suffix, a prefix and two overlapping powers of two of whole blocks between.
 class RangeMin {
  public:
-  // The prefix and suffix arrays are not zeroed first: every value is written below.
-  explicit RangeMin(const std::vector<double>& x)
-      : x_(x), prefix_(new double[x.size()]), suffix_(new double[x.size()]) {
+  explicit RangeMin(const Values& x) : x_(x), prefix_(x.size()), suffix_(x.size()) {
     const std::size_t n = x.size(), blocks = (n + kBlock - 1) / kBlock;
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::size_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
@@ -325,14 +322,14 @@ class RangeMin {
 
  private:
   static constexpr std::size_t kBlock = 32;
-  const std::vector<double>& x_;
-  std::unique_ptr<double[]> prefix_, suffix_;
+  const Values& x_;
+  Values prefix_, suffix_;
   std::vector<std::vector<double>> table_;  // table_[k][b]: least of blocks b .. b + 2^k − 1.
 };
 
 }  // namespace
 
-SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D, bool point_caps) {
+SpeedGrid eroded(const SpeedGrid& g, const Values& D, bool point_caps) {
   // Written into a new grid, each cap once (not copied and then lowered): the range minima read
   // the input's cell caps (with their nodes', when those count) and each node or cell its own.
   // (The cells' curvature is not carried: nothing planned on this grid reads it.)
@@ -347,7 +344,7 @@ SpeedGrid eroded(const SpeedGrid& g, const std::vector<double>& D, bool point_ca
   // key's max_speed; a node's cap is otherwise the least of its cells' and the bound, which is
   // no lower than theirs): the least over the cells meeting a window then covers its nodes
   // (a key's a little more conservatively, from either cell next to it).
-  std::vector<double> with_nodes;
+  Values with_nodes;
   if (point_caps) {
     with_nodes = g.cell_cap;
     for (std::size_t i = 0; i < n; ++i) {
@@ -561,8 +558,7 @@ CellMotion cell_motion(double a, double b, double ds, double cap, double A) {
 
 }  // namespace
 
-SpeedGrid motion_nodes(const SpeedGrid& g, const std::vector<double>& v, double A,
-                       std::vector<double> extra) {
+SpeedGrid motion_nodes(const SpeedGrid& g, const Values& v, double A, std::vector<double> extra) {
   std::sort(extra.begin(), extra.end());
   SpeedGrid out;
   out.s.reserve(g.s.size() + g.s.size() / 4);
@@ -608,8 +604,8 @@ SpeedGrid motion_nodes(const SpeedGrid& g, const std::vector<double>& v, double 
   return out;
 }
 
-std::vector<Piece> grid_pieces(const SpeedGrid& g, const std::vector<double>& v, double A,
-                               double t0, bool lines) {
+std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, double t0,
+                               bool lines) {
   std::vector<Piece> out;
   out.reserve(g.s.size() + g.s.size() / 4);
   double t = t0;

@@ -6,18 +6,22 @@
 
 #include <vector>
 
+#include "detail/large_array.hpp"
 #include "flightpath/build/timeline_build.hpp"
 #include "flightpath/runtime/arc_length.hpp"
 #include "flightpath/runtime/timeline.hpp"
 
 namespace flightpath::timing_detail {
 
+/// Values along the grid (one per node or cell): large arrays (see large_array.hpp).
+using Values = detail::LargeValues;
+
 /// Nodes s_0 = 0 < ... < s_N = L (every segment join and key distance among them); cell i is
 /// [s_i, s_{i+1}]. `cell_cap` the largest speed the lateral limit allows anywhere in the cell
 /// (from its curvature bound), `node_cap` the largest speed at each node (the adjacent cells'
 /// caps, the speed bound, a key's max_speed there).
 struct SpeedGrid {
-  std::vector<double> s, node_cap, cell_cap, cell_curvature;
+  Values s, node_cap, cell_cap, cell_curvature;
   /// The smallest cell cap over the cells meeting [s0, s1].
   double min_cell_cap(double s0, double s1) const noexcept;
 };
@@ -33,8 +37,8 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
 /// acceleration A (may be infinite) from the start and to the end, starting and/or ending at rest
 /// when asked: the forward–backward pass of time-optimal path parametrization (v² grows at most
 /// by 2·A·Δs over a cell, both ways).
-std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_start,
-                                     bool rest_end, double scale);
+Values forward_backward(const SpeedGrid& grid, double A, bool rest_start, bool rest_end,
+                        double scale);
 
 /// The grid with node i's cap lowered to the least cap (node or cell) within distance D[i] of it,
 /// and each cell's to the least within the larger D of its two nodes of any of its points: a
@@ -43,7 +47,7 @@ std::vector<double> forward_backward(const SpeedGrid& grid, double A, bool rest_
 /// lie within D of the averaged place).
 /// With `point_caps` false a node whose cap is below both its cells' (a key's max_speed) keeps its
 /// own cap but lowers no other: such a cap is met by with_dwells() instead.
-SpeedGrid eroded(const SpeedGrid& grid, const std::vector<double>& D, bool point_caps = true);
+SpeedGrid eroded(const SpeedGrid& grid, const Values& D, bool point_caps = true);
 /// The grid with the caps within r = c·w (a little more) of each key at distance key_s[k] lowered
 /// to its cap c = key_cap[k] (infinity: none), nodes added at s ± r. A motion under these caps
 /// takes at least w seconds from s − r to s and from s to s + r, so the averaged motion (a mean
@@ -67,16 +71,15 @@ bool has_cells_longer_than(const SpeedGrid& grid, double length);
 /// where accelerating and braking meet) and at each distance of `extra` inside a cell, each
 /// capped by its cell: that motion is then constant acceleration between nodes, the model of the
 /// fastest timing's solve, which so starts from it exactly.
-SpeedGrid motion_nodes(const SpeedGrid& grid, const std::vector<double>& v, double A,
-                       std::vector<double> extra);
+SpeedGrid motion_nodes(const SpeedGrid& grid, const Values& v, double A, std::vector<double> extra);
 
 /// The fastest motion through the nodes at speeds v (from the forward–backward pass within A)
 /// under each cell's cap, from time t0: in each cell constant acceleration ±A, or A up to a peak
 /// (the cap, or where the two curves meet), cruise, −A down (exactly the pass's v²(s) between
 /// the nodes). With A infinite or `lines`, constant acceleration from node to node (the fastest
 /// timing's model).
-std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const std::vector<double>& v,
-                                         double A, double t0, bool lines = false);
+std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const Values& v, double A,
+                                         double t0, bool lines = false);
 
 /// The acceleration of `pieces` (degree ≤ 2, from rest to rest) averaged over a sliding window
 /// of w seconds: each acceleration step becomes a ramp of jerk step/w, speed and distance are
