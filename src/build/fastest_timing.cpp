@@ -183,10 +183,13 @@ Result<timing_detail::Values> fastest_node_speeds(const timing_detail::SpeedGrid
                                        std::sqrt(std::min(F[i + 1], B[i + 1])));
   };
   passes();
-  std::size_t previous = 0;
-  for (const Window& w : windows) {
+  // Delays the key of window w into its narrowed window by waiting on (previous, key), as below;
+  // false when even the lowest cap leaves it early. With `apply` false it only tells.
+  const auto wait_for = [&](const Window& w, std::size_t previous, bool apply) {
     const double lo = narrowed(*w.key).first;
-    if (w.node > previous + 1 && motion_time(g.s, start, 0, w.node) < lo) {
+    if (!(motion_time(g.s, start, 0, w.node) < lo)) return true;
+    if (w.node <= previous + 1) return false;
+    {
       // The cap c, rising within A over the last d = v_key²/(2·A) before the key (v² ≤ c² +
       // 2·A·(d − (s_key − s))), so that the key is still passed as fast as before: a single
       // window is then met at its least total time, time_min plus the fastest motion on from
@@ -243,14 +246,55 @@ Result<timing_detail::Values> fastest_node_speeds(const timing_detail::SpeedGrid
         return t;
       };
       double c_lo = 1e-12 * top, c_hi = top;  // arrival(c_lo) ≥ lo > arrival(c_hi).
-      if (arrival(c_lo) >= lo) {
-        for (int k = 0; k < 60; ++k) {
-          const double mid = std::sqrt(c_lo * c_hi);
-          (arrival(mid) >= lo ? c_lo : c_hi) = mid;
-        }
-        for (std::size_t i = previous + 1; i < w.node; ++i)
-          waiting.node_cap[i] = std::min(waiting.node_cap[i], wait_cap(i, c_lo));
+      if (!(arrival(c_lo) >= lo)) return false;
+      if (!apply) return true;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = std::sqrt(c_lo * c_hi);
+        (arrival(mid) >= lo ? c_lo : c_hi) = mid;
+      }
+      for (std::size_t i = previous + 1; i < w.node; ++i)
+        waiting.node_cap[i] = std::min(waiting.node_cap[i], wait_cap(i, c_lo));
+      start = timing_detail::forward_backward(waiting, A, rest, rest, 1.0);
+      passes();
+      return true;
+    }
+  };
+  // A key the waiting cannot delay enough (the rise to it and the fall from the previous
+  // windowed key, each a braking distance long, cover the stretch between them: no cap there
+  // slows the motion) is met by passing the previous windowed key more slowly: the largest
+  // speed there (by bisection) from which, that window met again by waiting, this key can wait
+  // too. Kept when the previous key still meets its time_max. On grids the solve takes.
+  std::vector<Values> caps_before(n <= kMaxSolvedNodes ? windows.size() : 0);
+  std::size_t previous = 0;
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    const Window& w = windows[k];
+    if (!caps_before.empty()) caps_before[k] = waiting.node_cap;
+    if (!wait_for(w, previous, true) && k > 0 && !caps_before.empty() && std::isfinite(A)) {
+      const Window& p = windows[k - 1];
+      const std::size_t before_p = k >= 2 ? windows[k - 2].node : 0;
+      const Values keep_caps = waiting.node_cap, keep_start = start;
+      const auto from_speed = [&](double v) {
+        waiting.node_cap = caps_before[k - 1];
+        waiting.node_cap[p.node] = std::min(waiting.node_cap[p.node], v);
         start = timing_detail::forward_backward(waiting, A, rest, rest, 1.0);
+        passes();
+        wait_for(p, before_p, true);
+        return wait_for(w, p.node, false);
+      };
+      double v_lo = 1e-6 * top, v_hi = keep_start[p.node];
+      bool kept = false;
+      if (v_hi > v_lo && from_speed(v_lo)) {
+        for (int it = 0; it < 40; ++it) {
+          const double mid = std::sqrt(v_lo * v_hi);
+          (from_speed(mid) ? v_lo : v_hi) = mid;
+        }
+        from_speed(v_lo);
+        kept = wait_for(w, p.node, true) &&
+               motion_time(g.s, start, 0, p.node) <= narrowed(*p.key).second;
+      }
+      if (!kept) {
+        waiting.node_cap = keep_caps;
+        start = keep_start;
         passes();
       }
     }

@@ -254,7 +254,10 @@ TEST(TimingRandom, DocumentsWithoutWindowsKeepEveryLimit) {
 // from a sweep of 2000 seeds (248, 442, 584, 648, 988, 993, 1276, 1589), are of that kind too:
 // two windows under a jerk and a lateral limit, missed by 0.04 to 1.7 s because the first
 // round's solve spent the whole solve budget and the rounds that correct the jerk averaging's
-// delay stopped; they now go on with the waiting start.
+// delay stopped; they now go on with the waiting start. And two (seeds 808 and 1543, one
+// without a jerk limit) whose second windowed key the waiting start could not delay: the rise
+// to it and the fall from the first windowed key, each a braking distance long, covered the
+// stretch between them; the first key is now passed more slowly when that is what it takes.
 TEST(TimingRandom, WindowSetsOnceRefusedAreMet) {
   const std::vector<std::string> documents = {
       R"json({"keyframes": [{"position": [-14.556471620510532, 17.758327007976426, 12.13166208062)json"
@@ -345,7 +348,24 @@ TEST(TimingRandom, WindowSetsOnceRefusedAreMet) {
       R"json(.659069559206831}, {"position": [4.7971606459298322, -3.3817370185955831, 2.6360107529)json"
       R"json(375227]}], "timing": {"max_speed": 17.103161377638877, "max_accel": 6.4497193627561202)json"
       R"json(, "max_jerk": 8.4540682461623025, "max_lateral_accel": 5.4419743067385253, "mode": "fa)json"
-      R"json(stest"}})json"};
+      R"json(stest"}})json",
+      R"json({"keyframes": [{"position": [-6.6235109999909607, -16.931335603111378, -12.46241748378)json"
+      R"json(0325]}, {"position": [3.3495393551405996, 19.472939961999757, -1.3865105113233689]}, {)json"
+      R"json("position": [10.141511298267957, -15.295719699034276, 7.4928058281698853], "time_min":)json"
+      R"json( 37.328981997032407, "time_max": 37.367210417146843}, {"position": [11.767901667193897)json"
+      R"json(, -8.6307279844641549, -0.18655674553661328], "max_speed": 0.99163380068763907, "time_)json"
+      R"json(min": 46.233012700732431, "time_max": 46.23763661447277}, {"position": [14.28053649155)json"
+      R"json(2638, 12.878032123065175, 8.4911714639445712]}], "timing": {"max_speed": 8.05437566026)json"
+      R"json(67731, "max_accel": 0.57061235535458144, "mode": "fastest"}})json",
+      R"json({"keyframes": [{"position": [-11.273217270660176, 3.295925268456287, 12.03181692921273)json"
+      R"json(8]}, {"position": [17.743897149122759, -6.8821550331473595, 7.592440231556882], "max_s)json"
+      R"json(peed": 0.99999670644026983, "time_min": 20.45539622072144, "time_max": 20.455615066524)json"
+      R"json(899}, {"position": [-1.8211874068006182, -17.531027326454883, 10.855807911192223], "ti)json"
+      R"json(me_min": 31.402362608104298, "time_max": 31.408167691429149}, {"position": [-5.3333727)json"
+      R"json(482881699, 11.993642316736967, 11.854711016098417]}, {"position": [-6.665002017910675,)json"
+      R"json( -7.4804071154040876, 2.3945699358252206]}], "timing": {"max_speed": 7.530754995503643)json"
+      R"json(, "max_accel": 0.23918178062731055, "max_jerk": 2.3768542743228296, "max_lateral_accel)json"
+      R"json(": 9.7230831230747228, "mode": "fastest"}})json"};
   for (const std::string& json : documents) {
     const Result<Document> doc = read_document(json, "refused.json");
     ASSERT_TRUE(doc.ok()) << doc.error().message;
