@@ -784,9 +784,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         // D): its averages then stay under the caps themselves.
         // (Within A, finite under a jerk limit, the largest step is at most 2·A.)
         double w = 2.0 * (std::isfinite(A) ? A : peak_of(pieces, false)) / *o.max_jerk;
-        // The distance a window spans around each node: its speed there times the window, with
-        // room for the speed to grow within it (the check below has the last word). Cells longer
-        // than a window's reach are split near their ends, so that only the ends are eroded.
+        // The distance a window spans around each node: how far the motion gets in w seconds
+        // from it, forward or back (in a turn it brakes into, far less than its speed times w;
+        // the check below has the last word). Cells longer than bound·w are split near their
+        // ends, so that only the ends are eroded.
         for (int k = 0; k < 6; ++k) {
           const double reach = *bound * scale * w;
           const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
@@ -795,8 +796,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
               split ? timing_detail::split_ends(*current, reach, as_motion)
                     : timing_detail::SpeedGrid{};
           const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
-          timing_detail::Values D = timing_detail::forward_backward(fine, A, rest, rest, scale);
-          for (double& d : D) d = std::min(*bound * scale, 1.5 * d + 0.5 * A * w) * w;
+          // How far a window of w seconds reaches from each node: on the fastest motion under
+          // `fine`, which the motion planned below (under lower caps) never outruns.
+          const timing_detail::Values D = timing_detail::motion_reach(
+              fine, timing_detail::forward_backward(fine, A, rest, rest, scale), A, w, as_motion);
           // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
           // planned on is the base itself, its split is `fine` already, and eroding only lowers.
           // A key's max_speed lowers no cap but its own: it is met by a dwell of w seconds at

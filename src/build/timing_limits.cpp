@@ -657,6 +657,42 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, do
   return out;
 }
 
+Values motion_reach(const SpeedGrid& g, const Values& v, double A, double w, bool lines) {
+  const std::size_t n = g.s.size();
+  Values D(n, 0.0);
+  const std::vector<Piece> pieces = grid_pieces(g, v, A, 0.0, lines);
+  if (pieces.empty() || !(w > 0.0)) return D;
+  const Piece& last = pieces.back();
+  const double t_end = last.t_start + last.dt;
+  // A piece's distance at x ∈ [0, 1] (degree ≤ 2), and the x at which it reaches s: the root of
+  // c2·x² + c1·x + (c0 − s) as 2(s − c0)/(c1 + sqrt(c1² + 4·c2·(s − c0))), c1 ≥ 0 (no
+  // cancellation).
+  const auto at = [](const Piece& p, double x) { return p.c[0] + (p.c[1] + p.c[2] * x) * x; };
+  const auto x_at = [](const Piece& p, double s) {
+    const double ds = s - p.c[0];
+    if (!(ds > 0.0)) return 0.0;
+    const double root = p.c[1] + std::sqrt(std::max(0.0, p.c[1] * p.c[1] + 4.0 * p.c[2] * ds));
+    return root > 0.0 ? std::min(1.0, 2.0 * ds / root) : 1.0;
+  };
+  // The distance at time t, the pieces walked forward from *q (times asked in order).
+  const auto distance = [&](std::size_t* q, double t) {
+    if (!(t > pieces.front().t_start)) return g.s.front();
+    if (t >= t_end) return g.s.back();
+    while (*q + 1 < pieces.size() && pieces[*q].t_start + pieces[*q].dt < t) ++*q;
+    const Piece& p = pieces[*q];
+    return at(p, std::clamp((t - p.t_start) / p.dt, 0.0, 1.0));
+  };
+  std::size_t p = 0, ahead = 0, behind = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = g.s[i];
+    while (p + 1 < pieces.size() && at(pieces[p], 1.0) < s) ++p;
+    const double t = pieces[p].t_start + x_at(pieces[p], s) * pieces[p].dt;
+    D[i] = std::max(distance(&ahead, t + w) - s, s - distance(&behind, t - w));
+    D[i] = std::max(D[i], 0.0);
+  }
+  return D;
+}
+
 double largest_acceleration_step(const std::vector<Piece>& pieces) {
   const auto accel = [](const Piece& p, double x) {
     return (2 * p.c[2] + 6 * p.c[3] * x + 12 * p.c[4] * x * x) / (p.dt * p.dt);

@@ -81,6 +81,15 @@ SpeedGrid motion_nodes(const SpeedGrid& grid, const Values& v, double A, std::ve
 std::vector<Timeline::Piece> grid_pieces(const SpeedGrid& grid, const Values& v, double A,
                                          double t0, bool lines = false);
 
+/// For each node, the farthest from it the fastest motion through the nodes at speeds v
+/// (grid_pieces(grid, v, A, 0, lines), at rest before its start and after its end) gets in w
+/// seconds, forward or back: max(s(t_i + w) − s_i, s_i − s(t_i − w)). A motion slower at every
+/// place travels less in w seconds; a point inside a cell reaches no farther than the cell's
+/// nodes' windows together. So these distances bound how far any window of w seconds of a
+/// motion under the same or lower caps reaches from a place, as eroded() needs: in a tight turn
+/// the motion braking into it reaches far less than its speed times w.
+Values motion_reach(const SpeedGrid& grid, const Values& v, double A, double w, bool lines);
+
 /// The acceleration of `pieces` (degree ≤ 2, from rest to rest) averaged over a sliding window
 /// of w seconds: each acceleration step becomes a ramp of jerk step/w, speed and distance are
 /// averaged alike (so they stay within the bounds they had over every window). The result

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
@@ -238,6 +239,26 @@ TEST(TimingLimits, TightTurnSlowsToTheBoundAndNeverExceedsAnyLimit) {
       EXPECT_NEAR(tl.speed_at(tl.time_at_distance(14.0)), 8.0, 1e-9);
     }
   }
+}
+
+// The jerk averaging's window reaches from each place as far as the motion travels in it: into
+// the tight turn the motion brakes, and the reach there is far less than its speed times the
+// window (the erosion used 1.5·v·w + A·w²/2, which spread the turn's cap back along the
+// straight). The time the jerk limit adds to the motion without one (12.66 s): 16.13 s with
+// that erosion, 15.38 s with the motion's reach; every limit still holds on the exact pieces and
+// on 10⁵ samples.
+TEST(TimingLimits, TheJerkWindowErodesATightTurnOnlyAsFarAsTheMotionReaches) {
+  const auto map = tight_turn();
+  TimingOptions o;
+  o.max_speed = 8.0;
+  o.max_accel = 3.0;
+  o.max_lateral_accel = 2.0;
+  const double without = build_timeline(*map, joins(*map), {}, o, {}).value().duration();
+  o.max_jerk = 4.0;
+  const Timeline tl = build_timeline(*map, joins(*map), {}, o, {}).value();
+  expect_within_limits(tl, *map, o);
+  std::printf("tight turn: %.6f s without max_jerk, %.6f s with\n", without, tl.duration());
+  EXPECT_LT(tl.duration() - without, 15.8);
 }
 
 TEST(TimingLimits, KeySpeedLimitsHoldAtTheirKeys) {
