@@ -660,36 +660,64 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, do
 Values motion_reach(const SpeedGrid& g, const Values& v, double A, double w, bool lines) {
   const std::size_t n = g.s.size();
   Values D(n, 0.0);
-  const std::vector<Piece> pieces = grid_pieces(g, v, A, 0.0, lines);
-  if (pieces.empty() || !(w > 0.0)) return D;
-  const Piece& last = pieces.back();
-  const double t_end = last.t_start + last.dt;
-  // A piece's distance at x ∈ [0, 1] (degree ≤ 2), and the x at which it reaches s: the root of
-  // c2·x² + c1·x + (c0 − s) as 2(s − c0)/(c1 + sqrt(c1² + 4·c2·(s − c0))), c1 ≥ 0 (no
-  // cancellation).
-  const auto at = [](const Piece& p, double x) { return p.c[0] + (p.c[1] + p.c[2] * x) * x; };
-  const auto x_at = [](const Piece& p, double s) {
-    const double ds = s - p.c[0];
-    if (!(ds > 0.0)) return 0.0;
-    const double root = p.c[1] + std::sqrt(std::max(0.0, p.c[1] * p.c[1] + 4.0 * p.c[2] * ds));
-    return root > 0.0 ? std::min(1.0, 2.0 * ds / root) : 1.0;
+  if (n < 2 || !(w > 0.0)) return D;
+  // grid_pieces' motion cell by cell (its runs of cells on one line are the same motion), not
+  // stored: up to three parts of constant acceleration each, from the cell's start.
+  struct Part {
+    double dt, ds, v0, acc;
   };
-  // The distance at time t, the pieces walked forward from *q (times asked in order).
-  const auto distance = [&](std::size_t* q, double t) {
-    if (!(t > pieces.front().t_start)) return g.s.front();
-    if (t >= t_end) return g.s.back();
-    while (*q + 1 < pieces.size() && pieces[*q].t_start + pieces[*q].dt < t) ++*q;
-    const Piece& p = pieces[*q];
-    return at(p, std::clamp((t - p.t_start) / p.dt, 0.0, 1.0));
+  const auto parts_of = [&](std::size_t i, std::array<Part, 3>* out) {
+    const double ds = g.s[i + 1] - g.s[i], a = v[i], b = v[i + 1];
+    const CellMotion m = std::isfinite(A) && !lines ? cell_motion(a, b, ds, g.cell_cap[i], A)
+                                                    : CellMotion{0.0, true};
+    int count = 0;
+    const auto push = [&](double v0, double acc, double dt) {
+      if (dt > 0.0 && std::isfinite(dt))
+        (*out)[static_cast<std::size_t>(count++)] = {dt, v0 * dt + 0.5 * acc * dt * dt, v0, acc};
+    };
+    if (m.single) {
+      const double dt = 2.0 * ds / (a + b);
+      push(a, std::clamp((b - a) / dt, -A, A), dt);
+      return count;
+    }
+    const double peak = std::sqrt(m.peak2);
+    const double d_up = (m.peak2 - a * a) / (2.0 * A), d_down = (m.peak2 - b * b) / (2.0 * A);
+    push(a, A, (peak - a) / A);
+    push(peak, 0.0, std::max(0.0, ds - d_up - d_down) / peak);
+    push(peak, -A, (peak - b) / A);
+    return count;
   };
-  std::size_t p = 0, ahead = 0, behind = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = g.s[i];
-    while (p + 1 < pieces.size() && at(pieces[p], 1.0) < s) ++p;
-    const double t = pieces[p].t_start + x_at(pieces[p], s) * pieces[p].dt;
-    D[i] = std::max(distance(&ahead, t + w) - s, s - distance(&behind, t - w));
-    D[i] = std::max(D[i], 0.0);
+  Values t(n, 0.0);
+  std::array<Part, 3> parts{};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    double dt = 0.0;
+    for (int k = parts_of(i, &parts); k-- > 0;) dt += parts[static_cast<std::size_t>(k)].dt;
+    t[i + 1] = t[i] + dt;
   }
+  // The distance at time T, the cells walked forward from *c (times asked in order); at rest
+  // before the start and after the end.
+  const auto distance = [&](std::size_t* c, double T) {
+    if (!(T > 0.0)) return g.s.front();
+    if (T >= t[n - 1]) return g.s.back();
+    while (*c + 2 < n && t[*c + 1] <= T) ++*c;
+    std::array<Part, 3> p{};
+    const int count = parts_of(*c, &p);
+    double tau = T - t[*c], s = g.s[*c];
+    for (int k = 0; k < count; ++k) {
+      const Part& q = p[static_cast<std::size_t>(k)];
+      if (tau <= q.dt || k + 1 == count) {
+        const double x = std::clamp(tau, 0.0, q.dt);
+        return std::min(g.s[*c + 1], s + q.v0 * x + 0.5 * q.acc * x * x);
+      }
+      tau -= q.dt;
+      s += q.ds;
+    }
+    return g.s[*c + 1];
+  };
+  std::size_t ahead = 0, behind = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    D[i] =
+        std::max({0.0, distance(&ahead, t[i] + w) - g.s[i], g.s[i] - distance(&behind, t[i] - w)});
   return D;
 }
 
