@@ -790,5 +790,42 @@ TEST(FleetCheck, PairsTheRoundingCannotResolveAreSettledAtOnce) {
   EXPECT_LT(r.work.total(), 100u);
 }
 
+// A hairpin passed at speed reverses the velocity in no time, which bounds on the pieces never
+// see (each side is a straight at constant speed): a "corner" step of 2v at the key's time. The
+// same path timed under max_accel stops there: no step.
+TEST(FleetCheck, ACornerPassedAtSpeedIsAStepInVelocity) {
+  const auto hairpin = [](bool accel_limited) {
+    Document doc;
+    Keyframe a, b, c;
+    a.position = Vec3(0, 0, 5), b.position = Vec3(10, 0, 5), c.position = Vec3(0, 0, 5);
+    doc.keyframes = {a, b, c};
+    doc.timed = true;
+    if (accel_limited) {
+      doc.timing.max_speed = 5.0;
+      doc.timing.max_accel = 2.0;
+    } else {
+      doc.timing.speed = 5.0;
+    }
+    return doc;
+  };
+  SafetyOptions s = loose();
+  s.max_accel = 4.0;
+  const auto corners = [&](bool accel_limited) {
+    std::vector<Violation> found;
+    const Fleet fleet =
+        build({hairpin(accel_limited), straight(Vec3(0, 50, 5), Vec3(10, 50, 5), 5)});
+    const Result<FleetReport> report = check_fleet(fleet, s);
+    EXPECT_TRUE(report) << (report ? "" : report.error().to_string());
+    for (const Violation& v : report.value().paths[0].violations)
+      if (v.kind == "corner") found.push_back(v);
+    return found;
+  };
+  const std::vector<Violation> at_speed = corners(false);
+  ASSERT_EQ(at_speed.size(), 1u);
+  EXPECT_NEAR(at_speed[0].value, 10.0, 1e-9);
+  EXPECT_NEAR(at_speed[0].time, 2.0, 1e-9);
+  EXPECT_TRUE(corners(true).empty());
+}
+
 }  // namespace
 }  // namespace flightpath

@@ -70,7 +70,8 @@ struct PairWithin {
 /// at most 1e-6 s wide unless a bound stays open there, e.g. the accel at a hover key).
 /// `kind` is "speed_horizontal", "speed_up", "speed_down", "accel", "min_altitude",
 /// "max_altitude", "geofence" (value: the largest distance outside the box), or "start_speed" /
-/// "end_speed" (the path starts or stops moving at `value` m/s: a step in velocity, limit 0).
+/// "end_speed" (the path starts or stops moving at `value` m/s: a step in velocity, limit 0),
+/// or "corner" (the path turns a corner at speed: its velocity steps by `value` m/s, limit 0).
 struct Violation {
   std::string kind;
   double limit = 0.0, value = 0.0, time = 0.0;
