@@ -912,9 +912,9 @@ TEST(TimingLimits, ACornerUnderAnAccelerationLimitIsPassedAtRest) {
         R"("keyframes": [[0, 0, 0], {"position": [10, 0, 0], "tangent_in": [10, 0, 0],
            "tangent_out": [0, 10, 0]}, [10, 10, 0]])",
         R"("segments": [[[0, 0, 0], [10, 0, 0]], [[10, 0, 0], [10, 10, 0]]])"}) {
-    for (const std::string limits :
-         {R"("max_speed": 5, "max_accel": 2)", R"("max_speed": 5, "max_accel": 2, "mode": "fastest")",
-          R"("max_speed": 5, "max_accel": 2, "max_lateral_accel": 1)"}) {
+    for (const std::string limits : {R"("max_speed": 5, "max_accel": 2)",
+                                     R"("max_speed": 5, "max_accel": 2, "mode": "fastest")",
+                                     R"("max_speed": 5, "max_accel": 2, "max_lateral_accel": 1)"}) {
       const Plan plan = plan_of("{" + body + R"(, "timing": {)" + limits + "}}");
       const Timeline& tl = plan.timeline();
       const double s1 = plan.keyframe_s()[1];
@@ -925,16 +925,15 @@ TEST(TimingLimits, ACornerUnderAnAccelerationLimitIsPassedAtRest) {
     }
     // Under a jerk limit the motion dwells at the corner (a window each side, as at a key's
     // max_speed) and passes it at 1e-9 of its bound.
-    const Plan jerk = plan_of("{" + body +
-                              R"(, "timing": {"max_speed": 5, "max_accel": 2, "max_jerk": 3}})");
+    const Plan jerk =
+        plan_of("{" + body + R"(, "timing": {"max_speed": 5, "max_accel": 2, "max_jerk": 3}})");
     const Timeline& tl = jerk.timeline();
     EXPECT_LE(tl.speed_at(tl.time_at_distance(jerk.keyframe_s()[1])), 5e-9 * (1 + 1e-9)) << body;
     expect_within_limits(tl, jerk.trajectory().map(), jerk.timing(), 20000);
   }
   // A smooth join is no corner: the same limits on a straight of 20 give one trapezoid,
   // 20/5 + 5/2 s.
-  const Plan straight =
-      plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [20, 0, 0]],
+  const Plan straight = plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [20, 0, 0]],
                   "timing": {"max_speed": 5, "max_accel": 2}})");
   EXPECT_NEAR(straight.timeline().duration(), 6.5, 1e-9);
   // Key times cannot stop at a corner: an error at the key, naming the angle.
