@@ -69,7 +69,9 @@ int report(std::ostream& err, const Error& e, const Document& doc) {
   return report(err, located);
 }
 
-constexpr long long kDefaultMaxInputBytes = 256LL << 20;
+// 64 MiB: about 1.8·10^6 keys, read and refused by the cost model within seconds (a 235 MB
+// document of 10^7 keys took 17 to 34 s to read, its JSON tree 1.7 GB).
+constexpr long long kDefaultMaxInputBytes = 64LL << 20;
 
 Error input_too_large(const std::string& shown, long long max_bytes) {
   return Error{ErrorCode::kLimitExceeded, shown,
