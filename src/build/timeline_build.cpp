@@ -98,29 +98,6 @@ Extremes piece_extremes(const Piece& p, double x0 = 0.0, double x1 = 1.0) {
   return e;
 }
 
-// The largest speed of a timeline over [ta, tb] (exact: each piece's extremes on its part).
-// `hint` (may be null) is where the last call's search ended: sorted calls walk from it.
-double max_speed_between(const Timeline& tl, double ta, double tb, std::size_t* hint = nullptr) {
-  const auto& pieces = tl.pieces();
-  double best = 0.0;
-  // The last piece starting at or before ta, as piece_index finds it.
-  std::size_t first = hint && *hint < pieces.size() ? *hint : 0;
-  if (!hint || !(pieces[first].t_start <= ta)) {
-    first = tl.piece_index(ta);
-  } else {
-    while (first + 1 < pieces.size() && pieces[first + 1].t_start <= ta) ++first;
-  }
-  if (hint) *hint = first;
-  for (std::size_t i = first; i < pieces.size() && pieces[i].t_start <= tb; ++i) {
-    const Piece& p = pieces[i];
-    const double x0 = std::clamp((ta - p.t_start) / p.dt, 0.0, 1.0);
-    const double x1 = std::clamp((tb - p.t_start) / p.dt, 0.0, 1.0);
-    if (x1 < x0) continue;
-    best = std::max(best, piece_extremes(p, x0, x1).max_speed);
-  }
-  return best;
-}
-
 // ---- Without keyframe times: [start ramp] cruise at v [end ramp]. ----
 
 // How one end of the motion meets rest: not at all (it starts or stops at the cruise speed), by
@@ -607,18 +584,99 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Checks a timeline against the grid's limits: within each cell the largest speed (exact, on
-// the pieces over the cell's time span) under the cell's cap, at each key under its cap.
-// Returns the first cell that breaks it, or -1.
-long failing_cell(const Timeline& tl, const timing_detail::SpeedGrid& g) {
-  double ta = tl.start_time();
-  std::size_t hint = 0;
-  for (std::size_t i = 0; i + 1 < g.s.size(); ++i) {
-    const double tb = i + 2 == g.s.size() ? tl.end_time() : tl.time_at_distance(g.s[i + 1]);
-    if (max_speed_between(tl, ta, tb, &hint) > g.cell_cap[i] * (1 + kSlack)) return long(i);
-    ta = tb;
+// Distances along the path are resolved to a few units in their last place; the clock may not
+// be: after 10⁶ s in a cell capped near rest, a fast stretch that follows can pass within one
+// tick of it, its pieces all starting at one time. So the limits are checked by distance, and a
+// part a piece shares with a cell only within this resolution is no part of it.
+double distance_resolution(double s) {
+  return 8.0 * std::numeric_limits<double>::epsilon() * std::abs(s);
+}
+
+// τ at which piece p reaches distance d (s(τ) is non-decreasing), clamped to [0, 1]; a
+// distance within r of an end is that end (near rest a speed is far better resolved at an end
+// than at a distance: there v grows as the square root of the distance from the stop).
+double fraction_at(const Piece& p, double d, double r) {
+  const Coeffs& c = p.c;
+  const double d0 = c[0], d1 = detail::horner(c, 5, 1.0);
+  if (!(d > d0 + r)) return 0.0;
+  if (!(d < d1 - r)) return 1.0;
+  if (c[3] == 0.0 && c[4] == 0.0) {
+    // Constant acceleration: c₁τ + c₂τ² = d − d₀, in the form without cancellation (c₁ ≥ 0).
+    const double e = d - d0, root = std::sqrt(std::max(0.0, c[1] * c[1] + 4.0 * c[2] * e));
+    return c[1] + root > 0.0 ? std::clamp(2.0 * e / (c[1] + root), 0.0, 1.0) : 0.5;
   }
-  return -1;
+  const auto f = [&](double x, double* df) {
+    *df = detail::horner_derivative(c, 5, x);
+    return detail::horner(c, 5, x) - d;
+  };
+  return detail::bracketed_newton(f, 0.0, 1.0, (d - d0) / (d1 - d0));
+}
+
+// The largest speed of piece p over its distances [lo, hi], resolved to r.
+double max_speed_over(const Piece& p, double lo, double hi, double r) {
+  return piece_extremes(p, fraction_at(p, lo, r), fraction_at(p, hi, r)).max_speed;
+}
+
+// Where a timeline breaks the grid's caps: the first cell in which its largest speed (exact, on
+// each piece over the distances it shares with the cell) is above the cell's cap, and that speed.
+struct CellBreak {
+  long cell = -1;
+  double speed = 0.0;
+};
+
+CellBreak failing_cell(const Timeline& tl, const timing_detail::SpeedGrid& g) {
+  const std::size_t cells = g.cell_cap.size();
+  std::size_t first = 0;  // The first cell a piece from here on can share more than rounding with.
+  for (const Piece& p : tl.pieces()) {
+    const double d0 = p.c[0], d1 = std::max(d0, detail::horner(p.c, 5, 1.0));
+    const double r = distance_resolution(std::max(std::abs(d0), std::abs(d1)));
+    while (first + 1 < cells && g.s[first + 1] <= d0 + r) ++first;
+    bool shared = false;
+    for (std::size_t j = first; j < cells && g.s[j] < d1 - r; ++j) {
+      const double lo = std::max(d0, g.s[j]), hi = std::min(d1, g.s[j + 1]);
+      if (hi - lo <= r) continue;
+      shared = true;
+      const double v = max_speed_over(p, lo, hi, r);
+      if (v > g.cell_cap[j] * (1 + kSlack)) return {long(j), v};
+    }
+    if (shared) continue;
+    // A piece within rounding of one distance (at a node, or a dwell): under the larger cap of
+    // the cells there.
+    long at = -1;
+    for (std::size_t j = first > 0 ? first - 1 : 0; j < cells && g.s[j] <= d1 + r; ++j)
+      if (g.s[j + 1] >= d0 - r && (at < 0 || g.cell_cap[j] > g.cell_cap[std::size_t(at)]))
+        at = long(j);
+    const double v = piece_extremes(p).max_speed;
+    if (at >= 0 && v > g.cell_cap[std::size_t(at)] * (1 + kSlack)) return {at, v};
+  }
+  return {};
+}
+
+// The speed at which the motion passes distance s, to the resolution of distance and of the
+// pieces themselves: the least of the pieces there, each less its rounding. Pieces meeting at s
+// agree to rounding, and the one that starts there from a node's speed has it exactly (a brake
+// to near rest ends at (c₁ + 2c₂)/dt, the difference of two numbers of the motion's scale). A
+// ramp shorter than the resolution (10⁻²⁰ units at 3·10⁶ units/s²) is at s as a whole: the
+// motion passes s at its slowest, the speed the pass planned at the node.
+double speed_at_distance(const Timeline& tl, double s) {
+  const std::vector<Piece>& pieces = tl.pieces();
+  const double r = distance_resolution(s);
+  auto it = std::lower_bound(pieces.begin(), pieces.end(), s - r,
+                             [](const Piece& p, double d) { return p.c[0] < d; });
+  if (it != pieces.begin()) --it;
+  double v = std::numeric_limits<double>::infinity();
+  for (; it != pieces.end() && it->c[0] <= s + r; ++it) {
+    const Coeffs& c = it->c;
+    const double d0 = c[0], d1 = std::max(d0, detail::horner(c, 5, 1.0));
+    if (d1 < s - r) continue;
+    const double x = fraction_at(*it, std::clamp(s, d0, d1), r);
+    const double size =
+        ((4 * std::abs(c[4]) * x + 3 * std::abs(c[3])) * x + 2 * std::abs(c[2])) * x +
+        std::abs(c[1]);
+    const double rounding = 8.0 * std::numeric_limits<double>::epsilon() * size / it->dt;
+    v = std::min(v, piece_extremes(*it, x, x).max_speed - rounding);
+  }
+  return std::isfinite(v) ? v : 0.0;
 }
 
 // The key interval holding distance s: the last key at or before it.
@@ -641,11 +699,10 @@ Result<Timeline> check_keyed(const ArcLengthMap& map, const std::vector<double>&
   if (!o.max_lateral_accel) return tl;
   const timing_detail::SpeedGrid g =
       timing_detail::speed_grid(&map, map.length(), S, {}, kInfinity, o.max_lateral_accel);
-  const long bad = failing_cell(tl, g);
-  if (bad < 0) return tl;
-  const std::size_t i = static_cast<std::size_t>(bad);
-  const double ta = tl.time_at_distance(g.s[i]), tb = tl.time_at_distance(g.s[i + 1]);
-  const double v = max_speed_between(tl, ta, tb);
+  const CellBreak bad = failing_cell(tl, g);
+  if (bad.cell < 0) return tl;
+  const std::size_t i = static_cast<std::size_t>(bad.cell);
+  const double v = bad.speed;
   const int key = std::min(key_at(S, g.s[i]) + 1, static_cast<int>(S.size()) - 1);
   return timing_error(Location::key(key, "time"),
                       "reaching this key at " + format_number(T[static_cast<std::size_t>(key)]) +
@@ -894,7 +951,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         continue;
       }
       tl = Timeline(std::move(pieces));
-      const long failing = failing_cell(tl, g);
+      const long failing = failing_cell(tl, g).cell;
       held = failing < 0;
       if (!held && attempt >= kLocalAttempts) {
         scale *= 0.97;
@@ -914,7 +971,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         continue;
       }
       for (std::size_t k = 0; held && k < S.size(); ++k)
-        held = tl.speed_at(tl.time_at_distance(S[k])) <= key_cap[k] * (1 + kSlack);
+        held = speed_at_distance(tl, S[k]) <= key_cap[k] * (1 + kSlack);
       if (!held) scale *= 0.97;
     }
     if (!held)

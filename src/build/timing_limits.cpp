@@ -71,6 +71,15 @@ class SegmentCurvature {
     if (!(speed > 0.0)) return cross > 0.0 || d2.norm() > 0.0 ? kInf : 0.0;
     return cross / (speed * speed * speed);
   }
+  /// The curvature at t, or 0 where |B' × B''| is within its rounding (a few units of
+  /// |B'|·|B''|): on a straight line near a stop the quotient is that rounding over |B'|³.
+  double resolved_at(double t) const {
+    const Vec3 d1 = cubic_ ? Vec3((a3_ * t + b2_) * t + c_) : path_->derivative_on(segment_, t, 1);
+    const Vec3 d2 = cubic_ ? Vec3(a6_ * t + b2_) : path_->derivative_on(segment_, t, 2);
+    const double speed = d1.norm(), cross = d1.cross(d2).norm();
+    if (!(cross > 16.0 * std::numeric_limits<double>::epsilon() * speed * d2.norm())) return 0.0;
+    return speed > 0.0 ? cross / (speed * speed * speed) : kInf;
+  }
 
  private:
   const Path* path_ = nullptr;
@@ -85,6 +94,7 @@ struct CellBound {
   bool singular = false;  // No finite bound: the direction may turn by a right angle in the cell.
   bool loose = false;     // A bound far above the samples (near a cusp): halve the cell further.
   double sampled = 0.0;   // The samples' largest value plus their spread.
+  double t0 = 0.0, t1 = 0.0;  // The cell's parameters on its segment (from the map).
 };
 
 using Samples = std::array<double, kSamplesPerCell>;
@@ -108,7 +118,8 @@ void restrict_to(Vec3* c, int m, double t0, double t1) {
 // angle or more in the cell, near a cusp). Control points of a subdivided polynomial approach
 // its values quadratically in the cell's width, so the bound tends to the largest curvature as
 // the cell shrinks. Each side is widened by the rounding of the control points.
-double curvature_bound(const Path& path, int seg, double t0, double t1) {
+double curvature_bound(const Path& path, int seg, double t0, double t1, bool* resolved = nullptr) {
+  if (resolved) *resolved = false;
   const std::vector<Vec3>& p = path.segment(seg).control_points();
   const int d = static_cast<int>(p.size()) - 1;
   if (d < 2) return 0.0;
@@ -157,7 +168,10 @@ double curvature_bound(const Path& path, int seg, double t0, double t1) {
   // convex combination) and the sums a unit per term.
   const double unit = std::numeric_limits<double>::epsilon();
   const double dd = 8.0 * (d + 4) * unit * size;
-  c_max += (dd * e_max + d * dd * d_max + 4.0 * (m + n + 2) * unit * d_max * e_max);
+  const double c_rounding = dd * e_max + d * dd * d_max + 4.0 * (m + n + 2) * unit * d_max * e_max;
+  // Resolved: neither side is mostly rounding.
+  if (resolved) *resolved = c_max > 2.0 * c_rounding && a_min > 2.0 * dd;
+  c_max += c_rounding;
   a_min -= dd;
   if (!(a_min > 0.0)) return kInf;
   return c_max / (a_min * a_min * a_min) * (1.0 + 1e-12);
@@ -211,12 +225,61 @@ CellBound cell_bound(const ArcLengthMap& map, const SegmentCurvature& curvature,
   // bound below 1e-9 over the cell's length is rounding on a straight, never loose.
   const double straight = 1e-9 / std::max(s1 - s0, 1e-300);
   if (std::isfinite(bound))
-    return {bound, hi - lo > kSpread * hi || (bound > (1.0 + kSpread) * hi && bound > straight),
-            false, bound > 2.0 * hi && bound > straight, hi + (hi - lo)};
+    return {bound,
+            hi - lo > kSpread * hi || (bound > (1.0 + kSpread) * hi && bound > straight),
+            false,
+            bound > 2.0 * hi && bound > straight,
+            hi + (hi - lo),
+            t_lo,
+            t_hi};
   // Where the speed vanishes (a clamped end, a cusp) the curvature is unbounded at that point
   // alone: the finite samples of the (refined) cell bound it around the point.
-  if (!(hi >= lo)) return {0.0, true, true, false, 0.0};
-  return {hi + (hi - lo), true, true, false, hi + (hi - lo)};
+  if (!(hi >= lo)) return {0.0, true, true, false, 0.0, t_lo, t_hi};
+  return {hi + (hi - lo), true, true, false, hi + (hi - lo), t_lo, t_hi};
+}
+
+// An upper bound of the curvature of segment `seg` over t ∈ [t0, t1] within kSpread of the
+// largest sample, by halving in t (branch and bound on curvature_bound): for a cell the halving
+// in s cannot resolve, near a cusp whose peak is narrower than the map's accuracy in s, but
+// which t resolves to its rounding. A span still loose at that rounding (or after kSpans spans)
+// gives its bound where the bound is resolved, else its samples: at a point where the speed
+// vanishes (a cusp, a clamped end) the curvature is unbounded at the point alone, and where
+// the bound is mostly rounding (a straight line near a stop) so are the samples, which count
+// as 0 there. A bound below `straight` is rounding on a straight line, as in cell_bound.
+double curvature_bound_tight(const Path& path, const SegmentCurvature& curvature, int seg,
+                             double t0, double t1, double straight) {
+  constexpr int kFirst = 33, kSpans = 4096;
+  double sampled = 0.0;  // The largest sample so far: a lower bound of the largest curvature.
+  const auto sample = [&](double t) {
+    const double x = curvature.resolved_at(t);
+    if (std::isfinite(x)) sampled = std::max(sampled, x);
+  };
+  for (int k = 0; k < kFirst; ++k) sample(t0 + (t1 - t0) * k / (kFirst - 1));
+  struct Span {
+    double a, b;
+  };
+  std::vector<Span> stack = {{t0, t1}};
+  double bound = 0.0;
+  for (int spans = 0; !stack.empty(); ++spans) {
+    const Span span = stack.back();
+    stack.pop_back();
+    bool resolved = false;
+    const double here = curvature_bound(path, seg, span.a, span.b, &resolved);
+    if (here <= std::max(bound, sampled)) continue;  // Raises nothing.
+    const double mid = 0.5 * (span.a + span.b);
+    for (const double t : {span.a, mid, span.b}) sample(t);
+    const bool narrow = !(mid > span.a && mid < span.b) ||
+                        span.b - span.a <= 1e-15 * std::max(1.0, std::abs(mid)) || spans > kSpans;
+    if (here <= std::max((1.0 + kSpread) * sampled, straight)) {
+      bound = std::max(bound, here);
+    } else if (narrow) {
+      if (resolved && std::isfinite(here)) bound = std::max(bound, here);
+    } else {
+      stack.push_back({mid, span.b});
+      stack.push_back({span.a, mid});
+    }
+  }
+  return std::max(bound, sampled);
 }
 
 }  // namespace
@@ -323,11 +386,16 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
           stack.push_back(left);
           continue;
         }
-        // A singular cell the halving cannot resolve (a turn sharper than the map's accuracy, at
-        // a cusp or a clamped end) takes its samples' bound: the curvature is unbounded at the
-        // point alone, and the bound's least speed there says nothing about the rest.
-        if (bound_here.singular || (bound_here.loose && cell.depth >= kMaxDepth))
-          bound_here.kappa = bound_here.sampled;
+        // A cell the halving in s leaves singular or loose (a turn sharper than the map's
+        // accuracy, near a cusp or at a clamped end) is bounded by halving in t instead, over its
+        // parameters widened by its own width on each side: the map places the cell's ends to
+        // a tenth of its width (`resolvable`), which near a cusp is a far wider span of t.
+        if (binds && (bound_here.singular || (bound_here.loose && cell.depth >= kMaxDepth))) {
+          const double w = bound_here.t1 - bound_here.t0;
+          bound_here.kappa = curvature_bound_tight(
+              map->path(), curvature, seg, std::max(0.0, bound_here.t0 - w),
+              std::min(1.0, bound_here.t1 + w), 1e-9 / std::max(cell.s1 - cell.s0, 1e-300));
+        }
         const double cap =
             bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
         part.s.push_back(cell.s1);

@@ -980,7 +980,55 @@ TEST(TimingLimits, TheLateralLimitHoldsAtNarrowCurvaturePeaks) {
       worst = std::max(worst, v * v * map.path().curvature(u));
     }
     EXPECT_LE(worst, limit * (1 + 1e-6)) << json;
+    // And at the top of each curvature peak the points bracket (ternary search on the path's
+    // curvature in u): the peak at 10.03 is 3·10⁻¹¹ units wide, narrower than the map's accuracy
+    // in s, and 10⁶ points step over its top.
+    const auto lateral_at = [&](double u) {
+      const double v = tl.speed_at(tl.time_at_distance(map.distance_at(u)));
+      return v * v * map.path().curvature(u);
+    };
+    double worst_in_time = 0.0;
+    for (int k = 1; k < n * per; ++k) {
+      const double u = static_cast<double>(k) / per, h = 1.0 / per;
+      const Path& path = map.path();
+      if (!(path.curvature(u) >= path.curvature(u - h) &&
+            path.curvature(u) >= path.curvature(u + h)))
+        continue;
+      double a = u - h, b = u + h;
+      for (int it = 0; it < 200 && b - a > 1e-16; ++it) {
+        const double m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+        (path.curvature(m1) < path.curvature(m2) ? a : b) =
+            path.curvature(m1) < path.curvature(m2) ? m1 : m2;
+      }
+      worst_in_time = std::max(worst_in_time, lateral_at(0.5 * (a + b)));
+    }
+    EXPECT_LE(worst_in_time, limit * (1 + 1e-6)) << json;  // at the peaks' tops
     EXPECT_GT(worst, 0.5 * limit) << json;  // The limit binds: the bound is not loose.
+  }
+}
+
+// Two paths 10⁻⁹ units long under extreme limits (a red team's): the motion holds every cap, but
+// the clock cannot say where: after 3·10⁶ s in a cell capped at 7·10⁻²¹ (a closed two-key loop,
+// at its hairpin) the rest of the loop at speed 10 passes within one tick of 0.5 µs, and ramps of
+// 10⁻¹⁴ s at 10⁻⁶ s resolve to 10⁻⁸ of themselves. The caps are checked by distance along the
+// path, which resolves them; checked by time both ended in "breaks a limit it was built to hold".
+TEST(TimingLimits, LimitsOnPathsOfANanometreAreCheckedByDistanceNotTime) {
+  for (const std::string json :
+       {R"({"keyframes": [[-5.381911390657803e-10, -1.7199123082642422e-10, 4.6386366101991277e-10],
+                          [7.100106188737889e-10, 8.912999871366499e-10, 6.023741965642278e-10]],
+            "closed": true, "tangents": {"strategy": "catmull-rom"},
+            "timing": {"max_speed": 10, "max_accel": 1e15, "max_lateral_accel": 1,
+                       "mode": "fastest"}})",
+        R"({"keyframes": [[4.5371506192636305e-10, 1.0745251151938051e-10, -8.820664296498749e-11],
+                          [6.720682143417001e-10, 9.272357831014717e-10, 5.06113484196592e-10],
+                          [5.528197776650214e-10, 5.121629245265054e-10, -8.458234910779862e-11],
+                          [5.528197776650214e-10, 5.121629245265054e-10, -8.458234910779862e-11]],
+            "tangents": {"strategy": "bisect-limited"},
+            "timing": {"max_speed": 3, "max_accel": 1e6, "max_lateral_accel": 1e-9,
+                       "mode": "fastest"}})"}) {
+    const Plan plan = plan_of(json);
+    expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 100000);
+    EXPECT_GT(plan.timeline().duration(), 0.0) << json;
   }
 }
 
