@@ -1217,18 +1217,17 @@ PathReport check_path(const PathInfo& info, const SafetyOptions& safety, Budget*
   if (end_speed > still)
     r.violations.push_back(Violation{"end_speed", 0.0, end_speed, tr.end_time(), tr.end_time(),
                                      tr.end_time(), tr.end_time(), tr.end_time()});
-  // Likewise a corner (a join where the direction of travel jumps, beyond 1e-9 between the two
-  // sides' limit directions) passed at speed v: the velocity steps by v·|T⁺ − T⁻|. The speed is
-  // taken at the key's own time (a hover key's, found from its distance, would be off by the
-  // rounding of a flat s(t)); a timing under max_accel stops to 1e-9 of its bound there, a step
+  // Likewise a corner (Path::is_corner) passed at speed v: the velocity steps by v·|T⁺ − T⁻|. The
+  // speed is taken at the key's own time (a hover key's, found from its distance, would be off by
+  // the rounding of a flat s(t)); a timing under max_accel stops to 1e-9 of its bound there, a step
   // below 1e-8 of the path's top speed.
   const Path& path = tr.path();
   double top = 1.0;
   for (const Timeline::Piece& p : tr.timeline().pieces())
     top = std::max(top, tr.timeline().speed_at(p.t_start));
   for (int k = 1; k < path.segment_count(); ++k) {
-    const double turn = (path.tangent_on(k, 0.0) - path.tangent_on(k - 1, 1.0)).norm();
-    if (!(turn > 1e-9)) continue;
+    if (!path.is_corner(k)) continue;
+    const double turn = path.turn_at(k).norm();
     double t = tr.timeline().time_at_distance(tr.map().distance_at(k));
     for (const Trajectory::Key& key : tr.keys())
       if (key.u == k) t = key.time;

@@ -712,11 +712,9 @@ Result<Timeline> check_keyed(const ArcLengthMap& map, const std::vector<double>&
                           format_number(*o.max_lateral_accel));
 }
 
-// The joins where the direction of travel jumps (a hairpin, tangent_in ≠ tangent_out, segments
-// meeting at an angle), as key indices (key k is the join at u = k), with the angle turned.
-// Passed at speed v such a join turns the velocity by v·|ΔT| in no time: an unbounded
-// acceleration. A turn under 1e-9 (a velocity step below the limits' relative slack) is rounding
-// of a smooth join.
+// The corners (Path::is_corner: a hairpin, tangent_in ≠ tangent_out, segments meeting at an
+// angle), as key indices (key k is the join at u = k), with the angle turned. Passed at speed v
+// a corner turns the velocity by v·|T⁺ − T⁻| in no time: an unbounded acceleration.
 struct Corner {
   std::size_t key;
   double degrees;
@@ -725,10 +723,10 @@ std::vector<Corner> corners_of(const Path& path, std::size_t key_count) {
   std::vector<Corner> corners;
   const int n = path.segment_count();
   for (int k = 1; k < n && static_cast<std::size_t>(k) < key_count; ++k) {
+    if (!path.is_corner(k)) continue;
     const Vec3 in = path.tangent_on(k - 1, 1.0), out = path.tangent_on(k, 0.0);
-    if ((in - out).norm() > 1e-9)
-      corners.push_back({static_cast<std::size_t>(k),
-                         std::atan2(in.cross(out).norm(), in.dot(out)) * 180.0 / M_PI});
+    corners.push_back({static_cast<std::size_t>(k),
+                       std::atan2(in.cross(out).norm(), in.dot(out)) * 180.0 / M_PI});
   }
   return corners;
 }

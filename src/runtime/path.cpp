@@ -138,6 +138,11 @@ Vec3 Path::tangent_on(int i, double t) const noexcept {
   return Vec3::UnitX();
 }
 
+Vec3 Path::turn_at(int join) const noexcept {
+  if (join <= 0 || join >= segment_count()) return Vec3::Zero();
+  return tangent_on(join, 0.0) - tangent_on(join - 1, 1.0);
+}
+
 double Path::curvature(double u) const noexcept {
   int i;
   double t;

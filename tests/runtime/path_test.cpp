@@ -104,6 +104,26 @@ TEST(Path, TangentUsesTheNextNonVanishingDerivativeAtAnyDegree) {
   EXPECT_LT((gap_end.tangent(2.0) - (c - b).normalized()).norm(), 1e-15);
 }
 
+TEST(Path, TheTurnAtAJoinIsTheStepInDirection) {
+  const Vec3 a(0, 0, 0), b(1, 2, 0), c(3, 1, 1);
+  // A hairpin: arrives along c − b, leaves along b − c, a step of 2 (the velocity reverses).
+  const Path hairpin({BezierCurve({a, b, c, c}), BezierCurve({c, c, b, a})});
+  EXPECT_LT((hairpin.turn_at(1) - 2.0 * (b - c).normalized()).norm(), 1e-15);
+  EXPECT_TRUE(hairpin.is_corner(1));
+  // Two lines at a right angle: |T⁺ − T⁻| = √2.
+  const Path bend(
+      {BezierCurve({a, Vec3(10, 0, 0)}), BezierCurve({Vec3(10, 0, 0), Vec3(10, 10, 0)})});
+  EXPECT_NEAR(bend.turn_at(1).norm(), std::sqrt(2.0), 1e-15);
+  EXPECT_TRUE(bend.is_corner(1));
+  // A C¹ join (mirrored handles) and the ends, which are no joins, do not turn.
+  const Path smooth(
+      {BezierCurve({a, b, c - Vec3(1, 0, 0), c}), BezierCurve({c, c + Vec3(1, 0, 0), b, a})});
+  EXPECT_LT(smooth.turn_at(1).norm(), 1e-15);
+  EXPECT_FALSE(smooth.is_corner(1));
+  EXPECT_FALSE(hairpin.is_corner(0));
+  EXPECT_FALSE(hairpin.is_corner(2));
+}
+
 TEST(Path, CurvatureAtAVanishingSpeedIsZeroNotRoundingNoise) {
   // At a clamped end the speed is exactly 0 in the Bernstein form; the power-basis sum would
   // leave ~1e-15 and a curvature of ~1e30.

@@ -78,6 +78,14 @@ class Path {
   Vec3 derivative_on(int segment, double t, int order = 1) const noexcept;
   Vec3 tangent_on(int segment, double t) const noexcept;
 
+  /// The turn at join k, 0 < k < segment_count(): the direction the path leaves the join along
+  /// less the one it arrives along (T⁺ − T⁻). A motion passing the join at speed v steps its
+  /// velocity by v·|T⁺ − T⁻| (2v at a hairpin); zero at a smooth join.
+  Vec3 turn_at(int join) const noexcept;
+  /// A corner: a join whose turn is more than rounding (|T⁺ − T⁻| > 1e-9). A motion within an
+  /// acceleration limit passes it at rest.
+  bool is_corner(int join) const noexcept { return turn_at(join).norm() > 1e-9; }
+
   /// Positions at each u[k] into out[k]; sizes must match (the shorter is used).
   /// Caller owns both spans. Does not allocate.
   void positions(Span<const double> u, Span<Vec3> out) const noexcept;
