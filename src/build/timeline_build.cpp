@@ -584,12 +584,14 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Distances along the path are resolved to a few units in their last place; the clock may not
-// be: after 10⁶ s in a cell capped near rest, a fast stretch that follows can pass within one
-// tick of it, its pieces all starting at one time. So the limits are checked by distance, and a
-// part a piece shares with a cell only within this resolution is no part of it.
+// The distances of the pieces' ends are sums of up to five terms carried through an integration
+// over the whole motion (the jerk averaging's): resolved to 64 units in their last place, the
+// least cell width the grid halves to. The clock is resolved far worse: after 10⁶ s in a cell
+// capped near rest, a fast stretch that follows can pass within one tick of it, its pieces all
+// starting at one time. So the limits are checked by distance, and a part a piece shares with
+// a cell only within this resolution is no part of it.
 double distance_resolution(double s) {
-  return 8.0 * std::numeric_limits<double>::epsilon() * std::abs(s);
+  return 64.0 * std::numeric_limits<double>::epsilon() * std::abs(s);
 }
 
 // τ at which piece p reaches distance d (s(τ) is non-decreasing), clamped to [0, 1]; a
@@ -643,7 +645,9 @@ CellBreak failing_cell(const Timeline& tl, const timing_detail::SpeedGrid& g) {
     // A piece within rounding of one distance (at a node, or a dwell): under the larger cap of
     // the cells there.
     long at = -1;
-    for (std::size_t j = first > 0 ? first - 1 : 0; j < cells && g.s[j] <= d1 + r; ++j)
+    std::size_t j = first;
+    while (j > 0 && g.s[j] >= d0 - r) --j;  // Cells narrower than the resolution, too.
+    for (; j < cells && g.s[j] <= d1 + r; ++j)
       if (g.s[j + 1] >= d0 - r && (at < 0 || g.cell_cap[j] > g.cell_cap[std::size_t(at)]))
         at = long(j);
     const double v = piece_extremes(p).max_speed;

@@ -813,7 +813,11 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, do
         const double slope_j = (c * c - v[j] * v[j]) / dj;
         const bool inside =
             std::isfinite(A) && !lines && !cell_motion(v[j], c, dj, g.cell_cap[j], A).single;
-        const double tolerance = 1e-12 * (std::abs(slope) + (std::isfinite(A) ? 2.0 * A : 0.0));
+        // Slopes equal to their rounding (a few units of v²/ds: braking at A over cells of
+        // any width); not to A's, which at speeds of 10⁻¹⁸ joined cells of other slopes.
+        const double tolerance =
+            1e-12 * std::abs(slope) + 16.0 * std::numeric_limits<double>::epsilon() *
+                                          (a * a + b * b + v[j] * v[j] + c * c) / std::min(ds, dj);
         if (inside || std::abs(slope_j - slope) > tolerance || (slope == 0.0) != (slope_j == 0.0))
           break;
         ++j;
@@ -929,6 +933,17 @@ std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double
   std::size_t i = 0, j = 1;  // Next shifted boundary t_i + w, next boundary t_j.
   long double G = w, H = pieces[0].dt;
   while (i <= n) {
+    if (i == j && i >= 1) {
+      // The window lies inside input piece i − 1 (constant acceleration): the averaged motion
+      // there is that piece's box average, taken exactly rather than carried through the
+      // integration, whose rounding (10⁻¹⁹ of the motion's top speed) left an acceleration that
+      // a piece of 10¹⁸ s at 10⁻¹⁸ units/s (a cap near a cusp) turned into 10¹⁷ units.
+      const Piece& p = pieces[i - 1];
+      const long double mid = (static_cast<long double>(p.dt) - H - 0.5L * w) / p.dt;
+      a = accel[i - 1];
+      v = (p.c[1] + 2.0L * p.c[2] * mid) / p.dt;
+      s = p.c[0] + (p.c[1] + p.c[2] * mid) * mid + a * w * w / 24.0L;
+    }
     const long double dt = std::min(G, H);
     const double a_hi = j >= 1 && j <= n ? accel[j - 1] : 0.0;
     const double a_lo = i >= 1 ? accel[i - 1] : 0.0;

@@ -1032,5 +1032,49 @@ TEST(TimingLimits, LimitsOnPathsOfANanometreAreCheckedByDistanceNotTime) {
   }
 }
 
+// Documents a random search found ending in "breaks a limit it was built to hold", each for one
+// cause: (1) the jerk-averaged brake into a cell near a cusp overshot it by 11 units in the last
+// place of s (the check's resolution was 8); (2) a hairpin under a jerk limit: the averaging's
+// rounding left an acceleration of 5·10⁻²⁰ that a piece of 4.6·10¹⁸ s (a cap of 10⁻¹⁸ at the
+// hairpin) made 5.6·10¹⁷ units long; (3) cells of speeds near 10⁻¹⁷ joined into one piece as
+// if on one line, their slopes within 10⁻¹² of max_accel but not of each other; (4) a ramp within
+// rounding of a point next to cells one unit in the last place wide, checked without them.
+TEST(TimingLimits, ExtremeLimitsAtCuspsAndHairpinsBuildWithinThem) {
+  for (
+      const std::string json : {
+          R"({"segments": [[[0, 0, 0], [10, 10, 0], [0, 10.000003188054299, 0],
+                             [10, 0, 1.5376722257788363e-06]]],
+               "timing": {"max_speed": 0.023168420342076237, "max_accel": 0.002463696627293644,
+                          "max_lateral_accel": 2.4545262296291926e-08,
+                          "max_jerk": 2.885272413293012, "mode": "fastest"}})",
+          R"({"keyframes": [[-1.087164540151923, 0.2870720706634749, 1.2369833682952436],
+                             [0.4624188261222643, -0.08493438855718208, -0.9481480994115968],
+                             [-1.087164540151923, 0.2870720706634749, 1.2369833682952436],
+                             [0.9559582860710387, -0.5768206716908455, -0.9872477455437907],
+                             [1.1725168154818966, 0.08580987463805421, 0.9683990258355878]],
+               "tangents": {"strategy": "kochanek-bartels"},
+               "timing": {"max_speed": 0.11253403553915603, "max_lateral_accel": 3.503857480255274e-09,
+                          "max_jerk": 22.465601310417146}})",
+          R"({"keyframes": [[0.49789699366266177, -4.92694142785836, 1.7463475297927342],
+                             [-2.262685256532502, 4.5379682897205385, 22.482549241910576],
+                             [0.49789699366266177, -4.92694142785836, 1.7463475297927342],
+                             [-3.6488905768450035, -21.640392748032, -12.212229915616728],
+                             [3.7566308463823774, 21.33339251014634, 2.4908279229578905]],
+               "tangents": {"strategy": "bisect"},
+               "timing": {"max_speed": 0.030700431483609982, "max_accel": 0.004405154304799655,
+                          "max_lateral_accel": 0.00015313909937481905, "max_jerk": 6.300500875996255}})",
+          R"({"keyframes": [[-5.787052167310412e-10, 4.265025731578295e-11, -1.4644267739041847e-09],
+                             [-1.741664158067796e-09, 9.339876720971144e-11, -2.4017608933744714e-10],
+                             [3.012090109072887e-09, -7.522916263135501e-10, 1.013026180360588e-09],
+                             [3.012090109072887e-09, -7.522916263135501e-10, 1.013026180360588e-09]],
+               "closed": true, "tangents": {"strategy": "bisect-limited"},
+               "timing": {"max_speed": 14.92186006257466, "max_accel": 0.21910581375951615,
+                          "max_lateral_accel": 2.716949894870118e-08}})"}) {
+    const Plan plan = plan_of(json);
+    expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 100000);
+    EXPECT_LE(plan.timeline().length(), plan.trajectory().map().length() * (1 + 1e-12)) << json;
+  }
+}
+
 }  // namespace
 }  // namespace flightpath
