@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "runtime/bernstein.hpp"
 
@@ -74,7 +75,15 @@ double BezierCurve::curvature(double u) const noexcept {
   const Box3 hull = control_box();
   const double scale = std::max(hull.max.cwiseAbs().maxCoeff(), hull.min.cwiseAbs().maxCoeff());
   if (!(speed > 1e-14 * scale) || speed == 0.0) return 0.0;
-  return d1.cross(d2).norm() / (speed * speed * speed);
+  // A cross product within its rounding is a straight line (as CubicSegment::curvature; the
+  // size of p''s terms bounded by degree × the longest leg of the control polygon).
+  double leg = 0.0;
+  for (std::size_t k = 0; k + 1 < points_.size(); ++k)
+    leg = std::max(leg, (points_[k + 1] - points_[k]).norm());
+  const double cross = d1.cross(d2).norm();
+  if (!(cross > 16.0 * std::numeric_limits<double>::epsilon() * degree() * leg * d2.norm()))
+    return 0.0;
+  return cross / (speed * speed * speed);
 }
 
 BezierCurve BezierCurve::derivative_curve(int order) const {

@@ -2,6 +2,7 @@
 #include "flightpath/runtime/cubic_segment.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace flightpath {
 
@@ -37,8 +38,17 @@ Vec3 CubicSegment::derivative_bernstein(double t, int order) const noexcept {
 double CubicSegment::curvature(double t) const noexcept {
   const Vec3 d1 = derivative_bernstein(t, 1);
   if (derivative_vanishes(d1, 1)) return 0.0;
-  const double speed = d1.norm();
-  return d1.cross(derivative_bernstein(t, 2)).norm() / (speed * speed * speed);
+  const Vec3 d2 = derivative_bernstein(t, 2);
+  const double speed = d1.norm(), cross = d1.cross(d2).norm();
+  // A cross product within its rounding (a few units of |p''| times the size of p''s Bernstein
+  // terms) is a straight line: near a stop on one (a hairpin key's zero tangent) the quotient
+  // would be that rounding over |p'|³, a curvature of hundreds on a line.
+  const double v = 1.0 - t;
+  const double terms = 3.0 * (v * v * (points_[1] - points_[0]).norm() +
+                              2.0 * t * v * (points_[2] - points_[1]).norm() +
+                              t * t * (points_[3] - points_[2]).norm());
+  if (!(cross > 16.0 * std::numeric_limits<double>::epsilon() * terms * d2.norm())) return 0.0;
+  return cross / (speed * speed * speed);
 }
 
 }  // namespace flightpath

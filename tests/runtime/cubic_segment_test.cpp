@@ -73,5 +73,29 @@ TEST(CubicSegment, CurvatureOfAStraightSegmentIsZeroAndOfADegeneratePointToo) {
   EXPECT_EQ(point.speed(0.5), 0.0);
 }
 
+TEST(CubicSegment, CurvatureOfALineNearAStopIsZeroNotRoundingOverTheSpeedCubed) {
+  // A closed two-key Catmull–Rom loop: each segment a line from rest to rest (p0 = p1, p2 = p3)
+  // in a direction of no special axis, where p' × p'' is rounding alone. At t = 2·10⁻¹⁰ that
+  // rounding over |p'|³ read 399 (a lateral acceleration twice a limit the motion held).
+  const Vec3 a(0.15909298075699688, 0.13546687125831666, -0.1723452069721013),
+      b(0.1583216604197645, 0.16898827521201837, 0.037124256347796876);
+  const CubicSegment line(b, b, a, a);
+  for (const double t : {2e-10, 1e-7, 1e-3, 0.5, 1.0 - 1e-7})
+    EXPECT_EQ(line.curvature(t), 0.0) << t;
+  const BezierCurve general({b, b, a, a});
+  for (const double t : {2e-10, 1e-7, 0.5}) EXPECT_EQ(general.curvature(t), 0.0) << t;
+  // A curved segment keeps its curvature near its stop: the quarter circle's Bézier with a
+  // zero-length first handle, against the curvature of its own derivatives in long double.
+  const CubicSegment bend(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0));
+  for (const double t : {1e-7, 1e-3, 0.5}) {
+    const long double v = 1.0L - t;
+    const long double dx = 6.0L * t * v, dy = 3.0L * t * t;  // p' = 3(2t(1 − t) e_x + t² e_y).
+    const long double ddx = 6.0L - 12.0L * t, ddy = 6.0L * t;
+    const long double speed = std::sqrt(dx * dx + dy * dy);
+    const long double exact = std::abs(dx * ddy - dy * ddx) / (speed * speed * speed);
+    EXPECT_NEAR(bend.curvature(t) / static_cast<double>(exact), 1.0, 1e-9) << t;
+  }
+}
+
 }  // namespace
 }  // namespace flightpath
