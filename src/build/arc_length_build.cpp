@@ -353,12 +353,26 @@ void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>&
     }
     const bool can_split = p.depth < c.options.max_refinements && !too_small(p, c.total);
     const double t_mid = 0.5 * (p.t_lo + p.t_hi);
+    // Halves at s_mid, unless one would have no width in s (at a near-cusp the speed is below
+    // the rounding of s; its 2/width would be infinite in every asset): then the piece is kept
+    // whole, solved and measured as it is (its error is bounded by its width).
+    const auto split = [&](double s_mid, double integral_mid, int rounds) {
+      if (!(s_mid > p.s_lo && s_mid < p.s_hi && std::isfinite(2.0 / (s_mid - p.s_lo)) &&
+            std::isfinite(2.0 / (p.s_hi - s_mid)))) {
+        Piece whole = p;
+        whole.depth = c.options.max_refinements;
+        stack.push_back(whole);
+        return;
+      }
+      auto h = halves(p, s_mid, integral_mid);
+      h[0].rounds = h[1].rounds = rounds;
+      stack.push_back(h[1]);
+      stack.push_back(h[0]);
+    };
     if (p.series < 0 && can_split) {
       // No series resolves the speed here (near a stop): the inverse, a square root there, is
       // not resolved by one degree-7 piece either, so halve the piece before solving anything.
-      const auto h = halves(p, local_s(c, speed, p.t_lo, p.s_lo, t_mid), 0.0);
-      stack.push_back(h[1]);
-      stack.push_back(h[0]);
+      split(local_s(c, speed, p.t_lo, p.s_lo, t_mid), 0.0, p.rounds);
       continue;
     }
     const SpeedSeries* s = p.series >= 0 ? &series[static_cast<size_t>(p.series)] : nullptr;
@@ -387,9 +401,7 @@ void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>&
         for (int k = 0; k < kGaps; ++k)  // NaN (a stalled speed) keeps the piece.
           miss = miss || std::abs(forward(sk[kNodes + k]) - gap_t[k]) * gap_speed[k] > c.tol_abs;
         if (miss) {
-          const auto h = halves(p, sk[15], integral[15]);
-          stack.push_back(h[1]);
-          stack.push_back(h[0]);
+          split(sk[15], integral[15], p.rounds);
           continue;
         }
       }
@@ -423,10 +435,7 @@ void build_segment(Context& c, int seg, double length, std::vector<SpeedSeries>&
       while (k + 1 < kNodes && p.t[k + 1] <= t_mid) ++k;
       s_mid = local_s(c, speed, p.t[k], node_s(p, k), t_mid);
     }
-    auto h = halves(p, s_mid, integral_mid);
-    h[0].rounds = h[1].rounds = p.rounds + 1;
-    stack.push_back(h[1]);
-    stack.push_back(h[0]);
+    split(s_mid, integral_mid, p.rounds + 1);
   }
 }
 

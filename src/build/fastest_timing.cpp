@@ -342,8 +342,16 @@ Result<timing_detail::Values> fastest_node_speeds(const timing_detail::SpeedGrid
     ceres::Problem problem(po);
     for (std::size_t i = 0; i < n; ++i) {
       problem.AddParameterBlock(&v[i], 1);
-      problem.SetParameterLowerBound(&v[i], 0, floor_at(i));
-      problem.SetParameterUpperBound(&v[i], 0, std::max(g.node_cap[i], 1e-300));
+      const double lo = floor_at(i), hi = std::max(g.node_cap[i], 1e-300);
+      if (!(lo < hi)) {
+        // A node capped below the floor (a stop at a corner, 1e-9 of the speed bound) is fixed
+        // at its cap: Ceres takes equal bounds for infeasible ones and fails the solve.
+        v[i] = hi;
+        problem.SetParameterBlockConstant(&v[i]);
+        continue;
+      }
+      problem.SetParameterLowerBound(&v[i], 0, lo);
+      problem.SetParameterUpperBound(&v[i], 0, hi);
     }
     if (rest) {
       problem.SetParameterBlockConstant(&v[0]);

@@ -24,6 +24,7 @@ constexpr int kCellsPerSegment = 8;
 constexpr double kSpread = 0.1;
 constexpr int kMaxDepth = 10;
 constexpr int kMaxSingularDepth = 48;
+constexpr std::size_t kMaxCellsPerInterval = 4096;
 
 // One-sided curvature |B' × B''| / |B'|³ of one segment at t ∈ [0, 1]; infinite where the speed
 // vanishes (a clamped end, a cusp) and the direction turns. A cubic's derivatives come from its
@@ -34,6 +35,8 @@ class SegmentCurvature {
   SegmentCurvature() = default;  // No path: never evaluated.
   SegmentCurvature(const Path& path, int segment)
       : path_(&path), segment_(segment), cubic_(path.is_cubic(segment)) {
+    for (const Vec3& p : path.segment(segment).control_points())
+      scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
     if (!cubic_) return;
     const CubicSegment& c = path.cubic(segment);
     a3_ = 3.0 * c.a();
@@ -71,13 +74,15 @@ class SegmentCurvature {
     if (!(speed > 0.0)) return cross > 0.0 || d2.norm() > 0.0 ? kInf : 0.0;
     return cross / (speed * speed * speed);
   }
-  /// The curvature at t, or 0 where |B' × B''| is within its rounding (a few units of
-  /// |B'|·|B''|): on a straight line near a stop the quotient is that rounding over |B'|³.
+  /// The curvature at t, or 0 where |B' × B''| is within its rounding: the derivatives'
+  /// coefficients are differences of the control points, each carrying a few units of their
+  /// size (so does the direction of B', however small B' is). On a straight line near a stop the
+  /// quotient is that rounding over |B'|³.
   double resolved_at(double t) const {
     const Vec3 d1 = cubic_ ? Vec3((a3_ * t + b2_) * t + c_) : path_->derivative_on(segment_, t, 1);
     const Vec3 d2 = cubic_ ? Vec3(a6_ * t + b2_) : path_->derivative_on(segment_, t, 2);
     const double speed = d1.norm(), cross = d1.cross(d2).norm();
-    if (!(cross > 16.0 * std::numeric_limits<double>::epsilon() * speed * d2.norm())) return 0.0;
+    if (!(cross > 64.0 * std::numeric_limits<double>::epsilon() * scale_ * d2.norm())) return 0.0;
     return speed > 0.0 ? cross / (speed * speed * speed) : kInf;
   }
 
@@ -86,6 +91,7 @@ class SegmentCurvature {
   int segment_ = 0;
   bool cubic_ = false;
   Vec3 a3_ = Vec3::Zero(), a6_ = Vec3::Zero(), b2_ = Vec3::Zero(), c_ = Vec3::Zero();
+  double scale_ = 0.0;  // The largest coordinate of the segment's control points.
 };
 
 struct CellBound {
@@ -248,7 +254,7 @@ CellBound cell_bound(const ArcLengthMap& map, const SegmentCurvature& curvature,
 // as 0 there. A bound below `straight` is rounding on a straight line, as in cell_bound.
 double curvature_bound_tight(const Path& path, const SegmentCurvature& curvature, int seg,
                              double t0, double t1, double straight) {
-  constexpr int kFirst = 33, kSpans = 4096;
+  constexpr int kFirst = 33, kSpans = 512;
   double sampled = 0.0;  // The largest sample so far: a lower bound of the largest curvature.
   const auto sample = [&](double t) {
     const double x = curvature.resolved_at(t);
@@ -336,6 +342,7 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
     for (std::size_t c = lo; c < hi; ++c) {
       const double a = cuts[c], b = cuts[c + 1];
       if (!(b > a)) continue;
+      std::size_t cells_here = 0;
       int seg = 0;
       if (map) {
         const double u = map->parameter_at(0.5 * (a + b), &hint);
@@ -353,6 +360,10 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
       while (!stack.empty()) {
         Cell cell = stack.back();
         stack.pop_back();
+        // A stretch a few units in the last place long splits into cells of no length (between a
+        // repeated key and its segment's join): no motion is in them, and a cap there would be
+        // the nodes' (a bound at a point where a tiny handle starts: a stop on a straight line).
+        if (!(cell.s1 > cell.s0)) continue;
         CellBound bound_here;
         if (map && max_lateral_accel)
           bound_here = cell_bound(*map, curvature, seg, cell.s0, cell.s1, &hint, cell.inherited,
@@ -372,7 +383,11 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
             cell.s1 - cell.s0 >
             std::max(1e-11 * (b - a), 64.0 * std::numeric_limits<double>::epsilon() *
                                           std::max(1.0, std::abs(cell.s1)));
-        if (bound_here.refine && binds && cell.depth < depth_limit && resolvable) {
+        // At most kMaxCellsPerInterval cells a stretch between cuts (a winding one takes about
+        // 100): where rounding keeps every bound loose (coordinates of 10¹² on a repeated key)
+        // halving would go on to 10¹¹ cells. Past it the cells keep their rigorous bounds.
+        const bool room = cells_here + stack.size() < kMaxCellsPerInterval;
+        if (bound_here.refine && binds && cell.depth < depth_limit && resolvable && room) {
           // Each half's even samples are the cell's samples on it (the same points, up to the
           // rounding of s).
           const double mid = 0.5 * (cell.s0 + cell.s1);
@@ -390,7 +405,7 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         // accuracy, near a cusp or at a clamped end) is bounded by halving in t instead, over its
         // parameters widened by its own width on each side: the map places the cell's ends to
         // a tenth of its width (`resolvable`), which near a cusp is a far wider span of t.
-        if (binds && (bound_here.singular || (bound_here.loose && cell.depth >= kMaxDepth))) {
+        if (binds && (bound_here.singular || bound_here.loose)) {
           const double w = bound_here.t1 - bound_here.t0;
           bound_here.kappa = curvature_bound_tight(
               map->path(), curvature, seg, std::max(0.0, bound_here.t0 - w),
@@ -398,6 +413,7 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         }
         const double cap =
             bound_here.kappa > 0.0 ? std::sqrt(*max_lateral_accel / bound_here.kappa) : kInf;
+        ++cells_here;
         part.s.push_back(cell.s1);
         part.kappa.push_back(bound_here.kappa);
         part.cap.push_back(std::min(cap, bound));
@@ -813,12 +829,18 @@ std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, do
         const double slope_j = (c * c - v[j] * v[j]) / dj;
         const bool inside =
             std::isfinite(A) && !lines && !cell_motion(v[j], c, dj, g.cell_cap[j], A).single;
-        // Slopes equal to their rounding (a few units of v²/ds: braking at A over cells of
-        // any width); not to A's, which at speeds of 10⁻¹⁸ joined cells of other slopes.
-        const double tolerance =
-            1e-12 * std::abs(slope) + 16.0 * std::numeric_limits<double>::epsilon() *
-                                          (a * a + b * b + v[j] * v[j] + c * c) / std::min(ds, dj);
-        if (inside || std::abs(slope_j - slope) > tolerance || (slope == 0.0) != (slope_j == 0.0))
+        // On the run's line in v² (through its first node and the last joined, a long span):
+        // node j + 1 where that line puts it, to the rounding v² carries from the pass. Slopes of
+        // single cells compared were noise on cells one unit in the last place wide (a repeated
+        // key), which joined a stop at s = 10 to the rest of the path: 10 units in 10¹² s.
+        const double predicted = v[j] * v[j] + (v[j] * v[j] - a * a) / (g.s[j] - g.s[i]) * dj;
+        const double tolerance = 1e-12 * std::max({a * a, v[j] * v[j], c * c});
+        // A node at its cap (a stop at a corner: 5·10⁻⁹ where the run's v² is only known to
+        // 10⁻¹¹) ends the run, unless the run cruises at the caps.
+        const bool at_cap =
+            v[j] >= g.node_cap[j] * (1.0 - 1e-9) && !(slope == 0.0 && slope_j == 0.0);
+        if (inside || at_cap || std::abs(predicted - c * c) > tolerance ||
+            (slope == 0.0) != (slope_j == 0.0))
           break;
         ++j;
       }

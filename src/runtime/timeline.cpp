@@ -197,8 +197,19 @@ double Timeline::time_at_distance(double s) const noexcept {
   const std::size_t i = static_cast<std::size_t>(
       std::lower_bound(end_distance_.begin(), end_distance_.end(), target) - end_distance_.begin());
   if (i >= pieces_.size()) return end_time();
+  if (s >= length_ - 64.0 * std::numeric_limits<double>::epsilon() * length_) {
+    // Within rounding of the length (the map's and the timeline's differ in their last places):
+    // the end of the last piece that moves. Near a stop s(t) is flat, and the first time it
+    // rounds to the length can be far from the end (a jerk-limited stop covers its last 10⁻¹⁵
+    // units in 10⁻⁵ s); those pieces are part of reaching the end. A hold after them (a piece
+    // that does not move at all) is not.
+    std::size_t last = pieces_.size() - 1;
+    while (last > i && pieces_[last].c[1] == 0.0 && pieces_[last].c[2] == 0.0 &&
+           pieces_[last].c[3] == 0.0 && pieces_[last].c[4] == 0.0)
+      --last;
+    return pieces_[last].t_start + pieces_[last].dt;
+  }
   const Piece& p = pieces_[i];
-  if (s >= length_) return p.t_start + p.dt;
   if (target <= p.c[0]) return p.t_start;
   const auto f = [&](double x, double* df) {
     *df = detail::horner_derivative(p.c, 5, x);

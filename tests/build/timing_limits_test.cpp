@@ -1076,5 +1076,60 @@ TEST(TimingLimits, ExtremeLimitsAtCuspsAndHairpinsBuildWithinThem) {
   }
 }
 
+// A red team's documents. (1) A window on a key where the motion stops (a hairpin, a corner)
+// in mode fastest: the stop's cap sat below the solve's floor, Ceres took the equal bounds for
+// infeasible ones and the solve failed (exit 1). Arriving at rest at 20 s, the way back is the
+// rest-to-rest triangle of 2·sqrt(10/2) s.
+TEST(TimingLimits, AWindowWhereTheMotionStopsIsMetInModeFastest) {
+  for (const std::string key :
+       {R"({"position": [10, 0, 0], "time_min": 20, "time_max": 20.1}, [0, 0, 0])",
+        R"({"position": [10, 0, 0], "tangent_in": [1, 0, 0], "tangent_out": [0, 1, 0],
+            "time_min": 20, "time_max": 20.1}, [10, 10, 0])"}) {
+    const Plan plan =
+        plan_of(R"({"keyframes": [[0, 0, 0], )" + key +
+                R"(], "timing": {"max_speed": 5, "max_accel": 2, "mode": "fastest"}})");
+    const double t1 = plan.trajectory().keys()[1].time;
+    EXPECT_GE(t1, 20.0 - 1e-9) << key;
+    EXPECT_LE(t1, 20.1) << key;
+    EXPECT_NEAR(plan.timeline().end_time() - t1, 2.0 * std::sqrt(5.0), 1e-6) << key;
+    expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 20000);
+  }
+}
+
+// (2) A repeated key: the stretch between it and its segment's join, a unit in the last place
+// long, split into cells of no length capped by a bound at a point (a tiny handle's start), and
+// a run of cells joined on slopes that were noise there: the last 10 straight units took 10¹²
+// s. Turning 90° there, the motion stops (two rest-to-rest triangles, 4·sqrt(5) s); straight
+// on, it slows at most to a stop.
+TEST(TimingLimits, ARepeatedKeyNeitherCrawlsNorRunsForever) {
+  const std::string limits =
+      R"(, "timing": {"max_speed": 5, "max_accel": 2, "max_lateral_accel": 1}})";
+  const Plan turn =
+      plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [10, 0, 0], [10, 10, 0]])" + limits);
+  EXPECT_NEAR(turn.timeline().duration(), 4.0 * std::sqrt(5.0), 1e-6);
+  expect_within_limits(turn.timeline(), turn.trajectory().map(), turn.timing(), 20000);
+  const Plan line =
+      plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [10, 0, 0], [20, 0, 0]])" + limits);
+  EXPECT_GE(line.timeline().duration(), 20.0 / 5.0 + 5.0 / 2.0 - 1e-9);  // The trapezoid.
+  EXPECT_LE(line.timeline().duration(), 4.0 * std::sqrt(5.0) + 1e-6);
+  // (3) At 10¹² units with a repeated key, rounding kept every bound loose and the halving went
+  // on (2 GB after 60 s): at most 4096 cells a stretch between cuts.
+  const Plan huge = plan_of(R"({"keyframes": [[0, 0, 0], [0, 0, 0], [1e12, 0, 0], [1e12, 1e12, 0]],
+      "tangents": {"strategy": "bisect-limited"},
+      "timing": {"max_speed": 1e12, "max_lateral_accel": 1e13}})");
+  EXPECT_LE(huge.timing_report().grid_cells, 4096 * 6);
+  expect_within_limits(huge.timeline(), huge.trajectory().map(), huge.timing(), 20000);
+}
+
+// (4) Under a jerk limit the last 10⁻¹⁵ units take 10⁻⁵ s: the last key's time (and the sample
+// at the end) read the first time the distance rounds to the length, 1.5·10⁻⁵ s before the end.
+TEST(TimingLimits, TheLastKeyIsReachedWhenTheMotionEnds) {
+  const Plan plan = plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0]],
+      "timing": {"max_speed": 5, "max_accel": 2, "max_jerk": 3}})");
+  EXPECT_EQ(plan.trajectory().keys().back().time, plan.timeline().end_time());
+  EXPECT_EQ(plan.timeline().time_at_distance(plan.trajectory().map().length()),
+            plan.timeline().end_time());
+}
+
 }  // namespace
 }  // namespace flightpath

@@ -52,6 +52,26 @@ TEST(BakedPath, RoundTripsBitExactly) {
   EXPECT_EQ(save_baked_path(m), text);
 }
 
+// At a near-cusp the arc-length build halved a piece where the speed is below the rounding of
+// s: a half of no width, written as 2/width = inf (bare `inf` in the baked JSON, which neither
+// loader reads back). Every interval now has a width; the map round-trips.
+TEST(BakedPath, ANearCuspHasNoIntervalOfNoWidthAndRoundTrips) {
+  auto path = std::make_shared<const Path>(std::vector<BezierCurve>{
+      BezierCurve({Vec3(0, 0, 0), Vec3(10, 10, 0), Vec3(0, 10.001, 0), Vec3(10, 0, 0)})});
+  const ArcLengthMap map = build_arc_length_map(path).value();
+  for (const ArcLengthMap::Interval& iv : map.intervals()) {
+    EXPECT_TRUE(std::isfinite(iv.inv_half_width));
+    EXPECT_TRUE(std::isfinite(2.0 / iv.inv_half_width));
+  }
+  const std::string text = save_baked_path(map);
+  const Result<ArcLengthMap> loaded = load_baked_path(text, "baked.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().to_string();
+  for (int k = 0; k <= 1000; ++k) {
+    const double s = map.length() * k / 1000;
+    EXPECT_TRUE(same_bits(loaded.value().parameter_at(s), map.parameter_at(s)));
+  }
+}
+
 TEST(BakedPath, BadDocumentsNameTheirPlace) {
   EXPECT_EQ(load_baked_path("{", "x").error().code, ErrorCode::kSyntax);
   EXPECT_EQ(load_baked_path("{\"flightpath_baked\": 3}", "x").error().where, "/flightpath_baked");

@@ -44,7 +44,9 @@ class Timeline {
   /// d³s/dt³, world units per second³.
   double jerk_at(double t) const noexcept;
   /// The earliest time at which the distance reaches s (the inverse of distance_at), seconds:
-  /// a binary search over the pieces, then Newton inside a bracket. O(log pieces).
+  /// a binary search over the pieces, then Newton inside a bracket. O(log pieces). At s ≥
+  /// length(), the end of the last piece that moves: a stop that creeps over the last units in
+  /// the last place is part of reaching the end, a hold after it is not.
   double time_at_distance(double s) const noexcept;
   /// The index of the piece holding time t (clamped).
   std::size_t piece_index(double t) const noexcept;
