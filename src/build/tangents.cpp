@@ -91,8 +91,14 @@ void interior_handles(const std::vector<Keyframe>& keys, const std::vector<Vec3>
       const std::vector<double> h = knot_intervals(p, closed, options.alpha);
       for (size_t i = first; i < last; ++i) {
         const double h0 = h[prev_of(i) % h.size()], h1 = h[i % h.size()];
-        const Vec3 v = (p[i] - p[prev_of(i)]) / h0 - (p[next_of(i)] - p[prev_of(i)]) / (h0 + h1) +
-                       (p[next_of(i)] - p[i]) / h1;
+        // Next to a repeated key the derivative is zero (two of its terms cancel exactly, the
+        // third is 0/0 → 0); computed, the cancellation left a handle of 10⁻¹³ of the segment
+        // in a direction of rounding, whose hook of curvature 10²⁶ the timing had to crawl.
+        const bool repeated = p[prev_of(i)] == p[i] || p[next_of(i)] == p[i];
+        const Vec3 v = repeated ? Vec3::Zero()
+                                : Vec3((p[i] - p[prev_of(i)]) / h0 -
+                                       (p[next_of(i)] - p[prev_of(i)]) / (h0 + h1) +
+                                       (p[next_of(i)] - p[i]) / h1);
         hs->in[i] = options.scale * h0 * v / 3.0;
         hs->out[i] = options.scale * h1 * v / 3.0;
         hs->in_set[i] = hs->out_set[i] = true;

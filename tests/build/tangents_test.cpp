@@ -311,6 +311,20 @@ TEST(Tangents, HairpinAndRepeatedKeysNeverProduceNaN) {
   }
 }
 
+TEST(Tangents, CatmullRomAtARepeatedKeyStopsExactly) {
+  // The derivative next to a repeated key is zero in exact arithmetic (two terms cancel, the
+  // third is 0/0); computed, it left a handle of 4.4e-16 on a path of 10⁻³ units, a hook of
+  // curvature 5·10²⁶ that a jerk-limited timing crawled for 10¹² s.
+  const std::vector<Vec3> p = {Vec3(-0.001, -0.001, 0), Vec3(-0.001, 0.001, 0),
+                               Vec3(0, -0.001, 0.001), Vec3(0, -0.001, 0.001),
+                               Vec3(0.001, 0, 0.001)};
+  for (const double alpha : {0.0, 0.5, 1.0}) {
+    const Path path = build(p, TangentStrategy::kCatmullRom, false, alpha);
+    EXPECT_EQ(cp(path, 1, 2), p[2]) << alpha;  // The handle into the repeated key.
+    EXPECT_EQ(cp(path, 3, 1), p[3]) << alpha;  // The handle out of its copy.
+  }
+}
+
 TEST(Tangents, ScaleInvariantFrom1eMinus9To1e9) {
   std::mt19937_64 rng(46);
   const auto p = test::random_points(rng, 6, 1.0);

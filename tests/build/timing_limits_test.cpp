@@ -1118,6 +1118,14 @@ TEST(TimingLimits, ARepeatedKeyNeitherCrawlsNorRunsForever) {
       "tangents": {"strategy": "bisect-limited"},
       "timing": {"max_speed": 1e12, "max_lateral_accel": 1e13}})");
   EXPECT_LE(huge.timing_report().grid_cells, 4096 * 6);
+  // (4) A millimetre path with a repeated key under both a lateral and a jerk limit: 2.7·10¹² s
+  // (a Catmull–Rom handle of rounding at the repeated key, a hook the erosion spread over the
+  // window's reach); 81 s under the jerk limit alone, 102 s under the lateral one.
+  const Plan mm = plan_of(R"({"keyframes": [[-0.001, -0.001, 0], [-0.001, 0.001, 0],
+      [0, -0.001, 0.001], [0, -0.001, 0.001], [0.001, 0, 0.001]],
+      "timing": {"max_speed": 1e-4, "max_lateral_accel": 1e-4, "max_jerk": 1e-5}})");
+  EXPECT_LT(mm.timeline().duration(), 1000.0);
+  expect_within_limits(mm.timeline(), mm.trajectory().map(), mm.timing(), 20000);
   expect_within_limits(huge.timeline(), huge.trajectory().map(), huge.timing(), 20000);
 }
 
