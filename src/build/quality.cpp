@@ -338,6 +338,38 @@ SegmentQuality measure_segment(const Path& path, int i, const std::vector<Vec3>&
 
 }  // namespace
 
+namespace {
+
+// One segment's measures as a path's (its flags as counts of one).
+PathQuality as_path_quality(const SegmentQuality& s) {
+  PathQuality q;
+  q.length = s.length;
+  q.bending_energy = s.bending_energy;
+  q.max_curvature = s.max_curvature;
+  q.max_deviation = s.max_deviation;
+  q.overshoot = s.overshoot;
+  q.cusps = s.cusp;
+  q.loops = s.loop;
+  q.inflections = s.inflection;
+  q.evaluations = s.evaluations;
+  return q;
+}
+
+// Adds a part's measures to the whole: sums of the integrals and counts, maxima of the rest.
+void accumulate(PathQuality* q, const PathQuality& p) {
+  q->length += p.length;
+  q->bending_energy += p.bending_energy;
+  q->max_curvature = std::max(q->max_curvature, p.max_curvature);
+  q->max_deviation = std::max(q->max_deviation, p.max_deviation);
+  q->overshoot = std::max(q->overshoot, p.overshoot);
+  q->cusps += p.cusps;
+  q->loops += p.loops;
+  q->inflections += p.inflections;
+  q->evaluations += p.evaluations;
+}
+
+}  // namespace
+
 PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
                             int samples_per_segment) {
   const int n = path.segment_count();
@@ -355,31 +387,12 @@ PathQuality measure_quality(const Path& path, const std::vector<Vec3>& keys,
       PathQuality& q = partial[blk];
       const int end = std::min(n, static_cast<int>(blk + 1) * kBlock);
       for (int i = static_cast<int>(blk) * kBlock; i < end; ++i) {
-        const SegmentQuality s = measure_segment(path, i, keys, m, &scratch);
-        q.length += s.length;
-        q.bending_energy += s.bending_energy;
-        q.max_curvature = std::max(q.max_curvature, s.max_curvature);
-        q.max_deviation = std::max(q.max_deviation, s.max_deviation);
-        q.overshoot = std::max(q.overshoot, s.overshoot);
-        q.cusps += s.cusp;
-        q.loops += s.loop;
-        q.inflections += s.inflection;
-        q.evaluations += s.evaluations;
+        accumulate(&q, as_path_quality(measure_segment(path, i, keys, m, &scratch)));
       }
     }
   });
   PathQuality q;
-  for (const PathQuality& p : partial) {
-    q.length += p.length;
-    q.bending_energy += p.bending_energy;
-    q.max_curvature = std::max(q.max_curvature, p.max_curvature);
-    q.max_deviation = std::max(q.max_deviation, p.max_deviation);
-    q.overshoot = std::max(q.overshoot, p.overshoot);
-    q.cusps += p.cusps;
-    q.loops += p.loops;
-    q.inflections += p.inflections;
-    q.evaluations += p.evaluations;
-  }
+  for (const PathQuality& p : partial) accumulate(&q, p);
   return q;
 }
 
