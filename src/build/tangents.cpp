@@ -301,10 +301,25 @@ Result<Path> build_path(const std::vector<Keyframe>& keys_in, bool closed,
 
   Handles hs{std::vector<Vec3>(n, Vec3::Zero()), std::vector<Vec3>(n, Vec3::Zero()),
              std::vector<bool>(n, false), std::vector<bool>(n, false)};
-  if (options.strategy == TangentStrategy::kNatural)
+  if (options.strategy == TangentStrategy::kNatural) {
     natural_handles(keys, p, closed, options, &hs);
-  else
+    // At a repeated key the C2 spline's derivative is zero in the limit of its interval going
+    // to zero; solved, it was 10⁻¹³ of the chords in a direction of rounding: a hook whose
+    // curvature the timing crawled for 10⁹ s. Such handles (under 10⁻⁹ of the longer chord
+    // next to the key) are that zero.
+    for (size_t i = 0; i < n; ++i) {
+      const size_t before = (i + n - 1) % n, after = (i + 1) % n;
+      const bool has_before = closed || i > 0, has_after = closed || i + 1 < n;
+      const bool repeated = (has_before && p[before] == p[i]) || (has_after && p[after] == p[i]);
+      if (!repeated) continue;
+      const double chord = std::max(has_before ? (p[i] - p[before]).norm() : 0.0,
+                                    has_after ? (p[after] - p[i]).norm() : 0.0);
+      if (hs.in[i].norm() <= 1e-9 * chord) hs.in[i].setZero();
+      if (hs.out[i].norm() <= 1e-9 * chord) hs.out[i].setZero();
+    }
+  } else {
     interior_handles(keys, p, closed, options, &hs);
+  }
 
   // A key's own tangent is the Hermite derivative per unit u: handles at ±tangent/3.
   for (size_t i = 0; i < n; ++i) {

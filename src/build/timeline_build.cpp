@@ -976,6 +976,15 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         held = speed_at_distance(tl, S[k]) <= key_cap[k] * (1 + kSlack);
       if (!held) scale *= 0.97;
     }
+    // Under a jerk limit with lateral caps the averaged motion can still break a cap after
+    // every attempt where the caps change within the window's reach faster than the erosion
+    // follows (near-cusps and near-repeated keys at extreme limit ratios, found by red teams):
+    // a limit of this planner, refused as one (exit 3) rather than reported as a bug.
+    if (!held && o.max_jerk && o.max_lateral_accel)
+      return timing_error(Location::option("timing.max_jerk"),
+                          "the jerk-limited motion could not be kept within max_lateral_accel on "
+                          "this path (its curvature changes faster than a jerk window); raise "
+                          "max_jerk, or drop it or max_lateral_accel");
     if (!held)
       return Error::at(ErrorCode::kInternal, Location::option("timing"),
                        "the timeline under the limits breaks a limit it was built to hold; please "

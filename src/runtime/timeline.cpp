@@ -197,8 +197,8 @@ double Timeline::time_at_distance(double s) const noexcept {
   const std::size_t i = static_cast<std::size_t>(
       std::lower_bound(end_distance_.begin(), end_distance_.end(), target) - end_distance_.begin());
   if (i >= pieces_.size()) return end_time();
-  if (s >= length_ - 64.0 * std::numeric_limits<double>::epsilon() * length_) {
-    // Within rounding of the length (the map's and the timeline's differ in their last places):
+  if (s >= length_ * (1.0 - 1e-12)) {
+    // Within the map's accuracy of the length (10⁻¹² of it; the map's and the timeline's differ):
     // the end of the last piece that moves. Near a stop s(t) is flat, and the first time it
     // rounds to the length can be far from the end (a jerk-limited stop covers its last 10⁻¹⁵
     // units in 10⁻⁵ s); those pieces are part of reaching the end. A hold after them (a piece

@@ -1139,5 +1139,48 @@ TEST(TimingLimits, TheLastKeyIsReachedWhenTheMotionEnds) {
             plan.timeline().end_time());
 }
 
+// A third red team's documents under max_jerk and max_lateral_accel together, near a repeated
+// key or at 10¹² units, where the averaged motion still broke a cap after every attempt: exit 1
+// ("please report it"); now refused as a limit of the planner, naming max_jerk, as `validate`
+// does (exit 3). Without the jerk limit each builds within its limits.
+TEST(TimingLimits, AJerkWindowThatCannotFollowTheLateralCapsIsRefusedNotABug) {
+  for (const std::string json :
+       {R"({"keyframes": [[0.8, 0.03, 0.9], [0.3241, -0.3022657, -0.140011],
+            [0.3241, -0.3022659, -0.14001]], "tangents": {"strategy": "kochanek-bartels"},
+            "closed": true, "timing": {"max_speed": 30, "max_accel": 0.005,
+            "max_lateral_accel": 0.01, "max_jerk": 40}})",
+        R"({"keyframes": [[9.01085e-10, 3.1735e-10, -3.28623636e-10],
+            [9.01085e-10, 3.1735e-10, -3.286236359653623e-10], [3e-10, -5e-10, -4e-10]],
+            "tangents": {"strategy": "catmull-rom"}, "timing": {"max_speed": 1e-08,
+            "max_accel": 1e-09, "max_lateral_accel": 1e-09, "max_jerk": 2e-06}})"}) {
+    const Result<Document> doc = read_document(json, "test.json");
+    ASSERT_TRUE(doc.ok());
+    const Result<Plan> plan = build_plan(doc.value());
+    ASSERT_FALSE(plan.ok()) << json;  // Would it build, it must hold its limits (other tests).
+    EXPECT_NE(plan.error().code, ErrorCode::kInternal) << plan.error().to_string();
+    EXPECT_EQ(locate(plan.error(), doc.value()).where, "/timing/max_jerk");
+    Document without_jerk = doc.value();
+    without_jerk.timing.max_jerk.reset();
+    const Result<Plan> built = build_plan(without_jerk);
+    ASSERT_TRUE(built.ok()) << built.error().to_string();
+    expect_within_limits(built.value().timeline(), built.value().trajectory().map(),
+                         built.value().timing(), 20000);
+  }
+}
+
+// The natural spline at a repeated key: its derivative there came out as 10⁻¹³ of the chords
+// in a direction of rounding, a hook the lateral caps crawled for 1.5·10⁹ s (and a baked file
+// that did not read back). The handles there are zero; at max_speed 5 with no acceleration
+// limit the 20 units take 4 s.
+TEST(TimingLimits, ANaturalSplineStopsAtARepeatedKeyWithoutAHook) {
+  const Plan plan = plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [10, 0, 0], [10, 10, 0]],
+      "tangents": {"strategy": "natural"}, "timing": {"max_speed": 5, "max_lateral_accel": 1}})");
+  const Path& path = plan.trajectory().path();
+  EXPECT_EQ(path.segment(0).control_points()[2], Vec3(10, 0, 0));
+  EXPECT_EQ(path.segment(2).control_points()[1], Vec3(10, 0, 0));
+  EXPECT_NEAR(plan.timeline().duration(), 4.0, 1e-6);
+  expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 20000);
+}
+
 }  // namespace
 }  // namespace flightpath
