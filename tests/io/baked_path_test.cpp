@@ -72,6 +72,25 @@ TEST(BakedPath, ANearCuspHasNoIntervalOfNoWidthAndRoundTrips) {
   }
 }
 
+// A repeated key (a zero-length segment between two copies): with Catmull–Rom and the natural
+// spline its handles came out as rounding, and the zero-length segment's interval had a scale of
+// 10²⁴ and a start the loader did not accept after its neighbour's. Both round-trip now.
+TEST(BakedPath, ARepeatedKeyRoundTrips) {
+  const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 0, 0), Vec3(10, 10, 0)};
+  std::vector<Keyframe> keys(p.size());
+  for (size_t i = 0; i < p.size(); ++i) keys[i].position = p[i];
+  for (const TangentStrategy strategy : {TangentStrategy::kCatmullRom, TangentStrategy::kNatural}) {
+    TangentOptions o;
+    o.strategy = strategy;
+    auto path = std::make_shared<const Path>(build_path(keys, false, o).value());
+    const ArcLengthMap map = build_arc_length_map(path).value();
+    const std::string text = save_baked_path(map);
+    const Result<ArcLengthMap> loaded = load_baked_path(text, "baked.json");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().to_string();
+    EXPECT_EQ(save_baked_path(loaded.value()), text);
+  }
+}
+
 TEST(BakedPath, BadDocumentsNameTheirPlace) {
   EXPECT_EQ(load_baked_path("{", "x").error().code, ErrorCode::kSyntax);
   EXPECT_EQ(load_baked_path("{\"flightpath_baked\": 3}", "x").error().where, "/flightpath_baked");
