@@ -894,6 +894,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         // from it, forward or back (in a turn it brakes into, far less than its speed times w;
         // the check below has the last word). Cells longer than bound·w are split near their
         // ends, so that only the ends are eroded.
+        std::vector<std::size_t> met;  // The cells the dwells meet, left out of the erosion.
         for (int k = 0; k < 6; ++k) {
           const double reach = *bound * scale * w;
           const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
@@ -910,16 +911,32 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           // planned on is the base itself, its split is `fine` already, and eroding only lowers.
           // A key's max_speed lowers no cap but its own: it is met by a dwell of w seconds at
           // it (with_dwells), not by slowing the distance a faster motion covers in a window.
+          // So is a dip in the cell caps far below what the motion reaches around it (a
+          // near-cusp's cap of 10⁻⁹ in a cell of 10⁻¹⁰, eroded, slowed 7 units to it: 10⁹ s):
+          // the cells the dwells meet (dwell_zones) are left out of the erosion, and the caps
+          // of `fine` (the least with it below) keep each cell's own.
           const bool own = current == &base;
-          timing_detail::SpeedGrid safe =
-              own     ? timing_detail::eroded(split ? fine_copy : base, D, false)
-              : split ? timing_detail::eroded(timing_detail::split_ends(base, reach), D, false)
-                      : timing_detail::eroded(base, D, false);
-          for (std::size_t i = 0; !own && i < safe.node_cap.size(); ++i)
+          timing_detail::SpeedGrid split_base;
+          if (!own && split) split_base = timing_detail::split_ends(base, reach);
+          const timing_detail::SpeedGrid& to_erode = own ? fine : split ? split_base : base;
+          const std::vector<timing_detail::DwellZone> dwells =
+              timing_detail::dwell_zones(to_erode, D, w, A,
+                                         key_speeds ? timing_detail::key_zones(S, key_cap)
+                                                    : std::vector<timing_detail::DwellZone>{},
+                                         &met);
+          timing_detail::SpeedGrid safe;
+          if (met.empty()) {
+            safe = timing_detail::eroded(to_erode, D, false);
+          } else {
+            timing_detail::SpeedGrid uncapped = to_erode;
+            for (std::size_t c : met) uncapped.cell_cap[c] = kInfinity;
+            safe = timing_detail::eroded(uncapped, D, false);
+          }
+          for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
             safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
-          for (std::size_t i = 0; !own && i < safe.cell_cap.size(); ++i)
+          for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
             safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
-          if (key_speeds) safe = timing_detail::with_dwells(safe, S, key_cap, w);
+          if (!dwells.empty()) safe = timing_detail::with_dwells(safe, dwells, w);
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
           pieces = timing_detail::grid_pieces(safe, v, A, 0.0, as_motion);
           const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;

@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <map>
+#include <queue>
+#include <utility>
 
 #include "detail/parallel.hpp"
 
@@ -101,6 +105,7 @@ struct CellBound {
   bool loose = false;     // A bound far above the samples (near a cusp): halve the cell further.
   double sampled = 0.0;   // The samples' largest value plus their spread.
   double t0 = 0.0, t1 = 0.0;  // The cell's parameters on its segment (from the map).
+  bool steep = false;  // The samples spread by more than 4 times: halve it as deep as singular.
 };
 
 using Samples = std::array<double, kSamplesPerCell>;
@@ -237,7 +242,8 @@ CellBound cell_bound(const ArcLengthMap& map, const SegmentCurvature& curvature,
             bound > 2.0 * hi && bound > straight,
             hi + (hi - lo),
             t_lo,
-            t_hi};
+            t_hi,
+            hi > 4.0 * lo && bound > straight};
   // Where the speed vanishes (a clamped end, a cusp) the curvature is unbounded at that point
   // alone: the finite samples of the (refined) cell bound it around the point.
   if (!(hi >= lo)) return {0.0, true, true, false, 0.0, t_lo, t_hi};
@@ -374,15 +380,20 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         const bool binds = bound_here.singular ||
                            bound_here.kappa * bound * bound > max_lateral_accel.value_or(kInf);
         // Near a cusp the direction turns within cells of the size of the radius there: a cell
-        // with no finite bound is halved further (to the rounding of s at most).
-        const int depth_limit =
-            bound_here.singular || bound_here.loose ? kMaxSingularDepth : kMaxDepth;
+        // with no finite bound is halved further (to the rounding of s at most). So is one whose
+        // curvature changes by orders of magnitude (a near-zero handle at a key: 10¹³ at the key,
+        // 0.03 at 10⁻⁴ units from it, where a cell of depth 10 crawled 10⁻⁴ units for 7500 s).
+        const int depth_limit = bound_here.singular || bound_here.loose || bound_here.steep
+                                    ? kMaxSingularDepth
+                                    : kMaxDepth;
         // Not below ten times the arc-length map's accuracy (1e-12 of the length) on the
-        // stretch, nor the rounding of s: a turn sharper than that is left to the samples.
+        // stretch, nor the rounding of s: a turn sharper than that is left to the samples. (The
+        // rounding is of s itself: a floor of one unit's left the cells of a path of 10⁻⁹ units
+        // at 10⁻¹⁴, and one of them crawled 1.5 s at a key's near-zero handle.)
         const bool resolvable =
             cell.s1 - cell.s0 >
-            std::max(1e-11 * (b - a), 64.0 * std::numeric_limits<double>::epsilon() *
-                                          std::max(1.0, std::abs(cell.s1)));
+            std::max(1e-11 * (b - a),
+                     64.0 * std::numeric_limits<double>::epsilon() * std::abs(cell.s1));
         // At most kMaxCellsPerInterval cells a stretch between cuts (a winding one takes about
         // 100): where rounding keeps every bound loose (coordinates of 10¹² on a repeated key)
         // halving would go on to 10¹¹ cells. Past it the cells keep their rigorous bounds.
@@ -624,27 +635,121 @@ SpeedGrid eroded(const SpeedGrid& g, const Values& D, bool point_caps) {
   return out;
 }
 
-SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<double>& key_s,
-                      const std::vector<double>& key_cap, double w) {
-  struct Zone {
-    double a, b, cap;
+std::vector<DwellZone> key_zones(const std::vector<double>& key_s,
+                                 const std::vector<double>& key_cap) {
+  std::vector<DwellZone> zones;
+  for (std::size_t k = 0; k < key_s.size() && k < key_cap.size(); ++k)
+    if (std::isfinite(key_cap[k])) zones.push_back({key_s[k], key_s[k], key_cap[k]});
+  return zones;
+}
+
+std::vector<DwellZone> dwell_zones(const SpeedGrid& g, const Values& D, double w, double A,
+                                   std::vector<DwellZone> zones, std::vector<std::size_t>* met) {
+  met->clear();
+  const std::size_t cells = g.cell_cap.size();
+  if (!(w > 0.0) || !(A > 0.0) || !std::isfinite(A) || cells == 0) return zones;
+  // A cell of no cap stops the motion either way; erosion keeps it.
+  const auto usable = [&](std::size_t c) {
+    return g.cell_cap[c] > 0.0 && std::isfinite(g.cell_cap[c]);
   };
-  std::vector<Zone> zones;
+  // The fastest mean speed of a window whose mean place lies in [s0, s1], near zone z: d beyond
+  // the zone's edge e (0 inside it), the motion braking into it at A and crossing it at z.cap
+  // (over 2.02·w s). Of a window of w' ≤ w s, τ s before e (worst case: braking at A all along)
+  // and the rest inside: it moved Δ ≤ cap·w' + A·τ²/2, and its mean place lies A·τ³/(6·w') −
+  // cap·w'/2 or more before e, so τ³ ≤ 6·w'·(d + cap·w/2)/A; with τ ≤ w', Δ/w' is at most
+  // cap + sqrt(1.5·A·(d + cap·w/2)) for every w'. (The jerk filter may narrow its window later.)
+  // A cell inside the zone's own stretch [a, b] is within its cap by the dwell itself.
+  const auto mean_speed_near = [&](const DwellZone& z, double s0, double s1) {
+    if (s0 >= z.a && s1 <= z.b) return z.cap;
+    const double r = 1.01 * z.cap * w;
+    const double d = std::max({0.0, (z.a - r) - s0, s1 - (z.b + r)});
+    return z.cap + std::sqrt(1.5 * A * (d + 0.5 * z.cap * w));
+  };
+  std::multimap<double, DwellZone> by_place;  // The zones, by where they start.
+  double widest = 0.0;                        // The widest zone's b − a.
+  const auto add = [&](const DwellZone& z) {
+    by_place.emplace(z.a, z);
+    widest = std::max(widest, z.b - z.a);
+  };
+  for (const DwellZone& z : zones) add(z);
+  // Calls f on the zones that may cover cell c (of cap at most 0.9 of its cap, starting within
+  // limit²/(1.5·A) of it beyond their reach 1.01·cap·w), the nearest first on either side, at
+  // most 64 of them (a crowd of zones costs a bounded amount per cell), until f returns true.
+  const auto nearby = [&](std::size_t c, auto&& f) {
+    const double s0 = g.s[c], s1 = g.s[c + 1], limit = 0.9 * g.cell_cap[c];
+    const double span = limit * limit / (1.5 * A) + 1.01 * limit * w;
+    auto ahead = by_place.lower_bound(s0), behind = ahead;
+    for (int k = 0; k < 32; ++k) {
+      const bool right = ahead != by_place.end() && ahead->first <= s1 + span;
+      const bool left =
+          behind != by_place.begin() && std::prev(behind)->first >= s0 - span - widest;
+      if (!right && !left) return false;
+      if (right && f(ahead++)) return true;
+      if (left && f(--behind)) return true;
+    }
+    return false;
+  };
+  const auto covered = [&](std::size_t c) {
+    return nearby(c, [&](std::multimap<double, DwellZone>::iterator it) {
+      const DwellZone& z = it->second;
+      return mean_speed_near(z, g.s[c], g.s[c + 1]) <= std::max(z.cap, 0.9 * g.cell_cap[c]) &&
+             z.cap <= g.cell_cap[c];
+    });
+  };
+  // The cells a zone serves better than erosion by D (a dwell's reach 1.01·cap·w under a quarter
+  // of D's), lowest cap first. Each is covered by a zone already, or joins a nearby zone of a
+  // lower cap when the joined zone is crossed at that cap in less time than a dwell takes (2·w:
+  // a stair of nested dwells at a near-repeated key took 6 s a step; the whole zone is counted,
+  // or a chain of joins slows a stretch without bound), or gets its own zone.
+  std::vector<std::size_t> own;
+  for (std::size_t c = 0; c < cells; ++c)
+    if (usable(c) && 4.0 * 1.01 * g.cell_cap[c] * w < std::min(D[c], D[c + 1])) own.push_back(c);
+  if (own.empty() && zones.empty()) return zones;
+  std::sort(own.begin(), own.end(),
+            [&](std::size_t x, std::size_t y) { return g.cell_cap[x] < g.cell_cap[y]; });
+  for (std::size_t c : own) {
+    if (covered(c)) continue;
+    const double s0 = g.s[c], s1 = g.s[c + 1];
+    std::multimap<double, DwellZone>::iterator join = by_place.end();
+    double least = 2.0 * w;  // The joined zone's crossing at its cap, in seconds.
+    nearby(c, [&](std::multimap<double, DwellZone>::iterator it) {
+      const DwellZone& z = it->second;
+      const double cost = (std::max(s1, z.b) - std::min(s0, z.a)) / z.cap;
+      if (z.cap <= g.cell_cap[c] && cost < least) least = cost, join = it;
+      return false;
+    });
+    DwellZone z{s0, s1, g.cell_cap[c]};
+    if (join != by_place.end()) {
+      z = {std::min(s0, join->second.a), std::max(s1, join->second.b), join->second.cap};
+      by_place.erase(join);
+    }
+    add(z);
+  }
+  for (std::size_t c = 0; c < cells; ++c)
+    if (usable(c) && covered(c)) met->push_back(c);
+  zones.clear();
+  zones.reserve(by_place.size());
+  for (const auto& [a, z] : by_place) zones.push_back(z);
+  return zones;
+}
+
+SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<DwellZone>& given, double w) {
+  if (given.empty() || g.cell_cap.empty()) return g;
+  std::vector<DwellZone> zones;
+  zones.reserve(given.size());
   std::vector<double> ends;
+  ends.reserve(2 * given.size());
   const double L = g.s.back();
-  for (std::size_t k = 0; k < key_s.size() && k < key_cap.size(); ++k) {
-    const double c = key_cap[k];
-    if (!std::isfinite(c)) continue;
+  for (const DwellZone& z : given) {
     // The margin covers the rounding of the nodes; a zone narrower than the spacing of doubles
     // at s is widened to a few of them (slower, never faster).
-    const double r = std::max(1.01 * c * w, 8.0 * std::numeric_limits<double>::epsilon() *
-                                                std::max(1.0, std::abs(key_s[k])));
-    const Zone z{std::max(g.s.front(), key_s[k] - r), std::min(L, key_s[k] + r), c};
-    zones.push_back(z);
-    ends.push_back(z.a);
-    ends.push_back(z.b);
+    // (Of s itself: a floor of one unit's slowed a path of 10⁻⁹ units for 180 s at 10⁻¹⁷.)
+    const double r = std::max(1.01 * z.cap * w, 8.0 * std::numeric_limits<double>::epsilon() *
+                                                    std::max(std::abs(z.a), std::abs(z.b)));
+    zones.push_back({std::max(g.s.front(), z.a - r), std::min(L, z.b + r), z.cap});
+    ends.push_back(zones.back().a);
+    ends.push_back(zones.back().b);
   }
-  if (zones.empty() || g.cell_cap.empty()) return g;
   std::sort(ends.begin(), ends.end());
   SpeedGrid out;
   const bool curved = !g.cell_curvature.empty();
@@ -667,16 +772,37 @@ SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<double>& key_s,
       if (ends[e] > out.s.back()) add(ends[e], g.cell_cap[c]);
     add(g.s[c + 1], g.node_cap[c + 1]);
   }
-  for (const Zone& z : zones) {
-    const auto first = std::lower_bound(out.s.begin(), out.s.end(), z.a);
-    const auto last = std::upper_bound(out.s.begin(), out.s.end(), z.b);
-    const std::size_t i0 = static_cast<std::size_t>(first - out.s.begin());
-    const std::size_t i1 = static_cast<std::size_t>(last - out.s.begin());
-    for (std::size_t i = i0; i < i1; ++i) {
-      out.node_cap[i] = std::min(out.node_cap[i], z.cap);
-      if (i + 1 < i1) out.cell_cap[i] = std::min(out.cell_cap[i], z.cap);
+  // Each zone covers the nodes [first, last) and the cells between them. One sweep over the
+  // nodes with the open zones in a heap by cap (an expired one is dropped when it comes on top):
+  // O((nodes + zones) log zones), however the zones overlap.
+  struct Span {
+    std::size_t first, last;
+    double cap;
+  };
+  std::vector<Span> spans;
+  spans.reserve(zones.size());
+  for (const DwellZone& z : zones)
+    spans.push_back({static_cast<std::size_t>(std::lower_bound(out.s.begin(), out.s.end(), z.a) -
+                                              out.s.begin()),
+                     static_cast<std::size_t>(std::upper_bound(out.s.begin(), out.s.end(), z.b) -
+                                              out.s.begin()),
+                     z.cap});
+  std::sort(spans.begin(), spans.end(),
+            [](const Span& x, const Span& y) { return x.first < y.first; });
+  // `cells`: cell i lies in a zone when its nodes i and i + 1 both do.
+  const auto sweep = [&](Values* caps, std::size_t count, bool cells) {
+    using Open = std::pair<double, std::size_t>;  // (cap, the first index past the zone)
+    std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      for (; next < spans.size() && spans[next].first <= i; ++next)
+        open.push({spans[next].cap, cells ? spans[next].last - 1 : spans[next].last});
+      while (!open.empty() && open.top().second <= i) open.pop();
+      if (!open.empty()) (*caps)[i] = std::min((*caps)[i], open.top().first);
     }
-  }
+  };
+  sweep(&out.node_cap, out.node_cap.size(), false);
+  sweep(&out.cell_cap, out.cell_cap.size(), true);
   return out;
 }
 

@@ -48,14 +48,31 @@ Values forward_backward(const SpeedGrid& grid, double A, bool rest_start, bool r
 /// With `point_caps` false a node whose cap is below both its cells' (a key's max_speed) keeps its
 /// own cap but lowers no other: such a cap is met by with_dwells() instead.
 SpeedGrid eroded(const SpeedGrid& grid, const Values& D, bool point_caps = true);
-/// The grid with the caps within r = c·w (a little more) of each key at distance key_s[k] lowered
-/// to its cap c = key_cap[k] (infinity: none), nodes added at s ± r. A motion under these caps
-/// takes at least w seconds from s − r to s and from s to s + r, so the averaged motion (a mean
-/// of positions and speeds over w seconds) is at s while its whole window lies within the zone:
-/// its speed there is at most c. The distance is c·w, millimetres at a key of millimetres per
-/// second, where eroding by the distance a faster motion travels in w seconds slows metres.
-SpeedGrid with_dwells(const SpeedGrid& grid, const std::vector<double>& key_s,
-                      const std::vector<double>& key_cap, double w);
+/// A stretch [a, b] of the path (a = b: a key) whose cap is met by a dwell, not by erosion.
+struct DwellZone {
+  double a, b, cap;
+};
+/// The grid with the caps within r = c·w (a little more) of each zone [a, b] of cap c lowered to
+/// c, nodes added at a − r and b + r. A motion under these caps takes at least w seconds from
+/// a − r to a and from b to b + r, so the averaged motion (a mean of positions and speeds over w
+/// seconds) is inside [a, b] only while its whole window lies within the zone: its speed there is
+/// at most c. The distance is c·w, millimetres at a cap of millimetres per second, where eroding
+/// by the distance a faster motion travels in w seconds slows metres. Zones may overlap.
+SpeedGrid with_dwells(const SpeedGrid& grid, const std::vector<DwellZone>& zones, double w);
+/// The zones of the keys at distances key_s with a cap (key_cap finite).
+std::vector<DwellZone> key_zones(const std::vector<double>& key_s,
+                                 const std::vector<double>& key_cap);
+/// The zones that meet the caps of `grid` better than erosion by D (indexed by its nodes) does,
+/// for a motion planned within acceleration A and averaged over windows of at most w seconds,
+/// starting from `zones` (the keys'). A cell whose dwell reach 1.01·cap·w is under a quarter of D
+/// at both its nodes (a narrow dip in the caps, such as a near-cusp's, that the motion around it
+/// passes far faster), lowest caps first, is covered by a zone already (the motion braking at A
+/// into it is slow enough there that a window's mean speed stays within 0.9 of the cell's cap),
+/// joins a nearby zone of a lower cap, or gets its own. All the zones are returned, and in `met`
+/// every cell a zone covers: erosion is to leave them to the zones (eroded() reading them as
+/// uncapped; their own nodes keep their caps, which it spreads no further without point caps).
+std::vector<DwellZone> dwell_zones(const SpeedGrid& grid, const Values& D, double w, double A,
+                                   std::vector<DwellZone> zones, std::vector<std::size_t>* met);
 
 /// The grid with each cell longer than 3·D split at D from both ends (the new nodes capped by
 /// the cell): eroded by at most D, only the end parts lose speed, the middle keeps the cell's cap.

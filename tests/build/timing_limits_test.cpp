@@ -1120,11 +1120,12 @@ TEST(TimingLimits, ARepeatedKeyNeitherCrawlsNorRunsForever) {
   EXPECT_LE(huge.timing_report().grid_cells, 4096 * 6);
   // (4) A millimetre path with a repeated key under both a lateral and a jerk limit: 2.7·10¹² s
   // (a Catmull–Rom handle of rounding at the repeated key, a hook the erosion spread over the
-  // window's reach); 81 s under the jerk limit alone, 102 s under the lateral one.
+  // window's reach), then 571 s before the dips in the caps became dwells; 81.5 s under the jerk
+  // limit alone, 59.5 s under the lateral one.
   const Plan mm = plan_of(R"({"keyframes": [[-0.001, -0.001, 0], [-0.001, 0.001, 0],
       [0, -0.001, 0.001], [0, -0.001, 0.001], [0.001, 0, 0.001]],
       "timing": {"max_speed": 1e-4, "max_lateral_accel": 1e-4, "max_jerk": 1e-5}})");
-  EXPECT_LT(mm.timeline().duration(), 1000.0);
+  EXPECT_LT(mm.timeline().duration(), 2.0 * 81.5);
   expect_within_limits(mm.timeline(), mm.trajectory().map(), mm.timing(), 20000);
   expect_within_limits(huge.timeline(), huge.trajectory().map(), huge.timing(), 20000);
 }
@@ -1143,28 +1144,52 @@ TEST(TimingLimits, TheLastKeyIsReachedWhenTheMotionEnds) {
 // key or at 10¹² units, where the averaged motion still broke a cap after every attempt: exit 1
 // ("please report it"); now refused as a limit of the planner, naming max_jerk, as `validate`
 // does (exit 3). Without the jerk limit each builds within its limits.
-TEST(TimingLimits, AJerkWindowThatCannotFollowTheLateralCapsIsRefusedNotABug) {
+// Red teams' documents under max_jerk with max_lateral_accel, where the caps dip far below what
+// the motion around them reaches within a jerk window: a near-cusp (its curvature is 1.7·10¹⁷ in
+// a cell of 10⁻¹⁰ units), near-repeated keys, a near-zero handle at a closed loop's first key,
+// coordinates of 10¹² and of 10⁻⁹. Eroding every cap within the window's reach to such a dip
+// crawled for up to 5.9·10⁹ s; three were refused (exit 3). Each now builds within every limit
+// and takes at most 5 times as long as the slower motion under one of the two limits alone (a
+// different build: the lateral caps without averaging, or the jerk-limited ramps without caps).
+TEST(TimingLimits, DipsInTheLateralCapsUnderAJerkLimitAreDwellsNotCrawls) {
   for (const std::string json :
-       {R"({"keyframes": [[0.8, 0.03, 0.9], [0.3241, -0.3022657, -0.140011],
+       {R"({"segments": [[[0, 0, 0], [10, 10, 0], [0, 10.001, 0], [10, 0, 0]]],
+            "timing": {"max_speed": 5, "max_lateral_accel": 1, "max_jerk": 3}})",
+        R"({"keyframes": [[-0.7644, 0.62575, 0.42947], [-0.7644, 0.62575, 0.4294699],
+            [0.7, 0.5, 0.7]], "tangents": {"strategy": "catmull-rom"}, "closed": true,
+            "timing": {"max_speed": 9, "max_lateral_accel": 0.7, "max_jerk": 4}})",
+        R"({"keyframes": [[0.5103, 0.66849, 0.03952], [0.5103, 0.6685, 0.03952],
+            [-0.03, 0.5, -0.9]], "tangents": {"strategy": "bisect-limited"},
+            "timing": {"max_speed": 3, "max_lateral_accel": 0.02, "max_jerk": 0.05}})",
+        R"({"keyframes": [[0.8, 0.03, 0.9], [0.3241, -0.3022657, -0.140011],
             [0.3241, -0.3022659, -0.14001]], "tangents": {"strategy": "kochanek-bartels"},
             "closed": true, "timing": {"max_speed": 30, "max_accel": 0.005,
             "max_lateral_accel": 0.01, "max_jerk": 40}})",
+        R"({"keyframes": [[8e11, -8e11, -1e11], [-8e9, 7e11, -1.078e11],
+            [-8e9, 6.531192e11, -1.07829269e11], [-8e9, 6.5312e11, -107828741437.09668]],
+            "tangents": {"strategy": "bisect"}, "timing": {"max_speed": 1e13,
+            "max_accel": 2e11, "max_lateral_accel": 7e9, "max_jerk": 6e14}})",
         R"({"keyframes": [[9.01085e-10, 3.1735e-10, -3.28623636e-10],
             [9.01085e-10, 3.1735e-10, -3.286236359653623e-10], [3e-10, -5e-10, -4e-10]],
             "tangents": {"strategy": "catmull-rom"}, "timing": {"max_speed": 1e-08,
             "max_accel": 1e-09, "max_lateral_accel": 1e-09, "max_jerk": 2e-06}})"}) {
     const Result<Document> doc = read_document(json, "test.json");
-    ASSERT_TRUE(doc.ok());
+    ASSERT_TRUE(doc.ok()) << doc.error().to_string();
     const Result<Plan> plan = build_plan(doc.value());
-    ASSERT_FALSE(plan.ok()) << json;  // Would it build, it must hold its limits (other tests).
-    EXPECT_NE(plan.error().code, ErrorCode::kInternal) << plan.error().to_string();
-    EXPECT_EQ(locate(plan.error(), doc.value()).where, "/timing/max_jerk");
-    Document without_jerk = doc.value();
-    without_jerk.timing.max_jerk.reset();
-    const Result<Plan> built = build_plan(without_jerk);
-    ASSERT_TRUE(built.ok()) << built.error().to_string();
-    expect_within_limits(built.value().timeline(), built.value().trajectory().map(),
-                         built.value().timing(), 20000);
+    ASSERT_TRUE(plan.ok()) << plan.error().to_string() << "\n" << json;
+    expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
+                         plan.value().timing(), 100000);
+    double slower = 0.0;
+    for (bool jerk : {false, true}) {
+      Document one = doc.value();
+      (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
+      const Result<Plan> alone = build_plan(one);
+      ASSERT_TRUE(alone.ok()) << alone.error().to_string();
+      slower = std::max(slower, alone.value().timeline().duration());
+    }
+    std::printf("%.6g s with both limits, %.6g s under the slower alone\n",
+                plan.value().timeline().duration(), slower);
+    EXPECT_LE(plan.value().timeline().duration(), 5.0 * slower) << json;
   }
 }
 
