@@ -1110,8 +1110,15 @@ TEST(TimingLimits, ARepeatedKeyNeitherCrawlsNorRunsForever) {
   expect_within_limits(turn.timeline(), turn.trajectory().map(), turn.timing(), 20000);
   const Plan line =
       plan_of(R"({"keyframes": [[0, 0, 0], [10, 0, 0], [10, 0, 0], [20, 0, 0]])" + limits);
-  EXPECT_GE(line.timeline().duration(), 20.0 / 5.0 + 5.0 / 2.0 - 1e-9);  // The trapezoid.
-  EXPECT_LE(line.timeline().duration(), 4.0 * std::sqrt(5.0) + 1e-6);
+  // Straight on, the segments run along their chords: no curvature, no cap at the zero handle
+  // (it took 8.68 s while the bound read the cross product's rounding as a tight turn). Along
+  // any direction, whose coordinates round off the line, the time is the trapezoid's.
+  EXPECT_NEAR(line.timeline().duration(), 20.0 / 5.0 + 5.0 / 2.0, 1e-9);
+  const Plan slanted = plan_of(
+      R"({"keyframes": [[0.1, 0.2, 0.3], [3.1, 7.2, 1.3], [3.1, 7.2, 1.3], [6.1, 14.2, 2.3]])" +
+      limits);
+  EXPECT_NEAR(slanted.timeline().duration(), 2.0 * std::sqrt(59.0) / 5.0 + 5.0 / 2.0, 1e-9);
+  expect_within_limits(slanted.timeline(), slanted.trajectory().map(), slanted.timing(), 20000);
   // (3) At 10¹² units with a repeated key, rounding kept every bound loose and the halving went
   // on (2 GB after 60 s): at most 4096 cells a stretch between cuts.
   const Plan huge = plan_of(R"({"keyframes": [[0, 0, 0], [0, 0, 0], [1e12, 0, 0], [1e12, 1e12, 0]],
