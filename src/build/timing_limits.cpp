@@ -728,14 +728,33 @@ std::vector<DwellZone> dwell_zones(const SpeedGrid& g, const Values& D, double w
              z.cap <= g.cell_cap[c];
     });
   };
-  // The cells a zone serves better than erosion by D (a dwell's reach 1.01·cap·w under a quarter
-  // of D's), lowest cap first. Each is covered by a zone already, or joins a nearby zone of a
+  // How far erosion by D spreads each cell's cap: to the farthest node whose window
+  // (s_i − D_i, s_i + D_i) meets the cell. The last node i with s_i − D_i below the cell's end
+  // is the last whose suffix minimum of s − D is (that minimum is non-decreasing in i), the
+  // first with s_i + D_i above its start the first whose prefix maximum of s + D is; both move
+  // forward with the cells. (A cell's own nodes can reach little, the motion crawling there,
+  // while nodes far off, fast, reach it: the spread is theirs.)
+  const std::size_t n = g.s.size();
+  Values suffix_min(n), prefix_max(n);
+  for (std::size_t i = n; i-- > 0;)
+    suffix_min[i] = std::min(i + 1 < n ? suffix_min[i + 1] : kInf, g.s[i] - D[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    prefix_max[i] = std::max(i > 0 ? prefix_max[i - 1] : -kInf, g.s[i] + D[i]);
+  auto spread = [&, last = std::size_t{0}, first = std::size_t{0}](std::size_t c) mutable {
+    while (last + 1 < n && suffix_min[last + 1] < g.s[c + 1]) ++last;
+    while (first < n && !(prefix_max[first] > g.s[c])) ++first;
+    return std::max(g.s[last] - g.s[c + 1], first < n ? g.s[c] - g.s[first] : 0.0);
+  };
+  // The cells a zone serves better than erosion (a dwell's reach 1.01·cap·w under a quarter of
+  // the spread), lowest cap first. Each is covered by a zone already, or joins a nearby zone of a
   // lower cap when the joined zone is crossed at that cap in less time than a dwell takes (2·w:
   // a stair of nested dwells at a near-repeated key took 6 s a step; the whole zone is counted,
   // or a chain of joins slows a stretch without bound), or gets its own zone.
   std::vector<std::size_t> own;
-  for (std::size_t c = 0; c < cells; ++c)
-    if (usable(c) && 4.0 * 1.01 * g.cell_cap[c] * w < std::min(D[c], D[c + 1])) own.push_back(c);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double reach = spread(c);
+    if (usable(c) && 4.0 * 1.01 * g.cell_cap[c] * w < reach) own.push_back(c);
+  }
   if (own.empty() && zones.empty()) return zones;
   std::sort(own.begin(), own.end(),
             [&](std::size_t x, std::size_t y) { return g.cell_cap[x] < g.cell_cap[y]; });
