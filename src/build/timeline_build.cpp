@@ -764,7 +764,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   }
   // Under any acceleration limit the motion stops at a corner (to 1e-9 of its speed bound, below).
   const std::vector<Corner> corners = corners_of(map.path(), S.size());
-  const bool stops = !corners.empty() && (o.max_accel || o.max_lateral_accel || o.max_jerk);
+  // So does it where a segment on a line turns back (Path::reversals: the velocity flips there
+  // with no curvature on either side to slow it; an out-and-back segment was passed at 0.27).
+  const std::vector<double> reversal_u = map.path().reversals();
+  std::vector<double> reversal_s;
+  for (double u : reversal_u) reversal_s.push_back(map.distance_at(u));
+  const bool stops = (!corners.empty() || !reversal_s.empty()) &&
+                     (o.max_accel || o.max_lateral_accel || o.max_jerk);
   const bool fastest = o.mode == TimingOptions::Mode::kFastest;
   if (fastest || windows) {
     const char* other = !T.empty()                             ? "the keyframe times"
@@ -790,6 +796,18 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     if (!tl) return tl;
     if (stops) {
       const double scale = L / std::max(tl.value().duration(), 1e-300);
+      for (std::size_t r = 0; r < reversal_s.size(); ++r) {
+        const double v = tl.value().speed_at(tl.value().time_at_distance(reversal_s[r]));
+        const int next = static_cast<int>(std::floor(reversal_u[r])) + 1;
+        if (v > 1e-9 * scale && static_cast<std::size_t>(next) < T.size())
+          return timing_error(
+              Location::key(next, "time"),
+              "the path turns back on itself at s = " + format_number(reversal_s[r]) +
+                  " before this key (its segment lies on a line and reverses), where an "
+                  "acceleration limit needs the motion to stop, and the key times pass it at a "
+                  "speed of " +
+                  format_number(v) + " (time the path from its limits)");
+      }
       for (const Corner& c : corners) {
         const double v = tl.value().speed_at(T[c.key]);
         if (v > 1e-9 * scale)
@@ -812,12 +830,14 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     return tl;
   }
   // What puts the motion on the grid, for the errors below.
-  const std::string grid_reason = o.max_lateral_accel || key_speeds || !stops
-                                      ? "max_lateral_accel or a key's max_speed"
-                                      : "a corner under an acceleration limit (key " +
-                                            std::to_string(corners.front().key) + " turns by " +
-                                            format_number(corners.front().degrees) +
-                                            " degrees, where the motion stops)";
+  const std::string grid_reason =
+      o.max_lateral_accel || key_speeds || !stops ? "max_lateral_accel or a key's max_speed"
+      : corners.empty()
+          ? "a reversal under an acceleration limit (the path turns back on itself at s = " +
+                format_number(reversal_s.front()) + ", where the motion stops)"
+          : "a corner under an acceleration limit (key " + std::to_string(corners.front().key) +
+                " turns by " + format_number(corners.front().degrees) +
+                " degrees, where the motion stops)";
   if (o.duration)
     return timing_error(Location::option("timing.duration"),
                         "not supported with " + grid_reason + " (give \"speed\" or \"max_speed\")");
@@ -835,12 +855,15 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
                         "needs a speed of " + format_number(*o.speed) + ", above max_speed " +
                             format_number(*o.max_speed));
 
+  // The places with a speed cap: the keys, then the reversals (stops, as the corners' keys).
+  std::vector<double> capped_s = S, caps = key_cap;
   if (stops) {
-    for (const Corner& c : corners) key_cap[c.key] = std::min(key_cap[c.key], 1e-9 * *bound);
+    for (const Corner& c : corners) caps[c.key] = std::min(caps[c.key], 1e-9 * *bound);
+    for (double r : reversal_s) capped_s.push_back(r), caps.push_back(1e-9 * *bound);
     key_speeds = true;
   }
   const timing_detail::SpeedGrid g =
-      timing_detail::speed_grid(&map, L, S, key_cap, *bound, o.max_lateral_accel);
+      timing_detail::speed_grid(&map, L, capped_s, caps, *bound, o.max_lateral_accel);
   if (report) report->grid_seconds = seconds_since(started);
   const bool rest = o.max_accel || o.max_jerk;
   // Under a jerk limit the grid's motion is planned within A ≤ sqrt(bound·max_jerk): its ramps,
@@ -921,7 +944,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
           const timing_detail::SpeedGrid& to_erode = own ? fine : split ? split_base : base;
           const std::vector<timing_detail::DwellZone> dwells =
               timing_detail::dwell_zones(to_erode, D, w, A,
-                                         key_speeds ? timing_detail::key_zones(S, key_cap)
+                                         key_speeds ? timing_detail::key_zones(capped_s, caps)
                                                     : std::vector<timing_detail::DwellZone>{},
                                          &met);
           timing_detail::SpeedGrid safe;
@@ -989,8 +1012,8 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         }
         continue;
       }
-      for (std::size_t k = 0; held && k < S.size(); ++k)
-        held = speed_at_distance(tl, S[k]) <= key_cap[k] * (1 + kSlack);
+      for (std::size_t k = 0; held && k < capped_s.size(); ++k)
+        held = speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack);
       if (!held) scale *= 0.97;
     }
     // Under a jerk limit with lateral caps the averaged motion can still break a cap after

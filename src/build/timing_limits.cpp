@@ -98,25 +98,6 @@ class SegmentCurvature {
   double scale_ = 0.0;  // The largest coordinate of the segment's control points.
 };
 
-// Whether segment `seg` runs along a straight line without turning back: its control points on
-// the chord to 16 units in the last place of their size, and B'·chord ≥ 0 (its Bernstein
-// coefficients are the control points' differences). Its curvature is 0 wherever it is defined,
-// however small B' gets: a repeated key's zero handle on a straight line, where the bound took
-// the rounding of the cross product over |B'|³ for a tight turn (8.68 s where the trapezoid is
-// 6.5 s).
-bool runs_straight(const Path& path, int seg) {
-  const std::vector<Vec3>& p = path.segment(seg).control_points();
-  const Vec3 chord = p.back() - p.front();
-  if (!(chord.squaredNorm() > 0.0)) return false;
-  double size = 0.0;
-  for (const Vec3& q : p) size = std::max(size, q.cwiseAbs().maxCoeff());
-  const double off = 16.0 * std::numeric_limits<double>::epsilon() * size * chord.norm();
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (!((p[i] - p.front()).cross(chord).norm() <= off) || (p[i] - p[i - 1]).dot(chord) < 0.0)
-      return false;
-  return true;
-}
-
 struct CellBound {
   double kappa = 0.0;     // The bound taken for the cell: an upper bound of the curvature on it.
   bool refine = false;    // The bound is loose against the samples (or infinite): halve the cell.
@@ -373,9 +354,12 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
         const double u = map->parameter_at(0.5 * (a + b), &hint);
         seg = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
       }
-      // (In cells as many as any segment starts with: a lowering around a broken cell nearby
-      // lowers whole cells.)
-      if (map && max_lateral_accel && runs_straight(map->path(), seg)) {
+      // A segment on a line that runs along it has no curvature, and no cap, however small its
+      // derivative gets: at a repeated key's zero handle the bound took the cross product's
+      // rounding over |B'|³ for a tight turn (8.68 s where the trapezoid is 6.5 s). (In as many
+      // cells as any segment starts with: a lowering around a broken cell nearby lowers whole
+      // cells.)
+      if (map && max_lateral_accel && map->path().is_straight(seg)) {
         double last = a;
         for (int k = 1; k <= kCellsPerSegment; ++k) {
           const double end = k == kCellsPerSegment ? b : a + (b - a) * k / kCellsPerSegment;

@@ -1151,6 +1151,42 @@ TEST(TimingLimits, TheLastKeyIsReachedWhenTheMotionEnds) {
 // key or at 10¹² units, where the averaged motion still broke a cap after every attempt: exit 1
 // ("please report it"); now refused as a limit of the planner, naming max_jerk, as `validate`
 // does (exit 3). Without the jerk limit each builds within its limits.
+// A segment on a line that turns back (0 → 10 → 0) reverses the velocity with no curvature to
+// slow it, and was passed at 0.27: under max_accel 1 it is two rest-to-rest triangles of 5
+// units, 4·√5 s; under a jerk limit too it stops there. With key times it is an error.
+TEST(TimingLimits, ASegmentThatTurnsBackOnItsLineIsPassedAtRest) {
+  const std::string out_and_back = R"({"segments": [[[0, 0, 0], [10, 0, 0], [0, 0, 0]]], )";
+  const Plan triangles = plan_of(out_and_back + R"("timing": {"max_speed": 5, "max_accel": 1}})");
+  // (The stop is to 10⁻⁹ of the speed bound, as at a corner: 10⁻⁸ s less than at rest.)
+  EXPECT_NEAR(triangles.timeline().duration(), 4.0 * std::sqrt(5.0), 1e-7);
+  for (const std::string limits : {R"("max_speed": 5, "max_accel": 1, "max_jerk": 1})",
+                                   R"("max_speed": 5, "max_lateral_accel": 1, "max_jerk": 1})"}) {
+    const Plan plan = plan_of(out_and_back + R"("timing": {)" + limits + "}");
+    const Timeline& tl = plan.timeline();
+    const double at = tl.time_at_distance(5.0);
+    EXPECT_LE(tl.speed_at(at), 1e-8 * 5) << limits;
+    expect_within_limits(tl, plan.trajectory().map(), plan.timing(), 20000);
+  }
+  // At 10¹², where the side step of 10⁻³ is rounding, the same.
+  const Plan far = plan_of(
+      R"({"segments": [[[1e12, 0, 0], [1000000000010, 0.001, 0], [1e12, 0, 0]]],
+          "timing": {"max_speed": 5, "max_accel": 1, "max_lateral_accel": 1, "max_jerk": 1}})");
+  EXPECT_LE(far.timeline().speed_at(far.timeline().time_at_distance(far.timeline().length() / 2)),
+            1e-8 * 5);
+  // Keys whose tangents make their segment run out and back along the x axis (steps 10, −19,
+  // 10), timed: the times cannot stop there, an error at the second key's time.
+  const Result<Document> keyed = read_document(
+      R"({"keyframes": [{"position": [0, 0, 0], "time": 0, "tangent_out": [30, 0, 0]},
+                        {"position": [1, 0, 0], "time": 4, "tangent_in": [30, 0, 0]}],
+          "timing": {"max_accel": 100}})",
+      "test.json");
+  ASSERT_TRUE(keyed.ok()) << keyed.error().to_string();
+  const Result<Plan> refused = build_plan(keyed.value());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(locate(refused.error(), keyed.value()).where, "/keyframes/1/time");
+  EXPECT_NE(refused.error().message.find("turns back on itself"), std::string::npos);
+}
+
 // Red teams' documents under max_jerk with max_lateral_accel, where the caps dip far below what
 // the motion around them reaches within a jerk window: a near-cusp (its curvature is 1.7·10¹⁷ in
 // a cell of 10⁻¹⁰ units), near-repeated keys, a near-zero handle at a closed loop's first key,

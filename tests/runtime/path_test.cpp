@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_util.hpp"
 
 namespace flightpath {
@@ -122,6 +124,37 @@ TEST(Path, TheTurnAtAJoinIsTheStepInDirection) {
   EXPECT_FALSE(smooth.is_corner(1));
   EXPECT_FALSE(hairpin.is_corner(0));
   EXPECT_FALSE(hairpin.is_corner(2));
+}
+
+// A segment on a line runs straight or turns back where its derivative along the line changes
+// sign: the quadratic 0 → 10 → 0 at t = 1/2, the cubic 0, 10, −10, 0 (steps 10, −20, 10: the
+// derivative 60t² − 60t + 10) at (3 ∓ √3)/6; slanted and at 10¹² the same, to the rounding of
+// t; a repeated key's zero handle on a line is straight, a curve neither.
+TEST(Path, ASegmentOnALineRunsStraightOrTurnsBackWhereItsDerivativeChangesSign) {
+  const Vec3 x(1, 0, 0), slant = Vec3(3, -7, 2).normalized();
+  for (const Vec3& dir : {x, slant}) {
+    for (const double offset : {0.0, 1e12}) {
+      const Vec3 o = Vec3::Constant(offset);
+      const Path out_and_back({BezierCurve({o, o + 10 * dir, o})});
+      const std::vector<double> once = out_and_back.reversals();
+      ASSERT_EQ(once.size(), 1u);
+      EXPECT_NEAR(once[0], 0.5, 1e-12);
+      EXPECT_FALSE(out_and_back.is_straight(0));
+      const Path twice(
+          {BezierCurve({o, o + 10 * dir, o - 10 * dir, o}), BezierCurve({o, o + dir})});
+      const std::vector<double> both = twice.reversals();
+      ASSERT_EQ(both.size(), 2u);
+      EXPECT_NEAR(both[0], (3 - std::sqrt(3.0)) / 6, 1e-12);
+      EXPECT_NEAR(both[1], (3 + std::sqrt(3.0)) / 6, 1e-12);
+      EXPECT_TRUE(twice.is_straight(1));
+      const Path held({BezierCurve({o, o + 3 * dir, o + 10 * dir, o + 10 * dir})});
+      EXPECT_TRUE(held.is_straight(0));
+      EXPECT_TRUE(held.reversals().empty());
+    }
+  }
+  const Path curve({BezierCurve({Vec3(0, 0, 0), Vec3(10, 10, 0), Vec3(0, 10, 0), Vec3(10, 0, 0)})});
+  EXPECT_FALSE(curve.is_straight(0));
+  EXPECT_TRUE(curve.reversals().empty());  // Its cusp at t = 1/2 is off a line.
 }
 
 TEST(Path, CurvatureAtAVanishingSpeedIsZeroNotRoundingNoise) {
