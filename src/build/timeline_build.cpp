@@ -678,7 +678,11 @@ double speed_at_distance(const Timeline& tl, double s) {
         ((4 * std::abs(c[4]) * x + 3 * std::abs(c[3])) * x + 2 * std::abs(c[2])) * x +
         std::abs(c[1]);
     const double rounding = 8.0 * std::numeric_limits<double>::epsilon() * size / it->dt;
-    v = std::min(v, piece_extremes(*it, x, x).max_speed - rounding);
+    // A piece within the resolution of s as a whole passes s at its slowest (a brake to rest at
+    // the last key, 5·10⁻¹⁴ units long, was read at its start, the cruise's speed: exit 1).
+    const bool within = d0 >= s - r && d1 <= s + r;
+    v = std::min(v, (within ? piece_extremes(*it).min_speed : piece_extremes(*it, x, x).max_speed) -
+                        rounding);
   }
   return std::isfinite(v) ? v : 0.0;
 }

@@ -211,6 +211,16 @@ double Timeline::time_at_distance(double s) const noexcept {
   }
   const Piece& p = pieces_[i];
   if (target <= p.c[0]) return p.t_start;
+  // Within 4 units in the last place of a piece's end, the end: near a stop s(t) is flat over
+  // many ticks, and the first time it rounds to s can be far from the node the motion stops at
+  // (a brake to a key capped at 10⁻⁸ read 1.5·10⁻⁶ there, 81 times the cap). Within that of both
+  // ends (a ramp shorter than the rounding), the slower one.
+  const double ulps = 4.0 * std::numeric_limits<double>::epsilon() * std::abs(target);
+  const bool at_start = target - p.c[0] <= ulps, at_end = end_distance_[i] - target <= ulps;
+  if (at_start || at_end) {
+    const double v0 = std::abs(p.c[1]), v1 = std::abs(detail::horner_derivative(p.c, 5, 1.0));
+    return at_start && (!at_end || v0 <= v1) ? p.t_start : p.t_start + p.dt;
+  }
   const auto f = [&](double x, double* df) {
     *df = detail::horner_derivative(p.c, 5, x);
     return detail::horner(p.c, 5, x) - target;

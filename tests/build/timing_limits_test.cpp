@@ -1151,6 +1151,35 @@ TEST(TimingLimits, TheLastKeyIsReachedWhenTheMotionEnds) {
 // key or at 10¹² units, where the averaged motion still broke a cap after every attempt: exit 1
 // ("please report it"); now refused as a limit of the planner, naming max_jerk, as `validate`
 // does (exit 3). Without the jerk limit each builds within its limits.
+// A red team's exit 1: the brake to rest at the last key (from 10⁻⁴ at 10⁵ units/s², 5·10⁻¹⁴
+// units long) lies within the resolution of s = 10, and the key's max_speed 10⁻⁵ was read at its
+// start, the cruise's speed. The motion is the trapezoid, 10/10⁻⁴ + 10⁻⁴/10⁵ s.
+TEST(TimingLimits, AKeySpeedAtABrakeShorterThanTheResolutionIsMet) {
+  const Plan plan = plan_of(R"({"keyframes": [{"position": [0, 0, 0]},
+      {"position": [10, 0, 0], "max_speed": 1e-5}],
+      "timing": {"max_speed": 1e-4, "max_accel": 1e5}})");
+  EXPECT_NEAR(plan.timeline().duration(), 1e5 + 1e-9, 1e-9 * 1e5);
+  EXPECT_EQ(plan.timeline().speed_at(plan.timeline().end_time()), 0.0);
+}
+
+// A red team's key of max_speed 1.9·10⁻⁸ after a brake at 799 units/s²: within a few units in
+// the last place of s the motion is flat for microseconds, and the key's time (the first time s
+// rounded to it) read 1.556·10⁻⁶ there, 81 times the cap. A key is reached at its node now.
+TEST(TimingLimits, AKeyIsReachedAtTheNodeWhereItsCapHolds) {
+  const Plan plan = plan_of(R"({"keyframes": [
+      [5.060588286547061, -4.1598853447864155, -6.2479192884647805],
+      [5.060586273306743, -4.1598860152916854, -6.247917713411389],
+      {"position": [-2.35679934065897, -2.0665580290333434, -11.165828235883561],
+       "max_speed": 1.922001823953405e-08},
+      [6.919897804798008, -11.890543515764689, -8.480078539106794],
+      [6.919897756721307, -11.890543559765439, -8.48007838925941]],
+      "tangents": {"strategy": "naive"}, "timing": {"max_speed": 9.37219582644134,
+      "max_accel": 798.9340564979657, "max_lateral_accel": 20.93114211110557}})");
+  const double t = plan.trajectory().keys()[2].time;
+  EXPECT_LE(plan.timeline().speed_at(t), 1.922001823953405e-08 * (1 + 1e-9));
+  expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 20000);
+}
+
 // A segment on a line that turns back (0 → 10 → 0) reverses the velocity with no curvature to
 // slow it, and was passed at 0.27: under max_accel 1 it is two rest-to-rest triangles of 5
 // units, 4·√5 s; under a jerk limit too it stops there. With key times it is an error.
