@@ -18,6 +18,7 @@
 #include <string>
 
 #include "build/speed_series.hpp"
+#include "detail/number_format.hpp"
 #include "detail/parallel.hpp"
 #include "flightpath/build/arc_length_build.hpp"
 
@@ -533,7 +534,7 @@ Result<ArcLengthMap> build_arc_length_map(std::shared_ptr<const Path> path_ptr,
     if (report) *report = rep;
     if (!(rep.max_error <= 1e3 * tol_abs))
       return Error{ErrorCode::kSolverFailed, "",
-                   "arc-length map error " + std::to_string(rep.max_relative_error) +
+                   "arc-length map error " + format_number(rep.max_relative_error) +
                        " of the length stays above tolerance"};
     return map;
   } catch (const std::bad_alloc&) {

@@ -27,7 +27,12 @@ class SegmentSpeed {
       b2_[i] = 2.0 * c.b()[i];
       c_[i] = c.c()[i];
     }
+    dip_count_ = speed_dips(a3_, b2_, c_, &dips_);
   }
+  /// Where the speed dips to a near-cusp (speed_dips): quadratures split there.
+  const std::array<double, 2>& dips() const { return dips_; }
+  int dip_count() const { return dip_count_; }
+  void forget_dips() { dip_count_ = 0; }
   double operator()(double t) const {
     if (!cubic_) return path_->segment(segment_).derivative(t, 1).norm();
     const double x = (a3_[0] * t + b2_[0]) * t + c_[0];
@@ -56,6 +61,8 @@ class SegmentSpeed {
   int segment_;
   bool cubic_;
   double a3_[3] = {}, b2_[3] = {}, c_[3] = {};
+  std::array<double, 2> dips_{};
+  int dip_count_ = 0;
 };
 
 /// 16-point Gauss–Legendre (gauss16's points and weights) of the speed on R intervals
@@ -85,6 +92,16 @@ std::array<double, R> gauss16_batch(const SegmentSpeed& speed, const std::array<
 inline double adaptive_length(const SegmentSpeed& speed, double t0, double t1,
                               double abs_tolerance) {
   if (!(t1 > t0)) return 0.0;
+  // Split at the speed's dips inside (t0, t1), each part with its share of the tolerance.
+  for (int k = 0; k < speed.dip_count(); ++k)
+    if (speed.dips()[size_t(k)] > t0 && speed.dips()[size_t(k)] < t1)
+      return split_at_dips(
+          [&](double a, double b, double tolerance) {
+            SegmentSpeed plain = speed;
+            plain.forget_dips();
+            return adaptive_length(plain, a, b, tolerance);
+          },
+          t0, t1, abs_tolerance, speed.dips(), speed.dip_count());
   struct Interval {
     double a, b, whole;
     int depth;

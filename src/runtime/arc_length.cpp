@@ -2,6 +2,7 @@
 #include "flightpath/runtime/arc_length.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "detail/numerics.hpp"
 #include "runtime/lanes.hpp"
@@ -12,7 +13,17 @@ namespace flightpath {
 double segment_arc_length(const Path& path, int segment, double t0, double t1) noexcept {
   if (path.is_cubic(segment)) {
     const CubicSegment& c = path.cubic(segment);
-    return detail::adaptive_integral([&c](double t) { return c.speed(t); }, t0, t1);
+    const auto speed = [&c](double t) { return c.speed(t); };
+    // Split at near-cusps (detail::speed_dips), which the rule over a straddling interval
+    // misjudges. B' = 3a·t² + 2b·t + c.
+    std::array<double, 2> dips{};
+    const int count = detail::speed_dips(Vec3(3.0 * c.a()), Vec3(2.0 * c.b()), c.c(), &dips);
+    if (count == 0) return detail::adaptive_integral(speed, t0, t1);
+    return detail::split_at_dips(
+        [&](double a, double b, double tolerance) {
+          return detail::adaptive_integral(speed, a, b, tolerance);
+        },
+        t0, t1, 0.0, dips, count);
   }
   return curve_arc_length(path.segment(segment), t0, t1);
 }

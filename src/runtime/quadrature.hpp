@@ -67,6 +67,64 @@ double adaptive_integral(const F& speed, double t0, double t1,
   return total;
 }
 
+// The parameters in (0, 1) where a cubic's speed |B'|, B'(t) = (A·t + B)·t + C, has a minimum
+// below 10⁻³ of its largest value at 0, ½ and 1 (a near-cusp), in increasing order, at most two
+// (the minima of |B'|², a quartic): the sign changes from − to + of d|B'|²/dt = 2·B'·B'' on 64
+// spans, halved to the rounding of t. Returns how many. A quadrature splits there: the speed is
+// a V of width |B'|/|B''| at such a point, which a Gauss rule over an interval straddling it
+// misjudges, and its error estimate with it (a red team's segment of 175 units measured 1.7·10⁻⁵
+// short over [0.5, 0.5625], and its arc-length map failed, exit 1).
+template <class V>
+int speed_dips(const V& A, const V& B, const V& C, std::array<double, 2>* dips) noexcept {
+  const auto speed = [&](double t) {
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = (A[i] * t + B[i]) * t + C[i];
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  };
+  const auto slope = [&](double t) {
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i) sum += ((A[i] * t + B[i]) * t + C[i]) * (2.0 * A[i] * t + B[i]);
+    return sum;
+  };
+  const double top = std::max({speed(0.0), speed(0.5), speed(1.0)});
+  constexpr int kSpans = 64;
+  int count = 0;
+  double t0 = 0.0, f0 = slope(0.0);
+  for (int k = 1; k <= kSpans && count < 2; ++k) {
+    const double t1 = static_cast<double>(k) / kSpans, f1 = slope(t1);
+    if (f0 < 0.0 && f1 >= 0.0) {
+      double lo = t0, hi = t1;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (slope(mid) < 0.0 ? lo : hi) = mid;
+      }
+      const double t = 0.5 * (lo + hi);
+      if (t > 0.0 && t < 1.0 && speed(t) < 1e-3 * top) (*dips)[size_t(count++)] = t;
+    }
+    t0 = t1;
+    f0 = f1;
+  }
+  return count;
+}
+
+// `integral(a, b, tolerance)` over [t0, t1] in parts split at the dips inside it, each with its
+// share of the tolerance.
+template <class I>
+double split_at_dips(const I& integral, double t0, double t1, double abs_tolerance,
+                     const std::array<double, 2>& dips, int count) noexcept {
+  double total = 0.0, from = t0;
+  for (int k = 0; k <= count; ++k) {
+    const double to = k < count ? dips[size_t(k)] : t1;
+    if (k < count && !(to > from && to < t1)) continue;
+    total += integral(from, to, abs_tolerance * (to - from) / (t1 - t0));
+    from = to;
+  }
+  return total;
+}
+
 }  // namespace detail
 
 }  // namespace flightpath

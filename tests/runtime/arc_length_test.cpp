@@ -132,6 +132,42 @@ std::vector<Case> hard_cases() {
   return cases;
 }
 
+// Red teams' segments with a near-cusp: the speed dips to 3·10⁻⁴ (of 470) in a V of width
+// 1.5·10⁻⁷ in t, which the adaptive Gauss rule over an interval straddling it misjudged: the
+// length over [0.5, 0.5625] came out 1.7·10⁻⁵ short, and the arc-length map failed (exit 1).
+// The reference: Gauss–Kronrod split at the speed's minimum, found here by ternary search.
+TEST(ArcLength, ANearCuspIsMeasuredAcrossItsSpeedDip) {
+  const Path kb({BezierCurve({Vec3(0.79279999999999995, -1.7012, 8.4100300000000008),
+                              Vec3(-58.737733333333331, -38.836866666666666, -10.153301666666657),
+                              Vec3(-118.26826666666666, -75.972533333333331, -28.716633333333313),
+                              Vec3(10.446400000000001, 4.3208000000000002, 11.420299999999999)})});
+  const auto speed = [&](double u) { return kb.speed(u); };
+  double lo = 0.55, hi = 0.57;
+  for (int k = 0; k < 200; ++k) {
+    const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+    (speed(a) < speed(b) ? hi : lo) = speed(a) < speed(b) ? b : a;
+  }
+  const double dip = 0.5 * (lo + hi);
+  ASSERT_LT(speed(dip), 1e-3);
+  const double reference =
+      gauss_kronrod(speed, 0.5, dip, 1e-14) + gauss_kronrod(speed, dip, 0.5625, 1e-14);
+  EXPECT_NEAR(segment_arc_length(kb, 0, 0.5, 0.5625), reference, 1e-12 * reference);
+  const double whole =
+      gauss_kronrod(speed, 0.0, dip, 1e-13) + gauss_kronrod(speed, dip, 1.0, 1e-13);
+  EXPECT_NEAR(segment_arc_length(kb, 0), whole, 1e-12 * whole);
+  const Result<ArcLengthMap> map = build_arc_length_map(std::make_shared<const Path>(kb));
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  EXPECT_NEAR(map.value().length(), whole, 1e-12 * whole);
+  // A cubic folding back to 3.8·10⁻⁸ from its start (a red team's, also at 10⁻⁹ of its size).
+  for (const double scale : {1.0, 1e-9}) {
+    const Path folded({BezierCurve(
+        {Vec3(0, 0, 0), scale * Vec3(6.358598805648357, 6.445385425129867, -0.16987175668740132),
+         scale * Vec3(-0.20094721617181374, -0.2036898848194111, 0.005368361434639811),
+         scale * Vec3(-9.815336729082802e-09, -3.1249024040236366e-08, 1.7462630177531975e-08)})});
+    EXPECT_TRUE(build_arc_length_map(std::make_shared<const Path>(folded)).ok()) << scale;
+  }
+}
+
 TEST(ArcLengthMap, LengthMatchesGaussKronrodTo1e12) {
   for (const Case& c : hard_cases()) {
     ArcLengthReport report;
