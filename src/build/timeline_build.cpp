@@ -870,11 +870,16 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       timing_detail::speed_grid(&map, L, capped_s, caps, *bound, o.max_lateral_accel);
   if (report) report->grid_seconds = seconds_since(started);
   const bool rest = o.max_accel || o.max_jerk;
-  // Under a jerk limit the grid's motion is planned within A ≤ sqrt(bound·max_jerk): its ramps,
-  // averaged over A/max_jerk seconds, then reach the bound in 2·sqrt(bound/max_jerk), the
-  // shortest jerk-limited ramp to it (v/A + A/J is least at A = sqrt(v·J)).
+  // Under a jerk limit the grid's motion is planned within A ≤ sqrt(v·max_jerk): its ramps,
+  // averaged over A/max_jerk seconds, then reach v in 2·sqrt(v/max_jerk), the shortest
+  // jerk-limited ramp to it (v/A + A/J is least at A = sqrt(v·J)). v is the bound, or the
+  // fastest a jerk-limited motion from rest to rest gets on the whole path, (J·L²/4)^(1/3) (it
+  // covers 2·v·sqrt(v/J) at least), when that is less: planned for a bound of 10⁴ on a path of
+  // 30 units, the window was 200 s and the motion took 123.5 s, against 10 s under either limit.
+  const double reachable =
+      o.max_jerk ? std::min(*bound, std::cbrt(*o.max_jerk * L * L / 4.0)) : *bound;
   const double A_full = std::min(o.max_accel.value_or(kInfinity),
-                                 o.max_jerk ? std::sqrt(*bound * *o.max_jerk) : kInfinity);
+                                 o.max_jerk ? std::sqrt(reachable * *o.max_jerk) : kInfinity);
   double A = A_full;  // The acceleration planned within (mode fastest may choose a lower one).
   TimingOptions solve_options = o;
   if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());

@@ -1265,6 +1265,35 @@ TEST(TimingLimits, DipsInTheLateralCapsUnderAJerkLimitAreDwellsNotCrawls) {
   }
 }
 
+// Without max_accel the motion under a jerk limit was planned within sqrt(max_speed·max_jerk),
+// whatever the path: for a bound of 10⁴ on 30 units, an acceleration of 100 averaged over
+// windows of 200 s (123.5 s where either limit alone takes 10 s), and a loop of 10⁻⁹ units under
+// a bound of 10¹⁵ took 10¹² s. The planning speed is now at most the fastest a jerk-limited
+// motion gets on the whole path, (J·L²/4)^(1/3); each takes at most 3 times the slower motion
+// under one of the two limits alone.
+TEST(TimingLimits, AnUnreachableSpeedBoundDoesNotStretchTheJerkWindow) {
+  for (const std::string json :
+       {R"({"keyframes": [[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 1]],
+            "timing": {"max_speed": 1e4, "max_jerk": 1, "max_lateral_accel": 1}})",
+        R"({"keyframes": [[0, 0, 0], [1e-09, 0, 0], [1e-09, 1e-09, 0]], "closed": true,
+            "tangents": "catmull-rom", "timing": {"max_speed": 1e15, "max_accel": 1e15,
+            "max_lateral_accel": 1, "max_jerk": 1e-09}})"}) {
+    const Result<Document> doc = read_document(json, "test.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().to_string();
+    const Result<Plan> plan = build_plan(doc.value());
+    ASSERT_TRUE(plan.ok()) << plan.error().to_string();
+    expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
+                         plan.value().timing(), 20000);
+    double slower = 0.0;
+    for (bool jerk : {false, true}) {
+      Document one = doc.value();
+      (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
+      slower = std::max(slower, build_plan(one).value().timeline().duration());
+    }
+    EXPECT_LE(plan.value().timeline().duration(), 3.0 * slower) << json;
+  }
+}
+
 // The natural spline at a repeated key: its derivative there came out as 10⁻¹³ of the chords
 // in a direction of rounding, a hook the lateral caps crawled for 1.5·10⁹ s (and a baked file
 // that did not read back). The handles there are zero; at max_speed 5 with no acceleration
