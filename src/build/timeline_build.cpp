@@ -763,6 +763,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     if (!T.empty() && (kt.time_min || kt.time_max))
       return timing_error(Location::key(at, kt.time_min ? "time_min" : "time_max"),
                           "a window needs timing from limits; this key has a time");
+    // The motion starts at the first key at 0 s (a start is not waited for; a window on a later
+    // key is): a time_min above 0 there cannot be met, whatever the mode.
+    if (k == 0 && kt.time_min && *kt.time_min > 0.0)
+      return timing_error(Location::key(0, "time_min"),
+                          "the first key is where the motion starts, at 0 s, before time_min " +
+                              format_number(*kt.time_min) +
+                              " (to start later, put the window on the next key)");
     windows = windows || kt.time_min || kt.time_max;
     if (kt.max_speed) key_cap[k] = *kt.max_speed, key_speeds = true;
   }

@@ -784,6 +784,11 @@ TEST(TimingLimits, TooManyWindowsForTheGridAreRefusedUpFront) {
   EXPECT_EQ(tl.error().location.to_string(), "key 1 time_min");
 }
 
+TimingOptions fastest_from_limits(TimingOptions o) {
+  o.mode = TimingOptions::Mode::kFastest;
+  return o;
+}
+
 TEST(TimingLimits, BadRequestsGetOneClearErrorEach) {
   const auto map = tight_turn();
   const std::vector<double> S = joins(*map);
@@ -815,6 +820,14 @@ TEST(TimingLimits, BadRequestsGetOneClearErrorEach) {
   TimingOptions jerk_keyed;
   jerk_keyed.max_jerk = 1.0;
   EXPECT_EQ(where(jerk_keyed, {0, 10, 20, 30, 40, 50}, {}), "option timing.max_jerk");
+  // The motion starts at the first key at 0 s: a time_min there is refused in every mode, not
+  // sent to mode fastest, which refused it citing other windows (a red team's).
+  std::vector<KeyTiming> first(S.size());
+  first[0].time_min = 5.0;
+  EXPECT_EQ(where(o, {}, first), "key 0 time_min");
+  EXPECT_EQ(where(fastest_from_limits(o), {}, first), "key 0 time_min");
+  first[0].time_min = 0.0;  // Met: the motion starts there at 0.
+  EXPECT_EQ(where(o, {}, first), "ok");
 }
 
 TEST(TimingLimits, PlanReportsEveryKeyTimeAndSamplesCarryTheLimits) {
