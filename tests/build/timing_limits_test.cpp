@@ -258,7 +258,8 @@ TEST(TimingLimits, TheJerkWindowErodesATightTurnOnlyAsFarAsTheMotionReaches) {
   const Timeline tl = build_timeline(*map, joins(*map), {}, o, {}).value();
   expect_within_limits(tl, *map, o);
   std::printf("tight turn: %.6f s without max_jerk, %.6f s with\n", without, tl.duration());
-  EXPECT_LT(tl.duration() - without, 15.8);
+  // 16.13 s before the erosion by the motion's reach, 15.38 s before the dwells at dips.
+  EXPECT_LT(tl.duration() - without, 12.5);
 }
 
 TEST(TimingLimits, KeySpeedLimitsHoldAtTheirKeys) {
