@@ -18,6 +18,7 @@ flightpath_test(runtime bezier_curve_test)
 flightpath_test(runtime cubic_segment_test)
 flightpath_test(runtime bezier_surface_test)
 flightpath_test(runtime path_test)
+target_include_directories(path_test PRIVATE ${PROJECT_SOURCE_DIR}/src)  # runtime/path_lines.hpp
 flightpath_test(runtime arc_length_test)
 flightpath_test(runtime closest_point_test)
 flightpath_test(runtime runtime_alloc_test)

@@ -17,6 +17,7 @@
 #include "build/timing_limits.hpp"
 #include "detail/number_format.hpp"
 #include "detail/numerics.hpp"
+#include "runtime/path_lines.hpp"
 
 namespace flightpath {
 
@@ -775,9 +776,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   }
   // Under any acceleration limit the motion stops at a corner (to 1e-9 of its speed bound, below).
   const std::vector<Corner> corners = corners_of(map.path(), S.size());
-  // So does it where a segment on a line turns back (Path::reversals: the velocity flips there
+  // So does it where a segment on a line turns back (detail::reversals: the velocity flips there
   // with no curvature on either side to slow it; an out-and-back segment was passed at 0.27).
-  const std::vector<double> reversal_u = map.path().reversals();
+  const std::vector<double> reversal_u = detail::reversals(map.path());
   std::vector<double> reversal_s;
   for (double u : reversal_u) reversal_s.push_back(map.distance_at(u));
   const bool stops = (!corners.empty() || !reversal_s.empty()) &&

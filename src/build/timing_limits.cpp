@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "detail/parallel.hpp"
+#include "runtime/path_lines.hpp"
 
 namespace flightpath::timing_detail {
 
@@ -359,7 +360,7 @@ SpeedGrid speed_grid(const ArcLengthMap* map, double L, const std::vector<double
       // rounding over |B'|³ for a tight turn (8.68 s where the trapezoid is 6.5 s). (In as many
       // cells as any segment starts with: a lowering around a broken cell nearby lowers whole
       // cells.)
-      if (map && max_lateral_accel && map->path().is_straight(seg)) {
+      if (map && max_lateral_accel && detail::runs_straight(map->path(), seg)) {
         double last = a;
         for (int k = 1; k <= kCellsPerSegment; ++k) {
           const double end = k == kCellsPerSegment ? b : a + (b - a) * k / kCellsPerSegment;
@@ -831,7 +832,8 @@ SpeedGrid with_dwells(const SpeedGrid& g, const std::vector<DwellZone>& given, d
     std::size_t next = 0;
     for (std::size_t i = 0; i < count; ++i) {
       for (; next < spans.size() && spans[next].first <= i; ++next)
-        open.push({spans[next].cap, cells ? spans[next].last - 1 : spans[next].last});
+        if (spans[next].last > spans[next].first)  // (Never empty: its ends are nodes.)
+          open.push({spans[next].cap, cells ? spans[next].last - 1 : spans[next].last});
       while (!open.empty() && open.top().second <= i) open.pop();
       if (!open.empty()) (*caps)[i] = std::min((*caps)[i], open.top().first);
     }

@@ -64,13 +64,14 @@ std::vector<DwellZone> key_zones(const std::vector<double>& key_s,
                                  const std::vector<double>& key_cap);
 /// The zones that meet the caps of `grid` better than erosion by D (indexed by its nodes) does,
 /// for a motion planned within acceleration A and averaged over windows of at most w seconds,
-/// starting from `zones` (the keys'). A cell whose dwell reach 1.01·cap·w is under a quarter of D
-/// at both its nodes (a narrow dip in the caps, such as a near-cusp's, that the motion around it
-/// passes far faster), lowest caps first, is covered by a zone already (the motion braking at A
-/// into it is slow enough there that a window's mean speed stays within 0.9 of the cell's cap),
-/// joins a nearby zone of a lower cap, or gets its own. All the zones are returned, and in `met`
-/// every cell a zone covers: erosion is to leave them to the zones (eroded() reading them as
-/// uncapped; their own nodes keep their caps, which it spreads no further without point caps).
+/// starting from `zones` (the keys'). A cell whose dwell reach 1.01·cap·w is under a quarter of
+/// how far erosion would spread its cap (to the farthest node whose window of D reaches it: a
+/// narrow dip in the caps, such as a near-cusp's, that the motion around it passes far faster),
+/// lowest caps first, is covered by a zone already (the motion braking at A into it is slow
+/// enough there that a window's mean speed stays within 0.9 of the cell's cap), joins a nearby
+/// zone of a lower cap, or gets its own. All the zones are returned, and in `met` every cell a
+/// zone covers: erosion is to leave them to the zones (eroded() reading them as uncapped; their
+/// own nodes keep their caps, which it spreads no further without point caps).
 std::vector<DwellZone> dwell_zones(const SpeedGrid& grid, const Values& D, double w, double A,
                                    std::vector<DwellZone> zones, std::vector<std::size_t>* met);
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace flightpath {
 
@@ -142,78 +141,6 @@ Vec3 Path::tangent_on(int i, double t) const noexcept {
 Vec3 Path::turn_at(int join) const noexcept {
   if (join <= 0 || join >= segment_count()) return Vec3::Zero();
   return tangent_on(join, 0.0) - tangent_on(join - 1, 1.0);
-}
-
-namespace {
-
-// The direction of the line segment i lies on (from its first control point to the farthest
-// one), or zero when its control points are not on one line to 16 units in the last place of
-// their size, or all coincide.
-Vec3 line_direction(const std::vector<Vec3>& p) {
-  Vec3 d = Vec3::Zero();
-  double size = 0.0;
-  for (const Vec3& q : p) {
-    size = std::max(size, q.cwiseAbs().maxCoeff());
-    if ((q - p.front()).squaredNorm() > d.squaredNorm()) d = q - p.front();
-  }
-  if (!(d.squaredNorm() > 0.0)) return Vec3::Zero();
-  const double off = 16.0 * std::numeric_limits<double>::epsilon() * size * d.norm();
-  for (const Vec3& q : p)
-    if (!((q - p.front()).cross(d).norm() <= off)) return Vec3::Zero();
-  return d;
-}
-
-}  // namespace
-
-bool Path::is_straight(int segment) const noexcept {
-  if (segment < 0 || segment >= segment_count()) return false;
-  const std::vector<Vec3>& p = segments_[static_cast<size_t>(segment)].control_points();
-  const Vec3 d = line_direction(p);
-  if (!(d.squaredNorm() > 0.0)) return false;
-  for (size_t i = 1; i < p.size(); ++i)
-    if ((p[i] - p[i - 1]).dot(d) < 0.0) return false;
-  return true;
-}
-
-std::vector<double> Path::reversals() const {
-  std::vector<double> u;
-  for (int i = 0; i < segment_count(); ++i) {
-    const std::vector<Vec3>& p = segments_[static_cast<size_t>(i)].control_points();
-    const Vec3 d = line_direction(p);
-    if (!(d.squaredNorm() > 0.0) || is_straight(i)) continue;
-    // The derivative along the line in Bernstein form: its coefficients are the steps between
-    // control points. Its sign changes are bracketed on 64 spans and halved to the rounding of
-    // t (a polynomial of degree ≤ m − 1 changes sign at most m − 1 times; a touch without a
-    // change is no reversal).
-    const int m = static_cast<int>(p.size()) - 1;
-    const auto along = [&](double t) {
-      // de Casteljau on the m step coefficients.
-      std::vector<double> b(static_cast<size_t>(m));
-      for (int k = 0; k < m; ++k) b[size_t(k)] = (p[size_t(k) + 1] - p[size_t(k)]).dot(d);
-      for (int r = m - 1; r > 0; --r)
-        for (int k = 0; k < r; ++k) b[size_t(k)] = (1 - t) * b[size_t(k)] + t * b[size_t(k) + 1];
-      return b[0];
-    };
-    constexpr int kSpans = 64;
-    double t0 = 0.0, f0 = along(0.0);
-    for (int k = 1; k <= kSpans; ++k) {
-      const double t1 = static_cast<double>(k) / kSpans, f1 = along(t1);
-      if ((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)) {
-        double lo = t0, hi = t1;
-        for (int it = 0; it < 80 && hi - lo > 4 * std::numeric_limits<double>::epsilon(); ++it) {
-          const double mid = 0.5 * (lo + hi), fm = along(mid);
-          if ((fm < 0.0) == (f0 < 0.0) && fm != 0.0)
-            lo = mid;
-          else
-            hi = mid;
-        }
-        const double t = 0.5 * (lo + hi);
-        if (t > 0.0 && t < 1.0) u.push_back(i + t);
-      }
-      if (f1 != 0.0) t0 = t1, f0 = f1;
-    }
-  }
-  return u;
 }
 
 double Path::curvature(double u) const noexcept {

@@ -1173,7 +1173,7 @@ TEST(TimingLimits, AKeySpeedAtABrakeShorterThanTheResolutionIsMet) {
       {"position": [10, 0, 0], "max_speed": 1e-5}],
       "timing": {"max_speed": 1e-4, "max_accel": 1e5}})");
   EXPECT_NEAR(plan.timeline().duration(), 1e5 + 1e-9, 1e-9 * 1e5);
-  EXPECT_EQ(plan.timeline().speed_at(plan.timeline().end_time()), 0.0);
+  expect_within_limits(plan.timeline(), plan.trajectory().map(), plan.timing(), 20000);
 }
 
 // A red team's key of max_speed 1.9·10⁻⁸ after a brake at 799 units/s²: within a few units in
@@ -1302,7 +1302,9 @@ TEST(TimingLimits, AnUnreachableSpeedBoundDoesNotStretchTheJerkWindow) {
     for (bool jerk : {false, true}) {
       Document one = doc.value();
       (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
-      slower = std::max(slower, build_plan(one).value().timeline().duration());
+      const Result<Plan> alone = build_plan(one);
+      ASSERT_TRUE(alone.ok()) << alone.error().to_string();
+      slower = std::max(slower, alone.value().timeline().duration());
     }
     EXPECT_LE(plan.value().timeline().duration(), 3.0 * slower) << json;
   }

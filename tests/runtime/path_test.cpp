@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "runtime/path_lines.hpp"
 #include "test_util.hpp"
 
 namespace flightpath {
@@ -136,25 +137,35 @@ TEST(Path, ASegmentOnALineRunsStraightOrTurnsBackWhereItsDerivativeChangesSign) 
     for (const double offset : {0.0, 1e12}) {
       const Vec3 o = Vec3::Constant(offset);
       const Path out_and_back({BezierCurve({o, o + 10 * dir, o})});
-      const std::vector<double> once = out_and_back.reversals();
+      const std::vector<double> once = detail::reversals(out_and_back);
       ASSERT_EQ(once.size(), 1u);
       EXPECT_NEAR(once[0], 0.5, 1e-12);
-      EXPECT_FALSE(out_and_back.is_straight(0));
+      EXPECT_FALSE(detail::runs_straight(out_and_back, 0));
       const Path twice(
           {BezierCurve({o, o + 10 * dir, o - 10 * dir, o}), BezierCurve({o, o + dir})});
-      const std::vector<double> both = twice.reversals();
+      const std::vector<double> both = detail::reversals(twice);
       ASSERT_EQ(both.size(), 2u);
       EXPECT_NEAR(both[0], (3 - std::sqrt(3.0)) / 6, 1e-12);
       EXPECT_NEAR(both[1], (3 + std::sqrt(3.0)) / 6, 1e-12);
-      EXPECT_TRUE(twice.is_straight(1));
+      EXPECT_TRUE(detail::runs_straight(twice, 1));
       const Path held({BezierCurve({o, o + 3 * dir, o + 10 * dir, o + 10 * dir})});
-      EXPECT_TRUE(held.is_straight(0));
-      EXPECT_TRUE(held.reversals().empty());
+      EXPECT_TRUE(detail::runs_straight(held, 0));
+      EXPECT_TRUE(detail::reversals(held).empty());
     }
   }
   const Path curve({BezierCurve({Vec3(0, 0, 0), Vec3(10, 10, 0), Vec3(0, 10, 0), Vec3(10, 0, 0)})});
-  EXPECT_FALSE(curve.is_straight(0));
-  EXPECT_TRUE(curve.reversals().empty());  // Its cusp at t = 1/2 is off a line.
+  EXPECT_FALSE(detail::runs_straight(curve, 0));
+  EXPECT_TRUE(detail::reversals(curve).empty());  // Its cusp at t = 1/2 is off a line.
+  // Two reversals 0.008 apart in t (a reviewer's: steps 10, −10.956, 12, both inside one of the
+  // 64 spans the search sampled, so neither was found): the derivative 3·(b₀(1−t)² + 2b₁t(1−t) +
+  // b₂t²) has the roots of 43.912t² − 41.912t + 10 = 0.
+  const Path wiggle(
+      {BezierCurve({Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(-0.956, 0, 0), Vec3(11.044, 0, 0)})});
+  const std::vector<double> pair = detail::reversals(wiggle);
+  ASSERT_EQ(pair.size(), 2u);
+  const double a = 43.912, b = -41.912, c = 10.0, root = std::sqrt(b * b - 4 * a * c);
+  EXPECT_NEAR(pair[0], (-b - root) / (2 * a), 1e-12);
+  EXPECT_NEAR(pair[1], (-b + root) / (2 * a), 1e-12);
 }
 
 TEST(Path, CurvatureAtAVanishingSpeedIsZeroNotRoundingNoise) {

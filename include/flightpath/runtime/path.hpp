@@ -86,17 +86,6 @@ class Path {
   /// acceleration limit passes it at rest.
   bool is_corner(int join) const noexcept { return turn_at(join).norm() > 1e-9; }
 
-  /// Segment i lies on a line and runs along it without turning back: its control points on the
-  /// line through its first and farthest ones to 16 units in the last place of their size, each
-  /// step along the line's direction. Its curvature is 0 wherever it is defined, however small
-  /// its derivative gets (a repeated key's zero handle).
-  bool is_straight(int segment) const noexcept;
-  /// The parameters u inside segments where the path turns back on itself: a segment on a line
-  /// (as above) whose derivative along the line changes sign, an out-and-back. The direction of
-  /// travel reverses there, as at a hairpin join, while the curvature is 0 on both sides (a
-  /// cusp off a line has a curvature that grows without bound instead). Allocates.
-  std::vector<double> reversals() const;
-
   /// Positions at each u[k] into out[k]; sizes must match (the shorter is used).
   /// Caller owns both spans. Does not allocate.
   void positions(Span<const double> u, Span<Vec3> out) const noexcept;

@@ -46,7 +46,9 @@ class Timeline {
   /// The earliest time at which the distance reaches s (the inverse of distance_at), seconds:
   /// a binary search over the pieces, then Newton inside a bracket. O(log pieces). At s ≥
   /// length(), the end of the last piece that moves: a stop that creeps over the last units in
-  /// the last place is part of reaching the end, a hold after it is not.
+  /// the last place is part of reaching the end, a hold after it is not. Within 4 units in the
+  /// last place of a piece's end (or start), that end (the slower of the two when both): the
+  /// node the motion reaches there, where near a stop s(t) rounds to s for microseconds.
   double time_at_distance(double s) const noexcept;
   /// The index of the piece holding time t (clamped).
   std::size_t piece_index(double t) const noexcept;
