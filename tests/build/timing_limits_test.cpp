@@ -1230,6 +1230,28 @@ TEST(TimingLimits, ASegmentThatTurnsBackOnItsLineIsPassedAtRest) {
   EXPECT_NE(refused.error().message.find("turns back on itself"), std::string::npos);
 }
 
+// A document under both max_jerk and max_lateral_accel builds within every limit (checked on
+// `samples` times too) and takes at most `factor` times the slower motion under one of the two
+// alone (a different build: the lateral caps without averaging, or the jerk-limited ramps
+// without caps).
+void expect_both_limits_within(const std::string& json, double factor, int samples) {
+  const Result<Document> doc = read_document(json, "test.json");
+  ASSERT_TRUE(doc.ok()) << doc.error().to_string();
+  const Result<Plan> plan = build_plan(doc.value());
+  ASSERT_TRUE(plan.ok()) << plan.error().to_string() << "\n" << json;
+  expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
+                       plan.value().timing(), samples);
+  double slower = 0.0;
+  for (bool jerk : {false, true}) {
+    Document one = doc.value();
+    (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
+    const Result<Plan> alone = build_plan(one);
+    ASSERT_TRUE(alone.ok()) << alone.error().to_string();
+    slower = std::max(slower, alone.value().timeline().duration());
+  }
+  EXPECT_LE(plan.value().timeline().duration(), factor * slower) << json;
+}
+
 // Red teams' documents under max_jerk with max_lateral_accel, where the caps dip far below what
 // the motion around them reaches within a jerk window: a near-cusp (its curvature is 1.7·10¹⁷ in
 // a cell of 10⁻¹⁰ units), near-repeated keys, a near-zero handle at a closed loop's first key,
@@ -1259,23 +1281,7 @@ TEST(TimingLimits, DipsInTheLateralCapsUnderAJerkLimitAreDwellsNotCrawls) {
             [9.01085e-10, 3.1735e-10, -3.286236359653623e-10], [3e-10, -5e-10, -4e-10]],
             "tangents": {"strategy": "catmull-rom"}, "timing": {"max_speed": 1e-08,
             "max_accel": 1e-09, "max_lateral_accel": 1e-09, "max_jerk": 2e-06}})"}) {
-    const Result<Document> doc = read_document(json, "test.json");
-    ASSERT_TRUE(doc.ok()) << doc.error().to_string();
-    const Result<Plan> plan = build_plan(doc.value());
-    ASSERT_TRUE(plan.ok()) << plan.error().to_string() << "\n" << json;
-    expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
-                         plan.value().timing(), 100000);
-    double slower = 0.0;
-    for (bool jerk : {false, true}) {
-      Document one = doc.value();
-      (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
-      const Result<Plan> alone = build_plan(one);
-      ASSERT_TRUE(alone.ok()) << alone.error().to_string();
-      slower = std::max(slower, alone.value().timeline().duration());
-    }
-    std::printf("%.6g s with both limits, %.6g s under the slower alone\n",
-                plan.value().timeline().duration(), slower);
-    EXPECT_LE(plan.value().timeline().duration(), 5.0 * slower) << json;
+    expect_both_limits_within(json, 5.0, 100000);
   }
 }
 
@@ -1292,21 +1298,7 @@ TEST(TimingLimits, AnUnreachableSpeedBoundDoesNotStretchTheJerkWindow) {
         R"({"keyframes": [[0, 0, 0], [1e-09, 0, 0], [1e-09, 1e-09, 0]], "closed": true,
             "tangents": "catmull-rom", "timing": {"max_speed": 1e15, "max_accel": 1e15,
             "max_lateral_accel": 1, "max_jerk": 1e-09}})"}) {
-    const Result<Document> doc = read_document(json, "test.json");
-    ASSERT_TRUE(doc.ok()) << doc.error().to_string();
-    const Result<Plan> plan = build_plan(doc.value());
-    ASSERT_TRUE(plan.ok()) << plan.error().to_string();
-    expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
-                         plan.value().timing(), 20000);
-    double slower = 0.0;
-    for (bool jerk : {false, true}) {
-      Document one = doc.value();
-      (jerk ? one.timing.max_lateral_accel : one.timing.max_jerk).reset();
-      const Result<Plan> alone = build_plan(one);
-      ASSERT_TRUE(alone.ok()) << alone.error().to_string();
-      slower = std::max(slower, alone.value().timeline().duration());
-    }
-    EXPECT_LE(plan.value().timeline().duration(), 3.0 * slower) << json;
+    expect_both_limits_within(json, 3.0, 20000);
   }
 }
 
