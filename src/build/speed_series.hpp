@@ -32,7 +32,6 @@ class SegmentSpeed {
   /// Where the speed dips to a near-cusp (speed_dips): quadratures split there.
   const std::array<double, 2>& dips() const { return dips_; }
   int dip_count() const { return dip_count_; }
-  void forget_dips() { dip_count_ = 0; }
   double operator()(double t) const {
     if (!cubic_) return path_->segment(segment_).derivative(t, 1).norm();
     const double x = (a3_[0] * t + b2_[0]) * t + c_[0];
@@ -88,20 +87,11 @@ std::array<double, R> gauss16_batch(const SegmentSpeed& speed, const std::array<
 
 /// ∫_t0^t1 |B'| by adaptive_integral's method (the same subdivision and acceptance test:
 /// halves that agree with their whole to 1e-15 relative, or to their share of
-/// `abs_tolerance`), each whole's halves evaluated together, and the first whole with them.
-inline double adaptive_length(const SegmentSpeed& speed, double t0, double t1,
-                              double abs_tolerance) {
+/// `abs_tolerance`), each whole's halves evaluated together, and the first whole with them, on
+/// an interval with no dip of the speed inside it (adaptive_length splits there first).
+inline double adaptive_length_smooth(const SegmentSpeed& speed, double t0, double t1,
+                                     double abs_tolerance) {
   if (!(t1 > t0)) return 0.0;
-  // Split at the speed's dips inside (t0, t1), each part with its share of the tolerance.
-  for (int k = 0; k < speed.dip_count(); ++k)
-    if (speed.dips()[size_t(k)] > t0 && speed.dips()[size_t(k)] < t1)
-      return split_at_dips(
-          [&](double a, double b, double tolerance) {
-            SegmentSpeed plain = speed;
-            plain.forget_dips();
-            return adaptive_length(plain, a, b, tolerance);
-          },
-          t0, t1, abs_tolerance, speed.dips(), speed.dip_count());
   struct Interval {
     double a, b, whole;
     int depth;
@@ -133,6 +123,20 @@ inline double adaptive_length(const SegmentSpeed& speed, double t0, double t1,
     settle(p, m, halves[0], halves[1]);
   }
   return total;
+}
+
+/// ∫_t0^t1 |B'|: adaptive_length_smooth on the parts between the speed's dips.
+inline double adaptive_length(const SegmentSpeed& speed, double t0, double t1,
+                              double abs_tolerance) {
+  // Split at the speed's dips inside (t0, t1), each part with its share of the tolerance.
+  for (int k = 0; k < speed.dip_count(); ++k)
+    if (speed.dips()[size_t(k)] > t0 && speed.dips()[size_t(k)] < t1)
+      return split_at_dips(
+          [&](double a, double b, double tolerance) {
+            return adaptive_length_smooth(speed, a, b, tolerance);
+          },
+          t0, t1, abs_tolerance, speed.dips(), speed.dip_count());
+  return adaptive_length_smooth(speed, t0, t1, abs_tolerance);
 }
 
 /// The speed on [a, b] as a Chebyshev series, integrated term by term, so that S(t) - S(a)
