@@ -8,12 +8,14 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 #include <string>
 #include <tuple>
 
 #include "build/fastest_timing.hpp"
+#include "build/jerk_limited_speeds.hpp"
 #include "build/timing_limits.hpp"
 #include "detail/number_format.hpp"
 #include "detail/numerics.hpp"
@@ -584,6 +586,12 @@ Result<Timeline> build_timeline(double L, const std::vector<double>& S,
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Mode fastest's jerk-limited solve: the most nodes it takes, its iterations, and the parts of
+// its window w a run of the solve's grid lasts at most (steps then add up to J·(1 + 2/8)·w
+// over w seconds at most).
+constexpr std::size_t kMaxJerkSolveNodes = 200000;
+constexpr int kJerkIterations = 200;
+constexpr double kJerkRunParts = 8.0;
 
 // The distances of the pieces' ends are sums of up to five terms carried through an integration
 // over the whole motion (the jerk averaging's): resolved to 64 units in their last place, the
@@ -891,6 +899,68 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   double A = A_full;  // The acceleration planned within (mode fastest may choose a lower one).
   TimingOptions solve_options = o;
   if (report) report->grid_cells = static_cast<int>(g.cell_cap.size());
+  // Whether the pieces keep max_accel and max_jerk (and never back up) on their exact extremes.
+  const auto within_limits = [&](const std::vector<Piece>& pieces) {
+    for (const Piece& p : pieces) {
+      const Extremes e = piece_extremes(p);
+      // Averaging rounds a speed at rest to within rounding of the motion's scale.
+      if (!(e.min_speed >= -kSlack * *bound &&
+            (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
+            (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9))))
+        return false;
+    }
+    return true;
+  };
+  // The caps under which a motion planned within A (on `current`, the grid or the grid under
+  // solved speeds, `base` the grid), averaged over w seconds, stays under the caps of `base`.
+  // `reach_used` receives the farthest a window reaches.
+  const auto jerk_safe = [&](const timing_detail::SpeedGrid& base,
+                             const timing_detail::SpeedGrid& current_grid, bool as_motion, double w,
+                             double scale, double* reach_used) {
+    const timing_detail::SpeedGrid* current = &current_grid;
+    std::vector<std::size_t> met;  // The cells the dwells meet, left out of the erosion.
+    const double reach = *bound * scale * w;
+    const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
+    *reach_used = reach;
+    timing_detail::SpeedGrid fine_copy =
+        split ? timing_detail::split_ends(*current, reach, as_motion) : timing_detail::SpeedGrid{};
+    const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
+    // How far a window of w seconds reaches from each node: on the fastest motion under
+    // `fine`, which the motion planned below (under lower caps) never outruns.
+    const timing_detail::Values D = timing_detail::motion_reach(
+        fine, timing_detail::forward_backward(fine, A, rest, rest, scale), A, w, as_motion);
+    // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
+    // planned on is the base itself, its split is `fine` already, and eroding only lowers.
+    // A key's max_speed lowers no cap but its own: it is met by a dwell of w seconds at
+    // it (with_dwells), not by slowing the distance a faster motion covers in a window.
+    // So is a dip in the cell caps far below what the motion reaches around it (a
+    // near-cusp's cap of 10⁻⁹ in a cell of 10⁻¹⁰, eroded, slowed 7 units to it: 10⁹ s):
+    // the cells the dwells meet (dwell_zones) are left out of the erosion, and the caps
+    // of `fine` (the least with it below) keep each cell's own.
+    const bool own = current == &base;
+    timing_detail::SpeedGrid split_base;
+    if (!own && split) split_base = timing_detail::split_ends(base, reach);
+    const timing_detail::SpeedGrid& to_erode = own ? fine : split ? split_base : base;
+    const std::vector<timing_detail::DwellZone> dwells =
+        timing_detail::dwell_zones(to_erode, D, w, A,
+                                   key_speeds ? timing_detail::key_zones(capped_s, caps)
+                                              : std::vector<timing_detail::DwellZone>{},
+                                   &met);
+    timing_detail::SpeedGrid safe;
+    if (met.empty()) {
+      safe = timing_detail::eroded(to_erode, D, false);
+    } else {
+      timing_detail::SpeedGrid uncapped = to_erode;
+      for (std::size_t c : met) uncapped.cell_cap[c] = kInfinity;
+      safe = timing_detail::eroded(uncapped, D, false);
+    }
+    for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
+      safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
+    for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
+      safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
+    if (!dwells.empty()) safe = timing_detail::with_dwells(safe, dwells, w);
+    return safe;
+  };
   // The forward–backward motion holds the caps exactly; averaged under a jerk limit it may
   // exceed them where the cap falls faster than the window: the caps are lowered until it holds.
   // `capped` is the grid or, in mode fastest, the grid under the solved node speeds.
@@ -934,49 +1004,9 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         // from it, forward or back (in a turn it brakes into, far less than its speed times w;
         // the check below has the last word). Cells longer than bound·w are split near their
         // ends, so that only the ends are eroded.
-        std::vector<std::size_t> met;  // The cells the dwells meet, left out of the erosion.
         for (int k = 0; k < 6; ++k) {
-          const double reach = *bound * scale * w;
-          const bool split = timing_detail::has_cells_longer_than(*current, 3.0 * reach);
-          reach_used = reach;
-          timing_detail::SpeedGrid fine_copy =
-              split ? timing_detail::split_ends(*current, reach, as_motion)
-                    : timing_detail::SpeedGrid{};
-          const timing_detail::SpeedGrid& fine = split ? fine_copy : *current;
-          // How far a window of w seconds reaches from each node: on the fastest motion under
-          // `fine`, which the motion planned below (under lower caps) never outruns.
-          const timing_detail::Values D = timing_detail::motion_reach(
-              fine, timing_detail::forward_backward(fine, A, rest, rest, scale), A, w, as_motion);
-          // The caps (not the solved speeds, a request to slow down) are eroded. When the grid
-          // planned on is the base itself, its split is `fine` already, and eroding only lowers.
-          // A key's max_speed lowers no cap but its own: it is met by a dwell of w seconds at
-          // it (with_dwells), not by slowing the distance a faster motion covers in a window.
-          // So is a dip in the cell caps far below what the motion reaches around it (a
-          // near-cusp's cap of 10⁻⁹ in a cell of 10⁻¹⁰, eroded, slowed 7 units to it: 10⁹ s):
-          // the cells the dwells meet (dwell_zones) are left out of the erosion, and the caps
-          // of `fine` (the least with it below) keep each cell's own.
-          const bool own = current == &base;
-          timing_detail::SpeedGrid split_base;
-          if (!own && split) split_base = timing_detail::split_ends(base, reach);
-          const timing_detail::SpeedGrid& to_erode = own ? fine : split ? split_base : base;
-          const std::vector<timing_detail::DwellZone> dwells =
-              timing_detail::dwell_zones(to_erode, D, w, A,
-                                         key_speeds ? timing_detail::key_zones(capped_s, caps)
-                                                    : std::vector<timing_detail::DwellZone>{},
-                                         &met);
-          timing_detail::SpeedGrid safe;
-          if (met.empty()) {
-            safe = timing_detail::eroded(to_erode, D, false);
-          } else {
-            timing_detail::SpeedGrid uncapped = to_erode;
-            for (std::size_t c : met) uncapped.cell_cap[c] = kInfinity;
-            safe = timing_detail::eroded(uncapped, D, false);
-          }
-          for (std::size_t i = 0; i < safe.node_cap.size(); ++i)
-            safe.node_cap[i] = std::min(safe.node_cap[i], fine.node_cap[i]);
-          for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
-            safe.cell_cap[i] = std::min(safe.cell_cap[i], fine.cell_cap[i]);
-          if (!dwells.empty()) safe = timing_detail::with_dwells(safe, dwells, w);
+          const timing_detail::SpeedGrid safe =
+              jerk_safe(base, *current, as_motion, w, scale, &reach_used);
           v = timing_detail::forward_backward(safe, A, rest, rest, scale);
           pieces = timing_detail::grid_pieces(safe, v, A, 0.0, as_motion);
           const double needed = 2.0 * peak_of(pieces, false) / *o.max_jerk;
@@ -997,15 +1027,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         }
         pieces = std::move(best);
       }
-      bool ok = true;
-      for (const Piece& p : pieces) {
-        const Extremes e = piece_extremes(p);
-        // Averaging rounds a speed at rest to within rounding of the motion's scale.
-        ok = ok && e.min_speed >= -kSlack * *bound &&
-             (!o.max_accel || e.max_abs_accel <= *o.max_accel * (1 + 1e-9)) &&
-             (!o.max_jerk || e.max_abs_jerk <= *o.max_jerk * (1 + 1e-9));
-      }
-      if (!ok) {
+      if (!within_limits(pieces)) {
         scale *= 0.97;
         continue;
       }
@@ -1144,9 +1166,63 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       golden(best_scan);
     }
   }
-  if (std::isfinite(A)) solve_options.max_accel = A;
   if (report && result && !(fastest && windows))
     report->forward_backward_duration = result.value().duration();
+  // Mode fastest under a jerk limit, solved: the motion above steps its acceleration by up to
+  // 2·A (braking straight after accelerating) and so needs a window of 2·A/J, whose reach erodes
+  // every turn. jerk_limited_node_speeds() instead finds the fastest motion on the grid whose
+  // steps add up to at most J·w over any w seconds, for w an eighth of 2·A/J (a quarter or a
+  // half when the grid would be too large to solve): averaged over w it keeps max_jerk, and
+  // the caps are eroded only by what w seconds reach. The caps for w (eroded, with dwells) are
+  // merged into runs of at most w/8 seconds and 2% of spread (timed at the motion above), the
+  // solve starts from the motion above, and its speeds, capped and passed once more within A,
+  // are averaged over w and checked on the exact pieces as every motion is. Kept when faster.
+  if (fastest && o.max_jerk && std::isfinite(A_full) && result && !windows) {
+    const Clock::time_point solve_start = Clock::now();
+    const double keep_A = A;
+    A = A_full;
+    const double J = *o.max_jerk;
+    for (double fraction : {0.125, 0.25, 0.5}) {
+      const double w = fraction * 2.0 * A_full / J;
+      double reach_used = 0.0;
+      const timing_detail::SpeedGrid safe = jerk_safe(g, g, false, w, 1.0, &reach_used);
+      timing_detail::Values run_speeds = timing_detail::forward_backward(safe, A, rest, rest, 1.0);
+      for (std::size_t i = 0; i < run_speeds.size(); ++i)
+        run_speeds[i] = std::min(run_speeds[i], speed_at_distance(result.value(), safe.s[i]));
+      const timing_detail::SpeedGrid coarse =
+          timing_detail::coarsened(safe, run_speeds, w / kJerkRunParts, 1.02);
+      if (coarse.s.size() > kMaxJerkSolveNodes) continue;
+      timing_detail::Values start = timing_detail::forward_backward(coarse, A, rest, rest, 1.0);
+      for (std::size_t i = 0; i < start.size(); ++i)
+        start[i] = std::min(start[i], speed_at_distance(result.value(), coarse.s[i]));
+      // Steps over w seconds add up to J_d·(w + 2·w/K) at most: J_d = J·K/(K + 2) keeps J.
+      const JerkStepLimits limits{A, kJerkRunParts / (kJerkRunParts + 2.0) * J, w / kJerkRunParts};
+      JerkSolveReport solve;
+      const timing_detail::Values vs =
+          jerk_limited_node_speeds(coarse, start, limits, kJerkIterations, &solve);
+      if (report) report->iterations += solve.iterations;
+      if (!solve.feasible_start) break;
+      timing_detail::SpeedGrid capped = coarse;
+      for (std::size_t i = 0; i < coarse.s.size(); ++i)
+        capped.node_cap[i] = std::min(coarse.node_cap[i], vs[i]);
+      for (std::size_t i = 0; i + 1 < coarse.s.size(); ++i)
+        capped.cell_cap[i] = std::min(coarse.cell_cap[i], std::max(vs[i], vs[i + 1]));
+      const timing_detail::Values v = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
+      std::vector<Piece> averaged = timing_detail::average_acceleration(
+          timing_detail::grid_pieces(capped, v, A, 0.0, true), w);
+      if (within_limits(averaged)) {
+        Timeline tl(std::move(averaged));
+        bool held = failing_cell(tl, g).cell < 0;
+        for (std::size_t k = 0; held && k < capped_s.size(); ++k)
+          held = speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack);
+        if (held && tl.duration() < result.value().duration()) result = std::move(tl);
+      }
+      break;
+    }
+    A = keep_A;
+    if (report) report->solve_seconds += seconds_since(solve_start);
+  }
+  if (std::isfinite(A)) solve_options.max_accel = A;
   if (fastest && windows && result) {
     // Windows no motion meets are refused from the fastest motion within the caps and the full A.
     const timing_detail::Values fb_full =

@@ -959,6 +959,78 @@ SpeedGrid motion_nodes(const SpeedGrid& g, const Values& v, double A, std::vecto
   return out;
 }
 
+SpeedGrid coarsened(const SpeedGrid& grid, const Values& speeds, double dt_max, double spread) {
+  // First the cells longer than dt_max at the speeds are split into equal times (at most 64
+  // parts, the new nodes capped by their cell), then runs are merged.
+  constexpr double kMaxParts = 64.0;
+  const bool curved = !grid.cell_curvature.empty();
+  SpeedGrid g;
+  Values v;
+  const auto cell_time = [](double ds, double a, double b) {
+    return a + b > 0.0 ? 2.0 * ds / (a + b) : kInf;
+  };
+  for (std::size_t i = 0; i + 1 < grid.s.size(); ++i) {
+    g.s.push_back(grid.s[i]);
+    g.node_cap.push_back(grid.node_cap[i]);
+    v.push_back(speeds[i]);
+    const double ds = grid.s[i + 1] - grid.s[i];
+    const double parts =
+        std::min(kMaxParts, std::ceil(cell_time(ds, speeds[i], speeds[i + 1]) / dt_max));
+    const int count = parts > 1.0 ? static_cast<int>(parts) : 1;
+    for (int k = 0; k < count; ++k) {
+      if (k > 0) {
+        // At equal times of the cell's motion (constant acceleration): from rest, closer
+        // together near the rest.
+        const double a = speeds[i], b = speeds[i + 1], dt = 2.0 * ds / (a + b);
+        const double accel = (b - a) / dt, t = dt * k / count;
+        g.s.push_back(std::min(grid.s[i] + a * t + 0.5 * accel * t * t, grid.s[i + 1]));
+        g.node_cap.push_back(grid.cell_cap[i]);
+        v.push_back(a + accel * t);
+      }
+      g.cell_cap.push_back(grid.cell_cap[i]);
+      if (curved) g.cell_curvature.push_back(grid.cell_curvature[i]);
+    }
+  }
+  g.s.push_back(grid.s.back());
+  g.node_cap.push_back(grid.node_cap.back());
+  v.push_back(speeds[grid.s.size() - 1]);
+  const std::size_t n = g.s.size();
+  SpeedGrid out;
+  out.s.push_back(g.s[0]);
+  out.node_cap.push_back(g.node_cap[0]);
+  // The open run: its least and largest cell cap, least inner node cap, time, curvature.
+  double lo = kInf, hi = 0.0, inner = kInf, time = 0.0, kappa = 0.0;
+  const auto close = [&](std::size_t node) {
+    out.s.push_back(g.s[node]);
+    out.node_cap.push_back(g.node_cap[node]);
+    out.cell_cap.push_back(std::min(lo, inner));
+    if (curved) out.cell_curvature.push_back(kappa);
+    lo = kInf, hi = 0.0, inner = kInf, time = 0.0, kappa = 0.0;
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double c = g.cell_cap[i];
+    const double dt = cell_time(g.s[i + 1] - g.s[i], v[i], v[i + 1]);
+    if (i > 0 && lo < kInf) {
+      const bool point = g.node_cap[i] < 0.999 * std::min(g.cell_cap[i - 1], c);
+      const bool spreads = std::max(hi, c) > spread * std::min(lo, c);
+      if (point || spreads || time + dt > dt_max) {
+        close(i);
+      } else {
+        inner = std::min(inner, g.node_cap[i]);
+      }
+    }
+    lo = std::min(lo, c), hi = std::max(hi, c), time += dt;
+    if (curved) kappa = std::max(kappa, g.cell_curvature[i]);
+  }
+  close(n - 1);
+  // A node under its merged cells' caps too (their least may be below the node's own).
+  for (std::size_t i = 0; i < out.node_cap.size(); ++i) {
+    if (i > 0) out.node_cap[i] = std::min(out.node_cap[i], out.cell_cap[i - 1]);
+    if (i < out.cell_cap.size()) out.node_cap[i] = std::min(out.node_cap[i], out.cell_cap[i]);
+  }
+  return out;
+}
+
 std::vector<Piece> grid_pieces(const SpeedGrid& g, const Values& v, double A, double t0,
                                bool lines) {
   std::vector<Piece> out;
