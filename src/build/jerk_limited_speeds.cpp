@@ -28,6 +28,10 @@ namespace {
 
 using timing_detail::Values;
 
+// The duality gap the iterations stop at, relative to the time: the motion is then within that
+// of the grid's least time (far below what the grid's discretization leaves).
+constexpr double kGap = 1e-6;
+
 // A linear limit c − Σ_k a[k]·x[node + k] ≥ 0 over up to three consecutive nodes; var[k] is
 // the variable index of node + k (−1 for an end, whose x is 0, or an unused entry).
 struct Limit {
@@ -269,27 +273,36 @@ timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& g
   // The start slowed until strictly within every limit (slowing by λ scales accelerations by
   // 1/λ², and steps over their shares by 1/λ³), each node kept inside its floor and cap.
   Values x(n, 0.0);
-  bool within = false;
-  double lambda = 1.0;
-  for (int k = 0; k < 100 && !within; ++k, lambda *= 1.1) {
+  const auto slowed = [&](double lambda) {
     for (std::size_t i = 1; i + 1 < n; ++i) {
       const double v = start[i] / lambda;
       x[i] = std::clamp(v * v, 1.0001 * lo2[i], 0.9999 * hi2[i]);
     }
     problem.set_limits(x);
-    within = problem.strictly_within(x);
+    return problem.strictly_within(x);
+  };
+  // λ doubled until within (at most 2⁴⁰), then bisected in log to 1% of itself.
+  double lo = 1.0, hi = 1.0;
+  bool within = slowed(1.0);
+  for (int k = 0; k < 40 && !within; ++k) lo = hi, hi *= 2.0, within = slowed(hi);
+  if (within && hi > 1.0) {
+    while (hi > 1.01 * lo) {
+      const double mid = std::sqrt(lo * hi);
+      (slowed(mid) ? hi : lo) = mid;
+    }
+    within = slowed(hi);
   }
   r.feasible_start = within;
   if (!within) return start;
   r.initial_time = problem.time(x);
-  // From the central path at a gap of a tenth of the time to a gap of 10⁻⁸ of it.
+  // From the central path at a gap of a tenth of the time to a gap of kGap of it.
   std::vector<double> lam;
   problem.multipliers_for(x, 0.1 * r.initial_time / static_cast<double>(problem.limit_count()),
                           lam);
   while (r.iterations < max_iterations) {
     ++r.iterations;
     const double gap = problem.primal_dual_step(x, lam);
-    if (gap < 0.0 || gap < 1e-8 * problem.time(x)) break;
+    if (gap < 0.0 || gap < kGap * problem.time(x)) break;
     problem.set_limits(x);
   }
   r.final_time = problem.time(x);

@@ -33,7 +33,7 @@ struct JerkSolveReport {
 /// but the steps' shares, which are convex: each iteration bounds a step by J times the share's
 /// tangent plane at the current speeds, which lies below the share, so every iterate is within
 /// the true limits. Primal–dual interior-point iterations (each an O(n) pentadiagonal solve),
-/// at most `max_iterations`, until the duality gap is 10⁻⁸ of the time. Returns the start itself
+/// at most `max_iterations`, until the duality gap is 10⁻⁶ of the time. Returns the start itself
 /// when no slowed start is within the limits (report.feasible_start false).
 timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& grid,
                                                const timing_detail::Values& start,

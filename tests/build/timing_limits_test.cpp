@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -238,6 +239,70 @@ TEST(TimingLimits, TightTurnSlowsToTheBoundAndNeverExceedsAnyLimit) {
     if (!jerk) {
       EXPECT_NEAR(tl.speed_at(tl.time_at_distance(14.0)), 8.0, 1e-9);
     }
+  }
+}
+
+// Mode fastest under a jerk limit solves for the grid's jerk-limited motion (an interior-point
+// method, jerk_limited_speeds.hpp) and keeps it when faster than the averaged motion, whose
+// window of 2·A/J erodes every turn: on the tight turn 15.51 s against 20.73 s, on a walk of
+// 30 keys with a key speed limit on every 10th key 72.88 s against 95.04 s (the default mode's
+// motions: 24.73 s and 127.1 s). Every limit holds on the exact pieces and on 10⁵ samples, and
+// each key's cap.
+TEST(TimingLimits, FastestUnderAJerkLimitSolvesForTheJerkLimitedMotion) {
+  std::vector<Vec3> walk{Vec3(0, 0, 0)};
+  std::vector<KeyTiming> walk_keys(1);
+  std::uint64_t state = 1;
+  const auto uniform = [&] {  // A fixed sequence in [−1, 1) (splitmix64).
+    state += 0x9e3779b97f4a7c15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-52 - 1.0;
+  };
+  for (int k = 1; k < 30; ++k) {
+    walk.push_back(walk.back() + 10.0 * Vec3(uniform(), uniform(), uniform()));
+    walk_keys.emplace_back();
+    if (k % 10 == 0) walk_keys.back().max_speed = 6.0;
+  }
+  struct Case {
+    std::shared_ptr<const ArcLengthMap> map;
+    std::vector<KeyTiming> keys;
+    TimingOptions o;
+    double gain;  // The least the solve must gain on the default mode's motion.
+  };
+  TimingOptions turn;
+  turn.max_speed = 8.0;
+  turn.max_accel = 3.0;
+  turn.max_lateral_accel = 2.0;
+  turn.max_jerk = 4.0;
+  TimingOptions walking;
+  walking.max_speed = 20.0;
+  walking.max_accel = 5.0;
+  walking.max_lateral_accel = 8.0;
+  walking.max_jerk = 10.0;
+  const std::vector<Case> cases{{tight_turn(), {}, turn, 0.2},
+                                {keyed_map(walk), walk_keys, walking, 0.2}};
+  for (const Case& c : cases) {
+    const std::vector<double> S = joins(*c.map);
+    TimingOptions o = c.o;
+    const double plain = build_timeline(*c.map, S, {}, o, c.keys).value().duration();
+    o.mode = TimingOptions::Mode::kFastest;
+    TimingReport report;
+    const Result<Timeline> fast = build_timeline(*c.map, S, {}, o, c.keys, &report);
+    ASSERT_TRUE(fast.ok()) << fast.error().message;
+    const Timeline& tl = fast.value();
+    std::printf(
+        "jerk-limited solve: %.6f s against %.6f s unsolved, %.6f s in the default mode, "
+        "%d iterations\n",
+        tl.duration(), report.forward_backward_duration, plain, report.iterations);
+    EXPECT_LE(tl.duration(), (1 - c.gain) * report.forward_backward_duration);
+    EXPECT_LE(tl.duration(), plain);
+    EXPECT_GT(report.iterations, 0);
+    expect_within_limits(tl, *c.map, o);
+    for (std::size_t k = 0; k < c.keys.size(); ++k)
+      if (c.keys[k].max_speed) {
+        EXPECT_LE(tl.speed_at(tl.time_at_distance(S[k])), *c.keys[k].max_speed * (1 + 1e-9));
+      }
   }
 }
 

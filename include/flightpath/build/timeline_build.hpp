@@ -52,13 +52,17 @@ struct KeyTiming {
 
 /// How a timeline under limits was built (the counterpart of ArcLengthReport).
 struct TimingReport {
-  int grid_cells = 0;                    ///< Cells of the grid in s the speed limit is taken on.
-  int iterations = 0;                    ///< Ceres iterations (mode fastest), else 0.
-  double initial_cost = 0;               ///< Ceres cost of the warm start (mode fastest).
-  double final_cost = 0;                 ///< Ceres cost at the end (mode fastest).
-  double forward_backward_duration = 0;  ///< Seconds of the forward–backward pass's motion.
-  /// Wall seconds of the build: the grid (curvature sampled), the solve (mode fastest with
-  /// windows, every round) and the whole call.
+  int grid_cells = 0;  ///< Cells of the grid in s the speed limit is taken on.
+  /// Solver iterations in mode fastest: Ceres's for key windows, the interior-point method's
+  /// for the jerk-limited motion; else 0.
+  int iterations = 0;
+  double initial_cost = 0;  ///< Ceres cost of the warm start (mode fastest with windows).
+  double final_cost = 0;    ///< Ceres cost at the end (mode fastest with windows).
+  /// Seconds of the motion before any solve: the forward–backward pass's (averaged under a jerk
+  /// limit).
+  double forward_backward_duration = 0;
+  /// Wall seconds of the build: the grid (curvature sampled), the solves (mode fastest: every
+  /// windowed round, and the jerk-limited one) and the whole call.
   double grid_seconds = 0, solve_seconds = 0, seconds = 0;
 };
 
