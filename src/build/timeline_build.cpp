@@ -586,11 +586,12 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Mode fastest's jerk-limited solve: the most nodes it takes, its iterations, and the parts of
-// its window w a run of the solve's grid lasts at most (steps then add up to J·(1 + 2/8)·w
-// over w seconds at most).
+// its window w a run of the solve's grid lasts at most (the steps' limit is then J·K/(K + 2)):
+// 4 parts of an eighth of 2·A/J measured best for the cost (a walk of 10³ keys: 2 431 s on
+// 167 000 nodes; 8 parts 2 367 s on 306 000; a quarter of 2·A/J in 8 parts 2 793 s on 167 000).
 constexpr std::size_t kMaxJerkSolveNodes = 200000;
 constexpr int kJerkIterations = 200;
-constexpr double kJerkRunParts = 8.0;
+constexpr double kJerkRunParts = 4.0;
 
 // The distances of the pieces' ends are sums of up to five terms carried through an integration
 // over the whole motion (the jerk averaging's): resolved to 64 units in their last place, the
@@ -1173,7 +1174,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // steps add up to at most J·w over any w seconds, for w an eighth of 2·A/J (a quarter or a
   // half when the grid would be too large to solve): averaged over w it keeps max_jerk, and
   // the caps are eroded only by what w seconds reach. The caps for w (eroded, with dwells) are
-  // merged into runs of at most w/8 seconds and 2% of spread (timed at the motion above), the
+  // merged into runs of at most w/4 seconds and 2% of spread (timed at the motion above), the
   // solve starts from the motion above, and its speeds, capped and passed once more within A,
   // are averaged over w and checked on the exact pieces as every motion is. Kept when faster.
   if (fastest && o.max_jerk && std::isfinite(A_full) && result && !windows) {
@@ -1199,7 +1200,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       JerkSolveReport solve;
       const timing_detail::Values vs =
           jerk_limited_node_speeds(coarse, start, limits, kJerkIterations, &solve);
-      if (report) report->iterations += solve.iterations;
+      if (report) report->interior_point_iterations += solve.iterations;
       if (!solve.feasible_start) break;
       timing_detail::SpeedGrid capped = coarse;
       for (std::size_t i = 0; i < coarse.s.size(); ++i)

@@ -244,8 +244,8 @@ TEST(TimingLimits, TightTurnSlowsToTheBoundAndNeverExceedsAnyLimit) {
 
 // Mode fastest under a jerk limit solves for the grid's jerk-limited motion (an interior-point
 // method, jerk_limited_speeds.hpp) and keeps it when faster than the averaged motion, whose
-// window of 2·A/J erodes every turn: on the tight turn 15.51 s against 20.73 s, on a walk of
-// 30 keys with a key speed limit on every 10th key 72.88 s against 95.04 s (the default mode's
+// window of 2·A/J erodes every turn: on the tight turn 15.58 s against 20.73 s, on a walk of
+// 30 keys with a key speed limit on every 10th key 74.53 s against 95.04 s (the default mode's
 // motions: 24.73 s and 127.1 s). Every limit holds on the exact pieces and on 10⁵ samples, and
 // each key's cap.
 TEST(TimingLimits, FastestUnderAJerkLimitSolvesForTheJerkLimitedMotion) {
@@ -297,7 +297,7 @@ TEST(TimingLimits, FastestUnderAJerkLimitSolvesForTheJerkLimitedMotion) {
         tl.duration(), report.forward_backward_duration, plain, report.iterations);
     EXPECT_LE(tl.duration(), (1 - c.gain) * report.forward_backward_duration);
     EXPECT_LE(tl.duration(), plain);
-    EXPECT_GT(report.iterations, 0);
+    EXPECT_GT(report.interior_point_iterations, 0);
     expect_within_limits(tl, *c.map, o);
     for (std::size_t k = 0; k < c.keys.size(); ++k)
       if (c.keys[k].max_speed) {

@@ -403,6 +403,17 @@ void print_report(std::ostream& err, const ArcLengthReport& r) {
       << format_double(r.seconds) << " s\n";
 }
 
+// The timing's grid and solves, when the timing comes from limits on a grid.
+void print_report(std::ostream& err, const TimingReport& r) {
+  if (r.grid_cells == 0) return;
+  err << "flightpath: timing: " << r.grid_cells << " grid cells, " << r.iterations
+      << " Ceres iterations, " << r.interior_point_iterations
+      << " interior-point iterations, the motion before the solves "
+      << format_double(r.forward_backward_duration) << " s, grid " << format_double(r.grid_seconds)
+      << " s, solves " << format_double(r.solve_seconds) << " s, build " << format_double(r.seconds)
+      << " s\n";
+}
+
 // Progress on standard error for large batches, only when it is a terminal: one line, rewritten
 // in place, cleared before anything else is printed and at the end.
 class Progress {
@@ -554,7 +565,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   if (Result<bool> r = check_request(plan.value(), doc.value(), c); !r) return fail(r.error());
   if (c.format == "fpb") {
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length());
+    if (c.report) {
+      print_report(err, plan.value().arc_length());
+      print_report(err, plan.value().timing_report());
+    }
     const TrajectoryAsset saved{plan.value().shared_trajectory(), plan.value().strategy(),
                                 asset_sampling(doc.value().sampling)};
     Result<bool> written =
@@ -578,7 +592,10 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
       return fail(Error{ErrorCode::kInvalidInput, "/camera",
                         "the baked JSON form does not hold the camera rig; --format fpb does"});
     progress.clear();
-    if (c.report) print_report(err, plan.value().arc_length());
+    if (c.report) {
+      print_report(err, plan.value().arc_length());
+      print_report(err, plan.value().timing_report());
+    }
     writing("writing", false);
     Result<bool> written = write_output(c.output, out, [&](std::ostream& os) {
       os << save_baked_trajectory({plan.value().shared_trajectory(), plan.value().strategy(),
@@ -596,6 +613,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
     progress.clear();
     if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
       print_report(err, rep);
+    if (c.report) print_report(err, plan.value().timing_report());
     if (!sampler) return fail(sampler.error());
     if (const unsigned missing = fields & ~sample_fields_of(sampler.value()); c.fields && missing)
       return fail(Error{ErrorCode::kInvalidInput, "--fields",
@@ -618,6 +636,7 @@ int run_plan(const Common& c, std::istream& in, std::ostream& out, std::ostream&
   progress.clear();
   if (c.report && doc.value().sampling.mode != SamplingOptions::Mode::kParameter)
     print_report(err, rep);
+  if (c.report) print_report(err, plan.value().timing_report());
   if (!samples) return fail(samples.error());
   // Everything is checked before the first byte: a failure leaves standard output empty.
   if (Result<bool> finite = check_finite(samples.value()); !finite) return fail(finite.error());

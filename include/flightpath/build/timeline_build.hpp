@@ -53,9 +53,9 @@ struct KeyTiming {
 /// How a timeline under limits was built (the counterpart of ArcLengthReport).
 struct TimingReport {
   int grid_cells = 0;  ///< Cells of the grid in s the speed limit is taken on.
-  /// Solver iterations in mode fastest: Ceres's for key windows, the interior-point method's
-  /// for the jerk-limited motion; else 0.
-  int iterations = 0;
+  int iterations = 0;  ///< Ceres iterations (mode fastest with key windows), else 0.
+  /// Interior-point iterations of the jerk-limited solve (mode fastest under max_jerk), else 0.
+  int interior_point_iterations = 0;
   double initial_cost = 0;  ///< Ceres cost of the warm start (mode fastest with windows).
   double final_cost = 0;    ///< Ceres cost at the end (mode fastest with windows).
   /// Seconds of the motion before any solve: the forward–backward pass's (averaged under a jerk
