@@ -1184,6 +1184,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     const double J = *o.max_jerk;
     for (double fraction : {0.125, 0.25, 0.5}) {
       const double w = fraction * 2.0 * A_full / J;
+      // Each run lasts at most w/K at speeds no faster than the motion above's: at least its
+      // duration over w/K runs, before the grid is built.
+      if (result.value().duration() / (w / kJerkRunParts) > static_cast<double>(kMaxJerkSolveNodes))
+        continue;
       double reach_used = 0.0;
       const timing_detail::SpeedGrid safe = jerk_safe(g, g, false, w, 1.0, &reach_used);
       timing_detail::Values run_speeds = timing_detail::forward_backward(safe, A, rest, rest, 1.0);
