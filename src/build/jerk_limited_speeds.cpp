@@ -31,6 +31,8 @@ using timing_detail::Values;
 // The duality gap the iterations stop at, relative to the time: the motion is then within that
 // of the grid's least time (far below what the grid's discretization leaves).
 constexpr double kGap = 1e-6;
+// The largest residual slack_k(x) − s_k, over the limit's scale, of an answer.
+constexpr double kResidual = 1e-9;
 
 // A linear limit c − Σ_k a[k]·x[node + k] ≥ 0 over up to three consecutive nodes; var[k] is
 // the variable index of node + k (−1 for an end, whose x is 0, or an unused entry).
@@ -38,6 +40,7 @@ struct Limit {
   std::array<double, 3> a;
   std::array<long, 3> var;
   double c;
+  double scale;  // Its typical slack (A, J·share_cap, a cap²), for the start and residuals.
 };
 
 class Problem {
@@ -57,20 +60,20 @@ class Problem {
     limits_.clear();
     const long n = static_cast<long>(n_);
     const auto var = [&](long i) { return i > 0 && i + 1 < n ? i - 1 : -1L; };
-    const auto add = [&](long node, std::array<double, 3> a, double c) {
-      Limit l{a, {var(node), var(node + 1), var(node + 2)}, c};
+    const auto add = [&](long node, std::array<double, 3> a, double c, double scale) {
+      Limit l{a, {var(node), var(node + 1), var(node + 2)}, c, scale};
       for (int k = 0; k < 3; ++k)
         if (a[k] == 0.0) l.var[k] = -1;
       limits_.push_back(l);
     };
     for (long i = 1; i + 1 < n; ++i) {
-      add(i, {1.0, 0.0, 0.0}, hi2_[i]);    // x ≤ cap².
-      add(i, {-1.0, 0.0, 0.0}, -lo2_[i]);  // x ≥ floor².
+      add(i, {1.0, 0.0, 0.0}, hi2_[i], hi2_[i]);    // x ≤ cap².
+      add(i, {-1.0, 0.0, 0.0}, -lo2_[i], hi2_[i]);  // x ≥ floor².
     }
     for (long i = 0; i + 1 < n; ++i) {
       const double k = 1.0 / (2.0 * (s_[i + 1] - s_[i]));
-      add(i, {-k, k, 0.0}, l_.A);  // (x_{i+1} − x_i)/(2·Δs) ≤ A, and ≥ −A.
-      add(i, {k, -k, 0.0}, l_.A);
+      add(i, {-k, k, 0.0}, l_.A, l_.A);  // (x_{i+1} − x_i)/(2·Δs) ≤ A, and ≥ −A.
+      add(i, {k, -k, 0.0}, l_.A, l_.A);
     }
     for (long i = 0; i < n; ++i) {
       // The step at node i: its cells' accelerations, after minus before (coefficients on
@@ -89,8 +92,8 @@ class Problem {
       if (i > 0) cell(i - 1, i, 0, 1, -1.0);
       if (i + 1 < n) cell(i, i + 1, 1, 2, 1.0);
       const double cap = l_.J * l_.share_cap;
-      add(i - 1, change, cap);  // change ≤ J·share_cap, and ≥ −J·share_cap.
-      add(i - 1, {-change[0], -change[1], -change[2]}, cap);
+      add(i - 1, change, cap, cap);  // change ≤ J·share_cap, and ≥ −J·share_cap.
+      add(i - 1, {-change[0], -change[1], -change[2]}, cap, cap);
       // change ≤ J·(share + grad·(x − at)): c = J·(share − grad·at), a = change − J·grad.
       double c = share;
       for (int k = 0; k < 3; ++k)
@@ -99,8 +102,8 @@ class Problem {
       std::array<double, 3> up, down;
       for (int k = 0; k < 3; ++k) up[k] = change[k] - l_.J * grad[k];
       for (int k = 0; k < 3; ++k) down[k] = -change[k] - l_.J * grad[k];
-      add(i - 1, up, c);
-      add(i - 1, down, c);
+      add(i - 1, up, c, cap);
+      add(i - 1, down, c, cap);
     }
   }
 
@@ -110,33 +113,39 @@ class Problem {
       if (l.var[k] >= 0) g -= l.a[k] * x[static_cast<std::size_t>(l.var[k] + 1)];
     return g;
   }
-  bool strictly_within(const Values& x) const {
-    for (const Limit& l : limits_)
-      if (!(slack(l, x) > 0.0)) return false;
-    return true;
+  // The slack variables s_k, each the limit's slack at x or a hundredth of its scale if more
+  // (the start need not be within the limits: s − slack(x) is a residual the steps remove),
+  // and the multipliers on the central path of complementarity mu: λ_k = mu/s_k.
+  void start(const Values& x, double mu, std::vector<double>& s, std::vector<double>& lam) const {
+    s.resize(limits_.size()), lam.resize(limits_.size());
+    for (std::size_t k = 0; k < limits_.size(); ++k) {
+      const double g = slack(limits_[k], x);
+      s[k] = std::max(g, 1e-2 * limits_[k].scale);
+      lam[k] = mu / s[k];
+    }
   }
   std::size_t limit_count() const { return limits_.size(); }
-  // Multipliers on the central path of complementarity mu: λ_k = mu/slack_k.
-  void multipliers_for(const Values& x, double mu, std::vector<double>& lam) const {
-    lam.resize(limits_.size());
-    for (std::size_t k = 0; k < limits_.size(); ++k) lam[k] = mu / slack(limits_[k], x);
-  }
 
-  // One primal–dual step (Newton on ∇T + Σ λ_k·a_k = 0, λ_k·s_k = μ, s the slacks), predictor
-  // then corrector: with the slacks and multipliers eliminated, both solve the pentadiagonal
-  // (∇²T + Σ (λ/s)·a·aᵀ)·dx = −∇T − Σ a·μ'_k/s_k, factored once. Returns the gap Σ λ·s before
-  // the step, or a negative value when the solve fails.
-  double primal_dual_step(Values& x, std::vector<double>& lam) {
+  // One primal–dual step from a start that may be outside the limits (Nocedal & Wright §19.3):
+  // Newton on ∇T + Σ λ_k·a_k = 0, slack_k(x) − s_k = 0, λ_k·s_k = μ, predictor then corrector.
+  // With r_k = slack_k(x) − s_k, the slacks' steps ds = r − a·dx and the multipliers'
+  // dλ = (μ'_k − λ·s − λ·ds)/s eliminated, both solve the pentadiagonal
+  // (∇²T + Σ (λ/s)·a·aᵀ)·dx = −∇T − Σ a·(μ'_k − λ_k·r_k)/s_k, factored once. Returns the gap
+  // Σ λ·s before the step and in `infeasible` the largest |r_k|/scale_k, or a negative gap when
+  // the solve fails.
+  double primal_dual_step(Values& x, std::vector<double>& s, std::vector<double>& lam,
+                          double* infeasible) {
     const std::size_t nl = limits_.size();
     d0_.assign(m_, 0.0), d1_.assign(m_, 0.0), d2_.assign(m_, 0.0), grad_.assign(m_, 0.0);
     time_derivatives(x);
-    slacks_.resize(nl), ds_.resize(nl), dlam_.resize(nl), target_.assign(nl, 0.0);
-    double gap = 0.0;
+    r_.resize(nl), ds_.resize(nl), dlam_.resize(nl), target_.assign(nl, 0.0);
+    double gap = 0.0, worst = 0.0;
     for (std::size_t k = 0; k < nl; ++k) {
       const Limit& l = limits_[k];
-      slacks_[k] = slack(l, x);
-      gap += lam[k] * slacks_[k];
-      const double w = lam[k] / slacks_[k];
+      r_[k] = slack(l, x) - s[k];
+      worst = std::max(worst, std::abs(r_[k]) / l.scale);
+      gap += lam[k] * s[k];
+      const double w = lam[k] / s[k];
       for (int i = 0; i < 3; ++i) {
         if (l.var[i] < 0) continue;
         const std::size_t j = static_cast<std::size_t>(l.var[i]);
@@ -145,16 +154,16 @@ class Problem {
           if (l.var[i2] >= 0) (i2 == i + 1 ? d1_ : d2_)[j] += w * l.a[i] * l.a[i2];
       }
     }
+    *infeasible = worst;
     if (!factor()) return -1.0;
     double alpha_p = 1.0, alpha_d = 1.0;
-    // The step for the targets μ'_k in target_: dx, the slacks' ds = −a·dx, the multipliers'
-    // dλ_k = (μ'_k − λ_k·s_k − λ_k·ds_k)/s_k, and the largest steps keeping both positive.
+    // The step for the targets μ'_k in target_, and the largest steps keeping s and λ positive.
     const auto step = [&] {
       dx_.assign(m_, 0.0);
       for (std::size_t j = 0; j < m_; ++j) dx_[j] = -grad_[j];
       for (std::size_t k = 0; k < nl; ++k) {
         const Limit& l = limits_[k];
-        const double push = target_[k] / slacks_[k];
+        const double push = (target_[k] - lam[k] * r_[k]) / s[k];
         for (int i = 0; i < 3; ++i)
           if (l.var[i] >= 0) dx_[static_cast<std::size_t>(l.var[i])] -= l.a[i] * push;
       }
@@ -165,9 +174,9 @@ class Problem {
         double d = 0.0;
         for (int i = 0; i < 3; ++i)
           if (l.var[i] >= 0) d += l.a[i] * dx_[static_cast<std::size_t>(l.var[i])];
-        ds_[k] = -d;
-        dlam_[k] = (target_[k] - lam[k] * slacks_[k] + lam[k] * d) / slacks_[k];
-        if (d > 0.0) alpha_p = std::min(alpha_p, slacks_[k] / d);
+        ds_[k] = r_[k] - d;
+        dlam_[k] = (target_[k] - lam[k] * s[k] - lam[k] * ds_[k]) / s[k];
+        if (ds_[k] < 0.0) alpha_p = std::min(alpha_p, -s[k] / ds_[k]);
         if (dlam_[k] < 0.0) alpha_d = std::min(alpha_d, -lam[k] / dlam_[k]);
       }
       return true;
@@ -177,14 +186,17 @@ class Problem {
     if (!step()) return -1.0;
     double gap_aff = 0.0;
     for (std::size_t k = 0; k < nl; ++k)
-      gap_aff += (slacks_[k] + alpha_p * ds_[k]) * (lam[k] + alpha_d * dlam_[k]);
+      gap_aff += (s[k] + alpha_p * ds_[k]) * (lam[k] + alpha_d * dlam_[k]);
     const double sigma = std::pow(std::max(gap_aff, 0.0) / gap, 3.0);
     const double mu = sigma * gap / static_cast<double>(nl);
     for (std::size_t k = 0; k < nl; ++k) target_[k] = mu - ds_[k] * dlam_[k];
     if (!step()) return -1.0;
+    // The squared speeds stay positive (√x is defined) while a floor may still be broken.
+    for (std::size_t j = 0; j < m_; ++j)
+      if (dx_[j] < 0.0) alpha_p = std::min(alpha_p, -0.5 * x[j + 1] / dx_[j]);
     alpha_p = std::min(1.0, 0.99 * alpha_p), alpha_d = std::min(1.0, 0.99 * alpha_d);
     for (std::size_t j = 0; j < m_; ++j) x[j + 1] += alpha_p * dx_[j];
-    for (std::size_t k = 0; k < nl; ++k) lam[k] += alpha_d * dlam_[k];
+    for (std::size_t k = 0; k < nl; ++k) s[k] += alpha_p * ds_[k], lam[k] += alpha_d * dlam_[k];
     return gap;
   }
 
@@ -245,7 +257,7 @@ class Problem {
   JerkStepLimits l_;
   std::size_t n_, m_;  // Nodes, variables (the inner nodes).
   std::vector<Limit> limits_;
-  std::vector<double> d0_, d1_, d2_, grad_, dx_, l1_, l2_, D_, slacks_, ds_, dlam_, target_;
+  std::vector<double> d0_, d1_, d2_, grad_, dx_, l1_, l2_, D_, r_, ds_, dlam_, target_;
 };
 
 }  // namespace
@@ -270,41 +282,25 @@ timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& g
     hi2[i] = cap * cap, lo2[i] = floor * floor;
   }
   Problem problem(g.s, lo2, hi2, limits);
-  // The start slowed until strictly within every limit (slowing by λ scales accelerations by
-  // 1/λ², and steps over their shares by 1/λ³), each node kept inside its floor and cap.
+  // The start inside the caps and floors (the other limits may be broken: the iterations
+  // remove that), from the central path at a gap of a tenth of its time.
   Values x(n, 0.0);
-  const auto slowed = [&](double lambda) {
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      const double v = start[i] / lambda;
-      x[i] = std::clamp(v * v, 1.0001 * lo2[i], 0.9999 * hi2[i]);
-    }
-    problem.set_limits(x);
-    return problem.strictly_within(x);
-  };
-  // λ doubled until within (at most 2⁴⁰), then bisected in log to 1% of itself.
-  double lo = 1.0, hi = 1.0;
-  bool within = slowed(1.0);
-  for (int k = 0; k < 40 && !within; ++k) lo = hi, hi *= 2.0, within = slowed(hi);
-  if (within && hi > 1.0) {
-    while (hi > 1.01 * lo) {
-      const double mid = std::sqrt(lo * hi);
-      (slowed(mid) ? hi : lo) = mid;
-    }
-    within = slowed(hi);
-  }
-  r.feasible_start = within;
-  if (!within) return start;
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    x[i] = std::clamp(start[i] * start[i], 1.0001 * lo2[i], 0.9999 * hi2[i]);
   r.initial_time = problem.time(x);
-  // From the central path at a gap of a tenth of the time to a gap of kGap of it.
-  std::vector<double> lam;
-  problem.multipliers_for(x, 0.1 * r.initial_time / static_cast<double>(problem.limit_count()),
-                          lam);
+  problem.set_limits(x);
+  std::vector<double> s, lam;
+  problem.start(x, 0.1 * r.initial_time / static_cast<double>(problem.limit_count()), s, lam);
+  double infeasible = 1.0;
   while (r.iterations < max_iterations) {
     ++r.iterations;
-    const double gap = problem.primal_dual_step(x, lam);
-    if (gap < 0.0 || gap < kGap * problem.time(x)) break;
+    const double gap = problem.primal_dual_step(x, s, lam, &infeasible);
+    if (gap < 0.0) break;
     problem.set_limits(x);
+    if (gap < kGap * problem.time(x) && infeasible < kResidual) break;
   }
+  r.within_limits = infeasible < kResidual;
+  if (!r.within_limits) return start;
   r.final_time = problem.time(x);
   Values v(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) v[i] = std::sqrt(x[i]);

@@ -21,20 +21,20 @@ struct JerkStepLimits {
 struct JerkSolveReport {
   int iterations = 0;
   double initial_time = 0.0, final_time = 0.0;
-  bool feasible_start = false;  ///< Whether a start within every limit was found.
+  bool within_limits = false;  ///< Whether the iterations reached speeds within every limit.
 };
 
 /// The node speeds, from rest to rest, of the grid's motion (constant acceleration in each cell:
 /// v² linear in s) of least total time Σ 2·Δs/(v_i + v_{i+1}) with every node under its cap and
 /// its cells' caps and above a millionth of the largest (a stop's cap below that is kept), every
-/// cell within A and every node's step within the limits. `start` is a motion within them or
-/// close (it is slowed uniformly, v/λ, until within them strictly: that slows steps by λ³
-/// relative to their shares). In squared speeds x = v² the time is convex and every limit linear
-/// but the steps' shares, which are convex: each iteration bounds a step by J times the share's
-/// tangent plane at the current speeds, which lies below the share, so every iterate is within
-/// the true limits. Primal–dual interior-point iterations (each an O(n) pentadiagonal solve),
-/// at most `max_iterations`, until the duality gap is 10⁻⁶ of the time. Returns the start itself
-/// when no slowed start is within the limits (report.feasible_start false).
+/// cell within A and every node's step within the limits. `start` need only be within the caps
+/// (it is clamped into them): the iterations begin outside the other limits and end inside. In
+/// squared speeds x = v² the time is convex and every limit linear but the steps' shares, which
+/// are convex: each iteration bounds a step by J times the share's tangent plane at the current
+/// speeds, which lies below the share. Primal–dual interior-point iterations from an infeasible
+/// start (each an O(n) pentadiagonal solve), at most `max_iterations`, until the duality gap is
+/// 10⁻⁶ of the time and every limit holds to 10⁻⁹ of its scale. Returns `start` when they do
+/// not get there (report.within_limits false).
 timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& grid,
                                                const timing_detail::Values& start,
                                                const JerkStepLimits& limits, int max_iterations,

@@ -1205,7 +1205,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
       const timing_detail::Values vs =
           jerk_limited_node_speeds(coarse, start, limits, kJerkIterations, &solve);
       if (report) report->interior_point_iterations += solve.iterations;
-      if (!solve.feasible_start) break;
+      if (!solve.within_limits) break;
       timing_detail::SpeedGrid capped = coarse;
       for (std::size_t i = 0; i < coarse.s.size(); ++i)
         capped.node_cap[i] = std::min(coarse.node_cap[i], vs[i]);

@@ -1,7 +1,9 @@
 // Mode "fastest" with every path limit on (max_speed, max_accel, max_lateral_accel, max_jerk and
 // a key speed limit on every 10th key) for random walks of 10^3 and 10^4 keys, no windows: the
 // timeline build alone (the arc-length map is built once, outside the loop), with the grid's
-// cells, the Ceres iterations and the time split (grid, solve, whole build) as counters. And
+// cells, the Ceres and interior-point iterations (the jerk-limited solve, on grids of up to
+// 2·10^5 nodes), the motion's duration before the solves and after, and the time split (grid,
+// solves, whole build) as counters. And
 // windows (time_min 10% after the default motion passes every 5th key) on walks of 8 keys (a
 // grid the Ceres solve takes, up to 1000 nodes), 20 and 1000 keys, and on every 500th key of
 // 10^4 (over 1000 nodes: met by the waiting start alone).
@@ -70,14 +72,18 @@ const Case& walk(int n) {
 void BM_FastestTiming(benchmark::State& state) {
   const Case& c = walk(static_cast<int>(state.range(0)));
   flightpath::TimingReport report;
+  double duration = 0.0;
   for (auto _ : state) {
     auto tl = flightpath::build_timeline(*c.map, c.key_s, {}, c.options, c.keys, &report);
     if (!tl) state.SkipWithError(tl.error().message.c_str());
+    if (tl) duration = tl.value().duration();
     benchmark::DoNotOptimize(tl);
   }
   state.counters["cells"] = report.grid_cells;
   state.counters["ceres_iterations"] = report.iterations;
+  state.counters["ip_iterations"] = report.interior_point_iterations;
   state.counters["fb_duration_s"] = report.forward_backward_duration;
+  state.counters["duration_s"] = duration;
   state.counters["grid_s"] = report.grid_seconds;
   state.counters["solve_s"] = report.solve_seconds;
   state.counters["build_s"] = report.seconds;

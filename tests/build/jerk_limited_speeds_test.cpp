@@ -83,7 +83,7 @@ TEST(JerkLimitedSpeeds, AStraightRunApproachesTheTextbookDoubleS) {
     const SpeedGrid g = run(30.0, N, 8.0);
     JerkSolveReport report;
     const Values v = jerk_limited_node_speeds(g, launch(g, 3.2), limits, 200, &report);
-    ASSERT_TRUE(report.feasible_start);
+    ASSERT_TRUE(report.within_limits);
     expect_within(g, v, limits);
     const double t = motion_time(g, v);
     EXPECT_NEAR(report.final_time, t, 1e-9 * t);
@@ -108,7 +108,7 @@ TEST(JerkLimitedSpeeds, ACapOnAStretchHoldsAndCostsOnlyTheRampsAroundIt) {
   const JerkStepLimits limits{3.0, 3.2, 0.02};
   JerkSolveReport report;
   const Values v = jerk_limited_node_speeds(g, launch(g, 3.2), limits, 200, &report);
-  ASSERT_TRUE(report.feasible_start);
+  ASSERT_TRUE(report.within_limits);
   expect_within(g, v, limits);
   for (std::size_t i = 0; i < g.s.size(); ++i)
     if (g.s[i] >= 14.0 && g.s[i] <= 16.0) {

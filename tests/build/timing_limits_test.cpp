@@ -294,7 +294,7 @@ TEST(TimingLimits, FastestUnderAJerkLimitSolvesForTheJerkLimitedMotion) {
     std::printf(
         "jerk-limited solve: %.6f s against %.6f s unsolved, %.6f s in the default mode, "
         "%d iterations\n",
-        tl.duration(), report.forward_backward_duration, plain, report.iterations);
+        tl.duration(), report.forward_backward_duration, plain, report.interior_point_iterations);
     EXPECT_LE(tl.duration(), (1 - c.gain) * report.forward_backward_duration);
     EXPECT_LE(tl.duration(), plain);
     EXPECT_GT(report.interior_point_iterations, 0);
