@@ -84,11 +84,13 @@ SpeedGrid split_ends(const SpeedGrid& grid, double D, bool as_motion = false);
 /// Whether split_ends(grid, D / 3) would split any cell.
 bool has_cells_longer_than(const SpeedGrid& grid, double length);
 
-/// The grid with runs of cells merged, for a solve on fewer nodes: a run ends at a node whose
-/// cap is below its cells' (a key's, a stop), where the cell caps over it would spread by more
-/// than the factor `spread`, or where the motion at node speeds v (constant acceleration in each
-/// cell) would take more than dt_max over it. A merged cell is capped by the least cap over its
-/// run (cells and inner nodes), so a motion under the merged grid is under the grid.
+/// The grid with runs of cells merged, for a solve on fewer nodes, and its cells longer than
+/// dt_max at node speeds v (constant acceleration in each cell) split into equal times (at most
+/// 64 parts, the new nodes capped by their cell): a run ends at a node whose cap is below its
+/// cells' (a key's, a stop), where the cell caps over it would spread by more than the factor
+/// `spread`, or where it would take more than dt_max. A merged cell is capped by the least cap
+/// over its run (cells and inner nodes) and a node by its merged cells' too, so a motion under
+/// the merged grid is under the grid.
 SpeedGrid coarsened(const SpeedGrid& grid, const Values& v, double dt_max, double spread);
 
 /// The grid with nodes added where the fastest motion through its nodes at speeds v within A

@@ -4,6 +4,7 @@
 // dynamic program, and one clear error for each bad request.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "build/timing_limits.hpp"
 #include "detail/numerics.hpp"
 #include "flightpath/build/arc_length_build.hpp"
 #include "flightpath/build/plan.hpp"
@@ -240,6 +242,45 @@ TEST(TimingLimits, TightTurnSlowsToTheBoundAndNeverExceedsAnyLimit) {
       EXPECT_NEAR(tl.speed_at(tl.time_at_distance(14.0)), 8.0, 1e-9);
     }
   }
+}
+
+// The jerk solve's grid (timing_limits' coarsened): runs of equal caps merge up to dt_max at the
+// given speeds, a cell longer than that is split into equal times, a point cap (a key's) and a
+// change of cap beyond the spread end a run, and every merged cap is the least it covers.
+TEST(TimingLimits, TheJerkSolvesGridMergesRunsWithinTheirTimeAndCaps) {
+  timing_detail::SpeedGrid g;
+  for (int i = 0; i <= 100; ++i) {
+    g.s.push_back(0.1 * i);
+    g.node_cap.push_back(i == 50 ? 1.0 : i < 70 ? 4.0 : 3.0);
+  }
+  for (int i = 0; i < 100; ++i) g.cell_cap.push_back(i < 70 ? 4.0 : 3.0);
+  g.s.push_back(20.0);  // A last cell of 10 units.
+  g.node_cap.push_back(3.0);
+  g.cell_cap.push_back(3.0);
+  const timing_detail::Values v(g.s.size(), 2.0);  // 0.05 s a cell of 0.1, 5 s the last.
+  const timing_detail::SpeedGrid c = timing_detail::coarsened(g, v, 0.3, 1.02);
+  ASSERT_EQ(c.cell_cap.size() + 1, c.s.size());
+  const auto has_node = [&](double s) {
+    return std::any_of(c.s.begin(), c.s.end(), [&](double x) { return std::abs(x - s) < 1e-12; });
+  };
+  EXPECT_TRUE(has_node(5.0));   // The point cap.
+  EXPECT_TRUE(has_node(7.0));   // Where the caps change from 4 to 3.
+  EXPECT_TRUE(has_node(10.0));  // The long cell's start.
+  for (std::size_t i = 0; i + 1 < c.s.size(); ++i) {
+    EXPECT_LE((c.s[i + 1] - c.s[i]) / 2.0, 0.3 * (1 + 1e-12)) << i;  // Each run within dt_max.
+    // The merged cap is the least over what it covers, and the node caps under their cells.
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j + 1 < g.s.size(); ++j)
+      if (g.s[j] < c.s[i + 1] && g.s[j + 1] > c.s[i]) least = std::min(least, g.cell_cap[j]);
+    for (std::size_t j = 0; j < g.s.size(); ++j)
+      if (g.s[j] > c.s[i] && g.s[j] < c.s[i + 1]) least = std::min(least, g.node_cap[j]);
+    EXPECT_EQ(c.cell_cap[i], least) << i;
+    EXPECT_LE(c.node_cap[i], c.cell_cap[i]);
+    EXPECT_LE(c.node_cap[i + 1], c.cell_cap[i]);
+  }
+  // 10 units at 2 are 5 s: 17 parts of 0.294 s; 100 cells of 0.05 s in runs of up to 6.
+  EXPECT_LT(c.s.size(), 20u + 17u + 4u);
+  EXPECT_GT(c.s.size(), 17u + 17u);
 }
 
 // Mode fastest under a jerk limit solves for the grid's jerk-limited motion (an interior-point
