@@ -291,13 +291,19 @@ timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& g
   problem.set_limits(x);
   std::vector<double> s, lam;
   problem.start(x, 0.1 * r.initial_time / static_cast<double>(problem.limit_count()), s, lam);
-  double infeasible = 1.0;
+  // Stopped early when the gap grows a thousandfold over its least (the factorization has lost
+  // its precision: key caps of 10⁻⁹ beside speeds of 1 put 10³⁶ between the Hessian's entries,
+  // and a red team's document ran its 200 iterations for 12 s after that), or when the limits
+  // are still broken by a thousandth of their scale after half the iterations.
+  double infeasible = 1.0, least_gap = std::numeric_limits<double>::infinity();
   while (r.iterations < max_iterations) {
     ++r.iterations;
     const double gap = problem.primal_dual_step(x, s, lam, &infeasible);
-    if (gap < 0.0) break;
+    if (!(gap >= 0.0) || gap > 1e3 * least_gap) break;
+    least_gap = std::min(least_gap, gap);
     problem.set_limits(x);
     if (gap < kGap * problem.time(x) && infeasible < kResidual) break;
+    if (2 * r.iterations > max_iterations && infeasible > 1e-3) break;
   }
   r.within_limits = infeasible < kResidual;
   if (!r.within_limits) return start;

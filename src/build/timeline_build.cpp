@@ -591,6 +591,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // 167 000 nodes; 8 parts 2 367 s on 306 000; a quarter of 2·A/J in 8 parts 2 793 s on 167 000).
 constexpr std::size_t kMaxJerkSolveNodes = 200000;
 constexpr int kJerkIterations = 200;
+constexpr int kJerkAttempts = 6;
 constexpr double kJerkRunParts = 4.0;
 
 // The distances of the pieces' ends are sums of up to five terms carried through an integration
@@ -1177,49 +1178,89 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // merged into runs of at most w/4 seconds and 2% of spread (timed at the motion above), the
   // solve starts from the motion above, and its speeds, capped and passed once more within A,
   // are averaged over w and checked on the exact pieces as every motion is. Kept when faster.
-  if (fastest && o.max_jerk && std::isfinite(A_full) && result && !windows) {
+  // When the averaged motion was refused (the caps change faster than its window follows:
+  // exit 3), the solve, whose window is shorter, is tried from the forward–backward speeds.
+  const bool refused = !result && result.error().code == ErrorCode::kInvalidInput &&
+                       result.error().location.kind == Location::Kind::kOption &&
+                       result.error().location.name == "timing.max_jerk";
+  if (fastest && o.max_jerk && std::isfinite(A_full) && (result || refused) && !windows) {
     const Clock::time_point solve_start = Clock::now();
     const double keep_A = A;
     A = A_full;
     const double J = *o.max_jerk;
+    const Timeline* above = result ? &result.value() : nullptr;
+    // The motion above's speed at s, or the forward–backward speed v when it was refused.
+    const auto start_speed = [&](double v, double s) {
+      return above ? std::min(v, speed_at_distance(*above, s)) : v;
+    };
+    double least = 0.0;  // The least duration of a motion under the caps within A_full.
+    if (!above)
+      for (const Piece& p : timing_detail::grid_pieces(
+               g, timing_detail::forward_backward(g, A, rest, rest, 1.0), A, 0.0))
+        least += p.dt;
     for (double fraction : {0.125, 0.25, 0.5}) {
       const double w = fraction * 2.0 * A_full / J;
       // Each run lasts at most w/K at speeds no faster than the motion above's: at least its
       // duration over w/K runs, before the grid is built.
-      if (result.value().duration() / (w / kJerkRunParts) > static_cast<double>(kMaxJerkSolveNodes))
+      if ((above ? above->duration() : least) / (w / kJerkRunParts) >
+          static_cast<double>(kMaxJerkSolveNodes))
         continue;
       double reach_used = 0.0;
-      const timing_detail::SpeedGrid safe = jerk_safe(g, g, false, w, 1.0, &reach_used);
-      timing_detail::Values run_speeds = timing_detail::forward_backward(safe, A, rest, rest, 1.0);
-      for (std::size_t i = 0; i < run_speeds.size(); ++i)
-        run_speeds[i] = std::min(run_speeds[i], speed_at_distance(result.value(), safe.s[i]));
-      const timing_detail::SpeedGrid coarse =
-          timing_detail::coarsened(safe, run_speeds, w / kJerkRunParts, 1.02);
-      if (coarse.s.size() > kMaxJerkSolveNodes) continue;
-      timing_detail::Values start = timing_detail::forward_backward(coarse, A, rest, rest, 1.0);
-      for (std::size_t i = 0; i < start.size(); ++i)
-        start[i] = std::min(start[i], speed_at_distance(result.value(), coarse.s[i]));
-      // Steps over w seconds add up to J_d·(w + 2·w/K) at most: J_d = J·K/(K + 2) keeps J.
-      const JerkStepLimits limits{A, kJerkRunParts / (kJerkRunParts + 2.0) * J, w / kJerkRunParts};
-      JerkSolveReport solve;
-      const timing_detail::Values vs =
-          jerk_limited_node_speeds(coarse, start, limits, kJerkIterations, &solve);
-      if (report) report->interior_point_iterations += solve.iterations;
-      if (!solve.within_limits) break;
-      timing_detail::SpeedGrid capped = coarse;
-      for (std::size_t i = 0; i < coarse.s.size(); ++i)
-        capped.node_cap[i] = std::min(coarse.node_cap[i], vs[i]);
-      for (std::size_t i = 0; i + 1 < coarse.s.size(); ++i)
-        capped.cell_cap[i] = std::min(coarse.cell_cap[i], std::max(vs[i], vs[i + 1]));
-      const timing_detail::Values v = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
-      std::vector<Piece> averaged = timing_detail::average_acceleration(
-          timing_detail::grid_pieces(capped, v, A, 0.0, true), w);
-      if (within_limits(averaged)) {
+      timing_detail::SpeedGrid safe = jerk_safe(g, g, false, w, 1.0, &reach_used);
+      // A cell or key the averaged motion still breaks (the erosion's own gap, which refuses
+      // the motion above where it was planned without the solve, or a stop passed at its cap)
+      // lowers the caps within two windows' reach of it by 10% and the solve is run again: up
+      // to kJerkAttempts times for a refused motion, once otherwise (the motion above stands).
+      for (int attempt = 0; attempt < (above ? 1 : kJerkAttempts); ++attempt) {
+        timing_detail::Values run_speeds =
+            timing_detail::forward_backward(safe, A, rest, rest, 1.0);
+        for (std::size_t i = 0; i < run_speeds.size(); ++i)
+          run_speeds[i] = start_speed(run_speeds[i], safe.s[i]);
+        const timing_detail::SpeedGrid coarse =
+            timing_detail::coarsened(safe, run_speeds, w / kJerkRunParts, 1.02);
+        if (coarse.s.size() > kMaxJerkSolveNodes) break;
+        timing_detail::Values start = timing_detail::forward_backward(coarse, A, rest, rest, 1.0);
+        for (std::size_t i = 0; i < start.size(); ++i)
+          start[i] = start_speed(start[i], coarse.s[i]);
+        // Steps over w seconds add up to J_d·(w + 2·w/K) at most: J_d = J·K/(K + 2) keeps J.
+        const JerkStepLimits limits{A, kJerkRunParts / (kJerkRunParts + 2.0) * J,
+                                    w / kJerkRunParts};
+        JerkSolveReport solve;
+        const timing_detail::Values vs =
+            jerk_limited_node_speeds(coarse, start, limits, kJerkIterations, &solve);
+        if (report) report->interior_point_iterations += solve.iterations;
+        if (!solve.within_limits) break;
+        timing_detail::SpeedGrid capped = coarse;
+        for (std::size_t i = 0; i < coarse.s.size(); ++i)
+          capped.node_cap[i] = std::min(coarse.node_cap[i], vs[i]);
+        for (std::size_t i = 0; i + 1 < coarse.s.size(); ++i)
+          capped.cell_cap[i] = std::min(coarse.cell_cap[i], std::max(vs[i], vs[i + 1]));
+        const timing_detail::Values v = timing_detail::forward_backward(capped, A, rest, rest, 1.0);
+        std::vector<Piece> averaged = timing_detail::average_acceleration(
+            timing_detail::grid_pieces(capped, v, A, 0.0, true), w);
+        if (!within_limits(averaged)) break;
         Timeline tl(std::move(averaged));
-        bool held = failing_cell(tl, g).cell < 0;
-        for (std::size_t k = 0; held && k < capped_s.size(); ++k)
-          held = speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack);
-        if (held && tl.duration() < result.value().duration()) result = std::move(tl);
+        // The first cell broken, else the first key (or stop) passed above its cap.
+        const long failing = failing_cell(tl, g).cell;
+        double s0 = 0.0, s1 = -1.0;
+        if (failing >= 0) {
+          const std::size_t f = static_cast<std::size_t>(failing);
+          s0 = g.s[f], s1 = g.s[f + 1];
+        }
+        for (std::size_t k = 0; failing < 0 && s1 < s0 && k < capped_s.size(); ++k)
+          if (!(speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack)))
+            s0 = s1 = capped_s[k];
+        if (s1 < s0) {
+          if (!above || tl.duration() < above->duration()) result = std::move(tl);
+          break;
+        }
+        s0 -= 2.0 * reach_used, s1 += 2.0 * reach_used;
+        for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
+          if (safe.s[i + 1] >= s0 && safe.s[i] <= s1) {
+            safe.cell_cap[i] *= 0.9;
+            safe.node_cap[i] *= 0.9;
+            safe.node_cap[i + 1] *= 0.9;
+          }
       }
       break;
     }

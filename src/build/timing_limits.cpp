@@ -12,6 +12,7 @@
 #include <queue>
 #include <utility>
 
+#include "detail/numerics.hpp"
 #include "detail/parallel.hpp"
 #include "runtime/path_lines.hpp"
 
@@ -1205,11 +1206,16 @@ std::vector<Piece> average_acceleration(const std::vector<Piece>& pieces, double
     const double a_hi = j >= 1 && j <= n ? accel[j - 1] : 0.0;
     const double a_lo = i >= 1 ? accel[i - 1] : 0.0;
     const long double jerk = (static_cast<long double>(a_hi) - a_lo) / w;
+    // A piece starts no lower than the last one ends as evaluated (its polynomial at 1 rounds
+    // up to an ulp past the integrated s: near rest at the end of a motion, s read a step back).
+    // The timeline clamps what passes the length.
+    const double s0 = out.empty()
+                          ? static_cast<double>(s)
+                          : std::max(static_cast<double>(s), detail::horner(out.back().c, 5, 1.0));
     if (dt > 0.0L)
       out.push_back({static_cast<double>(t),
                      static_cast<double>(dt),
-                     {static_cast<double>(s), static_cast<double>(v * dt),
-                      static_cast<double>(0.5L * a * dt * dt),
+                     {s0, static_cast<double>(v * dt), static_cast<double>(0.5L * a * dt * dt),
                       static_cast<double>(jerk * dt * dt * dt / 6.0L), 0.0}});
     s += v * dt + 0.5L * a * dt * dt + jerk * dt * dt * dt / 6.0L;
     v += a * dt + 0.5L * jerk * dt * dt;

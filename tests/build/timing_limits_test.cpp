@@ -347,6 +347,78 @@ TEST(TimingLimits, FastestUnderAJerkLimitSolvesForTheJerkLimitedMotion) {
   }
 }
 
+// A red team's walk (a stop where it turns back on a line, keys nearly repeated) whose caps
+// change faster than the averaging's window of 2·A/J follows: the averaged motion breaks the
+// lateral limit after every attempt and the default mode refuses it (exit 3). Mode fastest
+// plans it with the jerk-limited solve, whose window is an eighth of that, from the
+// forward–backward speeds (lowering the caps around what still breaks, a few times), within
+// every limit.
+TEST(TimingLimits, AMotionTheAveragingCannotKeepIsSolvedInModeFastest) {
+  const std::string json = R"json({"keyframes": [
+      {"position": [-35.22352177090488, 18.34139653640073, 27.440120389389758], "max_speed": 1},
+      {"position": [-26.583840500951464, 22.441433609943985, 31.85611650295666], "max_speed": 1},
+      {"position": [-38.701016303643826, 22.441433609943985, 31.85611650295666]},
+      {"position": [-32.921465580934964, 28.515480577457332, 32.856643199595744]},
+      {"position": [-43.49538499265458, 22.52760367121243, 39.890834530311096]},
+      {"position": [-15.838094789823362, 22.52760367121243, 39.890834530311096]},
+      {"position": [-37.83085911622169, 22.52760367121243, 39.890834530311096]},
+      {"position": [-49.36624836512101, 34.81105470933919, 39.1671500673614]}],
+    "timing": {"max_speed": 1.2945801319328836, "max_jerk": 3.6579364540916917,
+               "max_accel": 0.37396773838207953, "max_lateral_accel": 0.005915928408362684}})json";
+  Result<Document> doc = read_document(json, "refused.json");
+  ASSERT_TRUE(doc.ok()) << doc.error().to_string();
+  const Result<Plan> refused = build_plan(doc.value());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code, ErrorCode::kInvalidInput);
+  EXPECT_EQ(refused.error().location.to_string(), "option timing.max_jerk");
+  doc.value().timing.mode = TimingOptions::Mode::kFastest;
+  const Result<Plan> plan = build_plan(doc.value());
+  ASSERT_TRUE(plan.ok()) << plan.error().to_string();
+  EXPECT_GT(plan.value().timing_report().interior_point_iterations, 0);
+  expect_within_limits(plan.value().timeline(), plan.value().trajectory().map(),
+                       plan.value().timing(), 100000);
+  const Timeline& tl = plan.value().timeline();
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_LE(tl.speed_at(tl.time_at_distance(
+                  plan.value().trajectory().map().distance_at(static_cast<double>(k)))),
+              1.0 + 1e-9);
+  }
+}
+
+// Each averaged piece starts no lower than the last one ends as evaluated: a red team's walk
+// with every key capped at 10⁻⁹, near rest at its end, read s one ulp back after reaching L
+// (and u back from 7) at 2522.5 samples a second.
+TEST(TimingLimits, TheAveragedMotionNeverStepsBack) {
+  const std::string json = R"json({"keyframes": [
+      {"position": [0.0, 0.0, 0.0], "max_speed": 1e-09},
+      {"position": [6.888437030500963, 5.159088058806049, 0.0], "max_speed": 1e-09},
+      {"position": [5.299868647117863, 0.337423064665316, 0.0], "max_speed": 1e-09},
+      {"position": [5.525363074490034, -1.5638941863263973, 0.0], "max_speed": 1e-09},
+      {"position": [11.201334855185486, -5.497639664747848, 0.0], "max_speed": 1e-09},
+      {"position": [10.733273938232603, -3.8299988756472247, 0.0], "max_speed": 1e-09},
+      {"position": [18.895531642139307, -3.7362617592994196, 0.0], "max_speed": 1e-09},
+      {"position": [14.532288530133384, 1.379822323845059, 0.0], "max_speed": 1e-09}],
+    "timing": {"mode": "fastest", "max_speed": 5, "max_accel": 2, "max_jerk": 3,
+               "max_lateral_accel": 1}})json";
+  const Result<Document> doc = read_document(json, "steps_back.json");
+  ASSERT_TRUE(doc.ok()) << doc.error().to_string();
+  const Result<Plan> plan = build_plan(doc.value());
+  ASSERT_TRUE(plan.ok()) << plan.error().to_string();
+  const Timeline& tl = plan.value().timeline();
+  const double fps = 2522.4950858828392;
+  double last = 0.0;
+  for (double k = 0; k / fps <= tl.duration(); ++k) {
+    const double s = tl.distance_at(tl.start_time() + k / fps);
+    ASSERT_GE(s, last) << k;
+    last = s;
+  }
+  // And at every piece's boundary, from either side.
+  for (std::size_t i = 1; i < tl.pieces().size(); ++i) {
+    const Timeline::Piece& a = tl.pieces()[i - 1];
+    EXPECT_GE(tl.pieces()[i].c[0], detail::horner(a.c, 5, 1.0)) << i;
+  }
+}
+
 // The jerk averaging's window reaches from each place as far as the motion travels in it: into
 // the tight turn the motion brakes, and the reach there is far less than its speed times the
 // window (the erosion used 1.5·v·w + A·w²/2, which spread the turn's cap back along the
