@@ -295,17 +295,23 @@ timing_detail::Values jerk_limited_node_speeds(const timing_detail::SpeedGrid& g
   // its precision: key caps of 10⁻⁹ beside speeds of 1 put 10³⁶ between the Hessian's entries,
   // and a red team's document ran its 200 iterations for 12 s after that), or when the limits
   // are still broken by a thousandth of their scale after half the iterations.
+  // (A diverging step has moved x already: its residuals, measured before it, no longer hold.)
   double infeasible = 1.0, least_gap = std::numeric_limits<double>::infinity();
+  bool diverged = false;
   while (r.iterations < max_iterations) {
     ++r.iterations;
     const double gap = problem.primal_dual_step(x, s, lam, &infeasible);
-    if (!(gap >= 0.0) || gap > 1e3 * least_gap) break;
+    if (!(gap >= 0.0)) break;  // The solve failed; x is unchanged.
+    if (gap > 1e3 * least_gap) {
+      diverged = true;
+      break;
+    }
     least_gap = std::min(least_gap, gap);
     problem.set_limits(x);
     if (gap < kGap * problem.time(x) && infeasible < kResidual) break;
     if (2 * r.iterations > max_iterations && infeasible > 1e-3) break;
   }
-  r.within_limits = infeasible < kResidual;
+  r.within_limits = !diverged && infeasible < kResidual;
   if (!r.within_limits) return start;
   r.final_time = problem.time(x);
   Values v(n, 0.0);
