@@ -912,6 +912,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     }
     return true;
   };
+  // The first place with a speed cap (a key, a stop) the timeline passes above it, or -1.
+  const auto key_over_cap = [&](const Timeline& tl) {
+    for (std::size_t k = 0; k < capped_s.size(); ++k)
+      if (!(speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack)))
+        return static_cast<long>(k);
+    return -1L;
+  };
   // The caps under which a motion planned within A (on `current`, the grid or the grid under
   // solved speeds, `base` the grid), averaged over w seconds, stays under the caps of `base`.
   // `reach_used` receives the farthest a window reaches.
@@ -1052,8 +1059,7 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         }
         continue;
       }
-      for (std::size_t k = 0; held && k < capped_s.size(); ++k)
-        held = speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack);
+      held = key_over_cap(tl) < 0;
       if (!held) scale *= 0.97;
     }
     // Under a jerk limit with lateral caps the averaged motion can still break a cap after
@@ -1241,20 +1247,14 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         if (!within_limits(averaged)) break;
         Timeline tl(std::move(averaged));
         // The first cell broken, else the first key (or stop) passed above its cap.
-        const long failing = failing_cell(tl, g).cell;
-        double s0 = 0.0, s1 = -1.0;
-        if (failing >= 0) {
-          const std::size_t f = static_cast<std::size_t>(failing);
-          s0 = g.s[f], s1 = g.s[f + 1];
-        }
-        for (std::size_t k = 0; failing < 0 && s1 < s0 && k < capped_s.size(); ++k)
-          if (!(speed_at_distance(tl, capped_s[k]) <= caps[k] * (1 + kSlack)))
-            s0 = s1 = capped_s[k];
-        if (s1 < s0) {
+        const long cell = failing_cell(tl, g).cell, key = cell < 0 ? key_over_cap(tl) : -1;
+        if (cell < 0 && key < 0) {
           if (!above || tl.duration() < above->duration()) result = std::move(tl);
           break;
         }
-        s0 -= 2.0 * reach_used, s1 += 2.0 * reach_used;
+        const std::size_t c = static_cast<std::size_t>(cell), k = static_cast<std::size_t>(key);
+        const double s0 = (cell >= 0 ? g.s[c] : capped_s[k]) - 2.0 * reach_used;
+        const double s1 = (cell >= 0 ? g.s[c + 1] : capped_s[k]) + 2.0 * reach_used;
         for (std::size_t i = 0; i < safe.cell_cap.size(); ++i)
           if (safe.s[i + 1] >= s0 && safe.s[i] <= s1) {
             safe.cell_cap[i] *= 0.9;
