@@ -1105,8 +1105,13 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   // with windows the fastest that meets them, else the one least late at any time_max (time_min
   // can be met by waiting).
   constexpr std::size_t kSearchCells = 20000;
+  // With windows, the shortest motion of the tries the same document without windows makes
+  // (that document's motion): the jerk-limited solve below starts from it, so that windows
+  // put around that document's solved key times are met by the same solved motion.
+  std::optional<Timeline> shortest;
   if (fastest && o.max_jerk && std::isfinite(A_full) && result &&
       g.cell_cap.size() <= kSearchCells) {
+    if (windows) shortest = result.value();
     const auto rank = [&](const Timeline& tl) {
       double late = 0.0;
       for (std::size_t k = 0; k < keys.size() && k < S.size(); ++k)
@@ -1128,6 +1133,8 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         return kInfinity;
       }
       const auto r = rank(tried.value());
+      if (windows && !by_lateness && tried.value().duration() < shortest->duration())
+        shortest = tried.value();
       if (r < best_rank) {
         best_rank = r;
         result = std::move(tried);
@@ -1189,12 +1196,15 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
   const bool refused = !result && result.error().code == ErrorCode::kInvalidInput &&
                        result.error().location.kind == Location::Kind::kOption &&
                        result.error().location.name == "timing.max_jerk";
-  if (fastest && o.max_jerk && std::isfinite(A_full) && (result || refused) && !windows) {
+  // With key windows the solved motion is kept aside (`jerk_solved`) for the windows below: it
+  // is taken when it meets them, and is one of the motions slowed uniformly to meet them.
+  std::optional<Timeline> jerk_solved;
+  if (fastest && o.max_jerk && std::isfinite(A_full) && (result || refused)) {
     const Clock::time_point solve_start = Clock::now();
     const double keep_A = A;
     A = A_full;
     const double J = *o.max_jerk;
-    const Timeline* above = result ? &result.value() : nullptr;
+    const Timeline* above = shortest ? &*shortest : result ? &result.value() : nullptr;
     // The motion above's speed at s, or the forward–backward speed v when it was refused.
     const auto start_speed = [&](double v, double s) {
       return above ? std::min(v, speed_at_distance(*above, s)) : v;
@@ -1249,7 +1259,10 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
         // The first cell broken, else the first key (or stop) passed above its cap.
         const long cell = failing_cell(tl, g).cell, key = cell < 0 ? key_over_cap(tl) : -1;
         if (cell < 0 && key < 0) {
-          if (!above || tl.duration() < above->duration()) result = std::move(tl);
+          if (windows)
+            jerk_solved = std::move(tl);
+          else if (!above || tl.duration() < above->duration())
+            result = std::move(tl);
           break;
         }
         const std::size_t c = static_cast<std::size_t>(cell), k = static_cast<std::size_t>(key);
@@ -1369,6 +1382,11 @@ Result<Timeline> build_timeline(const ArcLengthMap& map, const std::vector<doubl
     // The default motion when it meets every window already (it is the fastest within the caps).
     if (missed_window(result.value()) < 0) best = result.value();
     if (!best) consider(result.value());
+    if (jerk_solved) {
+      if (missed_window(*jerk_solved) < 0 && (!best || jerk_solved->duration() < best->duration()))
+        best = *jerk_solved;
+      if (!best) consider(*jerk_solved);
+    }
     // The solves' work together, in node³ per iteration (one to three seconds of CPU here): past it
     // the rounds go on with the waiting start alone (Ceres is not called), which moves with the
     // shifted windows; stopping there left a window missed that the next rounds met (the first
